@@ -1,0 +1,64 @@
+//! Command-line arguments (clap derive: the doc comments are the help text).
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+/// Nekton: simulate bio-inspired underwater robots (robotic fish, fin rowers, flippered robots)
+/// from RON scene files.
+///
+/// Exit codes: 0 done; 1 the run failed (it diverged: the message names robot, link, step and
+/// time); 2 bad input or usage (the message names file:line:col and the field).
+#[derive(Parser, Debug)]
+#[command(name = "nekton", version, about, long_about)]
+pub struct Cli {
+    /// What to do (default: `run` the demo scene).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Run a scene and print a per-robot summary (distance, mean speed, body lengths per second).
+    Run(RunArgs),
+    /// Validate a scene without running it.
+    Check(SceneArg),
+    /// Print what the engine builds for each link: mass properties, added-mass matrices and their
+    /// basis, volume and centre of buoyancy, force models.
+    Inspect(SceneArg),
+    /// List the registered morphologies.
+    Morphologies,
+}
+
+impl Default for Command {
+    fn default() -> Self {
+        Command::Run(RunArgs::default())
+    }
+}
+
+/// Arguments of `nekton run`.
+#[derive(Args, Debug, Default, Clone)]
+pub struct RunArgs {
+    /// Scene file (RON). Without one, the demo scene built into the binary runs.
+    pub scene: Option<PathBuf>,
+    /// Simulated duration in seconds, instead of the scene's.
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Write CSV time series into this folder: <robot>.csv (time, pose, velocity of the root link)
+    /// and <robot>_joints.csv (angle, target, torque per joint). See the README for the columns.
+    #[arg(long, value_name = "DIR")]
+    pub csv: Option<PathBuf>,
+    /// Recording rate in Hz, instead of the scene's (default: every step).
+    #[arg(long, value_name = "HZ")]
+    pub record_hz: Option<f64>,
+    /// No progress bar (it is also off when stderr is not a terminal).
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// A scene file argument.
+#[derive(Args, Debug, Clone)]
+pub struct SceneArg {
+    /// Scene file (RON).
+    pub scene: PathBuf,
+}

@@ -1,0 +1,95 @@
+//! `nekton check` and `nekton inspect`.
+
+use crate::args::SceneArg;
+use crate::{EXIT_BAD_INPUT, report};
+use nekton_core::LinkReport;
+use nekton_hydro::Shape;
+use nekton_scene::{LoadedScene, MorphologyRegistry, load_scene};
+use std::process::ExitCode;
+
+fn load_and_build(args: &SceneArg, registry: &MorphologyRegistry) -> Result<(LoadedScene, Vec<LinkReport>), ExitCode> {
+    let fail = |e: anyhow::Error| {
+        report(&e);
+        ExitCode::from(EXIT_BAD_INPUT)
+    };
+    let scene = load_scene(&args.scene.to_string_lossy(), registry).map_err(|e| fail(e.into()))?;
+    let mut engine = scene.build_engine().map_err(|e| fail(e.into()))?;
+    let reports = engine.link_reports();
+    Ok((scene, reports))
+}
+
+/// `nekton check`: the scene loads and every robot builds.
+pub(crate) fn check(args: &SceneArg, registry: &MorphologyRegistry) -> ExitCode {
+    match load_and_build(args, registry) {
+        Ok((scene, links)) => {
+            println!(
+                "{}: valid (scene version {}, {} robots, {} links, dt {} s, duration {} s)",
+                args.scene.display(),
+                nekton_scene::SCHEMA_VERSION,
+                scene.robots.len(),
+                links.len(),
+                scene.settings.dt,
+                scene.duration
+            );
+            ExitCode::SUCCESS
+        }
+        Err(code) => code,
+    }
+}
+
+fn shape_text(shape: &Shape) -> String {
+    match *shape {
+        Shape::Sphere { radius } => format!("sphere r = {radius} m"),
+        Shape::Ellipsoid { semi_axes: r } => format!("ellipsoid semi-axes ({}, {}, {}) m", r.x, r.y, r.z),
+        Shape::Box { half_extents: h } => format!("box half-extents ({}, {}, {}) m", h.x, h.y, h.z),
+        Shape::Cylinder { radius, length } => format!("cylinder r = {radius} m, length {length} m (along x)"),
+        Shape::Capsule { radius, length } => format!("capsule r = {radius} m, length {length} m (along x)"),
+        Shape::Plate { chord, span, thickness } => {
+            format!("plate chord {chord} m (x), span {span} m (z), thickness {thickness} m (normal y)")
+        }
+    }
+}
+
+fn triple(v: glam::DVec3) -> String {
+    format!("({:.6e}, {:.6e}, {:.6e})", v.x, v.y, v.z)
+}
+
+/// `nekton inspect`: per link, what the engine built.
+pub(crate) fn inspect(args: &SceneArg, registry: &MorphologyRegistry) -> ExitCode {
+    let (scene, links) = match load_and_build(args, registry) {
+        Ok(ok) => ok,
+        Err(code) => return code,
+    };
+    println!(
+        "scene {} : water density {} kg/m^3, viscosity {} Pa s",
+        args.scene.display(),
+        scene.settings.water.density,
+        scene.settings.water.viscosity
+    );
+    println!(
+        "all vectors in the link's body frame (x along the link, head-ward; y left; z up), about its centre of mass"
+    );
+    for l in &links {
+        println!("\n{} / {}", l.robot, l.link);
+        println!("  shape                {}", shape_text(&l.shape));
+        println!("  mass                 {:.6} kg", l.mass);
+        println!("  inertia              {} kg m^2", triple(l.inertia));
+        println!("  added mass M11 diag  {} kg", triple(l.added_mass.translational));
+        println!("  added mass M22 diag  {} kg m^2", triple(l.added_mass.rotational));
+        println!(
+            "  isotropic part       {:.6e} kg in rapier's mass; anisotropic rest {} kg explicit",
+            l.added_mass.isotropic_mass(),
+            triple(l.added_mass.anisotropic_rest())
+        );
+        println!("  rapier mass          {:.6} kg (true + isotropic added)", l.rapier_mass);
+        println!("  rapier inertia       {} kg m^2 (own + added)", triple(l.rapier_inertia));
+        println!(
+            "  volume               {:.6e} m^3 (buoyancy {:.6} N)",
+            l.volume,
+            l.volume * scene.settings.water.density * scene.settings.water.gravity
+        );
+        println!("  centre of buoyancy   {} m from the centre of mass", triple(l.buoyancy_offset));
+        println!("  force models         {}", l.force_models.join("; "));
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,56 @@
+//! Nekton's command line: `nekton run`, `nekton check`, `nekton inspect`.
+//!
+//! The binary is glue: [`main_with`] parses the arguments, runs the command, prints the error
+//! chain once and returns the documented exit code (0 done, 1 the run failed, 2 bad input or
+//! usage). A lab's own binary registers its morphologies and calls [`main_with`].
+
+#![allow(clippy::print_stdout)]
+
+mod args;
+mod csv;
+mod inspect;
+mod run;
+
+pub use args::{Cli, Command};
+pub use csv::CsvRecorder;
+pub use run::{RunOutcome, run_scene};
+
+use clap::Parser;
+use nekton_scene::MorphologyRegistry;
+use std::process::ExitCode;
+
+/// The demo scene shipped in the binary: `nekton run` with no scene runs it.
+pub const DEMO_SCENE: &str = include_str!("../../../scenes/swimmer.ron");
+
+/// The name the demo scene goes by in messages.
+pub const DEMO_SCENE_NAME: &str = "<demo: scenes/swimmer.ron>";
+
+/// Exit code: bad input or usage.
+pub const EXIT_BAD_INPUT: u8 = 2;
+/// Exit code: the run failed (diverged).
+pub const EXIT_RUN_FAILED: u8 = 1;
+
+/// Parses the process arguments and runs the command with the given morphologies.
+#[must_use]
+pub fn main_with(registry: MorphologyRegistry) -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command.unwrap_or_default() {
+        Command::Run(args) => run::command(&args, &registry),
+        Command::Check(args) => inspect::check(&args, &registry),
+        Command::Inspect(args) => inspect::inspect(&args, &registry),
+        Command::Morphologies => {
+            for (name, description) in registry.describe() {
+                println!("{name:<16} {description}");
+            }
+            ExitCode::SUCCESS
+        }
+    }
+}
+
+/// Prints an error chain on stderr.
+fn report(error: &anyhow::Error) {
+    eprintln!("error: {error}");
+    for cause in error.chain().skip(1) {
+        eprintln!("  caused by: {cause}");
+    }
+}

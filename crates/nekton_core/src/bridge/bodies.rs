@@ -1,0 +1,134 @@
+//! Creating rapier bodies and multibody joints for links.
+
+use super::added_mass::ImplicitAddedMass;
+use crate::components::JointKind;
+use crate::error::SpawnError;
+use bevy_ecs::prelude::{Component, Entity, Resource};
+use glam::{DQuat, DVec3, Vec3};
+use rapier3d::prelude::{
+    FixedJointBuilder, GenericJoint, IntegrationParameters, MassProperties, PhysicsWorld, Pose, RevoluteJointBuilder,
+    RigidBodyBuilder, RigidBodyHandle, SphericalJointBuilder,
+};
+
+/// The rapier handle of a link's body: on each link entity.
+#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LinkBody(pub RigidBodyHandle);
+
+/// The rapier world, owned by the bridge.
+#[derive(Resource)]
+pub struct PhysicsBridge {
+    pub(crate) world: PhysicsWorld,
+    pub(crate) implicit_added_mass: ImplicitAddedMass,
+    /// Speed beyond which a link counts as diverged, m/s.
+    pub(crate) max_speed: f32,
+    /// Angular speed beyond which a link counts as diverged, rad/s.
+    pub(crate) max_angular_speed: f32,
+}
+
+/// What rapier needs to know of a link's body.
+#[derive(Clone, Copy, Debug)]
+pub struct BodySpec {
+    /// World position of the centre of mass.
+    pub position: DVec3,
+    /// World orientation.
+    pub rotation: DQuat,
+    /// Mass in rapier: true mass plus the isotropic added mass, kg.
+    pub mass: f64,
+    /// Principal inertia in rapier: own inertia plus the diagonal added inertia, kg m^2.
+    pub inertia: DVec3,
+    /// A fixed body (a robot mounted rigidly to the world).
+    pub fixed: bool,
+}
+
+impl PhysicsBridge {
+    /// An empty world stepping at `dt` with `solver_iterations` substeps (1 avoids rapier's
+    /// one-substep lag of user forces on multibodies).
+    #[must_use]
+    pub fn new(dt: f64, solver_iterations: usize, max_speed: f64, max_angular_speed: f64) -> Self {
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vec3::ZERO;
+        world.integration_parameters = IntegrationParameters {
+            dt: dt as f32,
+            num_solver_iterations: solver_iterations.max(1),
+            ..IntegrationParameters::default()
+        };
+        Self {
+            world,
+            implicit_added_mass: ImplicitAddedMass::default(),
+            max_speed: max_speed as f32,
+            max_angular_speed: max_angular_speed as f32,
+        }
+    }
+
+    /// Inserts a link's body: dynamic (or fixed), no collider, centre of mass at the body origin.
+    pub fn insert_body(&mut self, spec: &BodySpec) -> RigidBodyHandle {
+        let pose = Pose::from_parts(spec.position.as_vec3(), spec.rotation.as_quat().normalize());
+        let builder = if spec.fixed { RigidBodyBuilder::fixed() } else { RigidBodyBuilder::dynamic() };
+        let props = MassProperties::new(Vec3::ZERO, spec.mass as f32, spec.inertia.as_vec3());
+        let body = builder.pose(pose).additional_mass_properties(props).gravity_scale(0.0).can_sleep(false).build();
+        let handle = self.world.insert_body(body);
+        let PhysicsWorld { bodies, colliders, .. } = &mut self.world;
+        bodies[handle].recompute_mass_properties_from_colliders(colliders);
+        handle
+    }
+
+    /// Completes a robot: clears the default angular damping rapier gives every multibody joint
+    /// (0.1 N m s/rad, far more than a small swimmer's joints have), and registers the links
+    /// whose added mass has an anisotropic rest (body-frame diagonal) for the implicit treatment.
+    pub fn finish_robot(&mut self, root: RigidBodyHandle, links: Vec<(RigidBodyHandle, Entity, DVec3)>) {
+        let PhysicsWorld { bodies, multibody_joints, .. } = &mut self.world;
+        if let Some(link) = multibody_joints.rigid_body_link(root).copied()
+            && let Some(multibody) = multibody_joints.get_multibody_mut(link.multibody)
+        {
+            // Settle the root's type now (a fixed anchor root has no free joint), so that the
+            // degrees of freedom do not change at the first step.
+            multibody.forward_kinematics(bodies, true);
+            multibody.damping_mut().fill(0.0);
+        }
+        self.implicit_added_mass.register(root, links);
+    }
+
+    /// Inserts a fixed anchor body in the world (the world side of a mounted robot's joint).
+    pub fn insert_anchor(&mut self, position: DVec3, rotation: DQuat) -> RigidBodyHandle {
+        let pose = Pose::from_parts(position.as_vec3(), rotation.as_quat().normalize());
+        self.world.insert_body(RigidBodyBuilder::fixed().pose(pose).build())
+    }
+
+    /// Joins `child` to `parent` by a multibody joint with the given anchors (in each body's frame).
+    pub fn insert_joint(
+        &mut self,
+        parent: RigidBodyHandle,
+        child: RigidBodyHandle,
+        kind: JointKind,
+        parent_anchor: DVec3,
+        child_anchor: DVec3,
+        name: &str,
+    ) -> Result<(), SpawnError> {
+        let (a1, a2) = (parent_anchor.as_vec3(), child_anchor.as_vec3());
+        let joint: GenericJoint = match kind {
+            JointKind::Revolute { axis } => RevoluteJointBuilder::new(axis.as_vec3().normalize())
+                .local_anchor1(a1)
+                .local_anchor2(a2)
+                .contacts_enabled(false)
+                .into(),
+            JointKind::Spherical => {
+                SphericalJointBuilder::new().local_anchor1(a1).local_anchor2(a2).contacts_enabled(false).into()
+            }
+            JointKind::Fixed => {
+                FixedJointBuilder::new().local_anchor1(a1).local_anchor2(a2).contacts_enabled(false).into()
+            }
+        };
+        self.world
+            .insert_multibody_joint(parent, child, joint)
+            .map(|_| ())
+            .ok_or_else(|| SpawnError::JointRejected { joint: name.to_owned() })
+    }
+
+    /// Mass and principal inertia rapier holds for a body (what the engine built).
+    #[must_use]
+    pub fn mass_properties(&self, handle: RigidBodyHandle) -> Option<(f64, DVec3)> {
+        let body = self.world.bodies.get(handle)?;
+        let props = body.mass_properties().local_mprops;
+        Some((props.mass() as f64, props.principal_inertia().as_dvec3()))
+    }
+}

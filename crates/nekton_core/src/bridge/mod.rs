@@ -1,0 +1,24 @@
+//! The rapier bridge: the only code that owns or touches rapier state.
+//!
+//! Three phases, each a small system: push the step's wrench totals into rapier
+//! ([`push_wrenches`]), step rapier ([`step_physics`]), and write link states back
+//! ([`write_back_link_states`]), then look for divergence ([`detect_divergence`]). Bodies and
+//! joints are created through [`PhysicsBridge`]'s methods by the spawning API. The implicit
+//! anisotropic added mass is the bridge's business too (see `added_mass.rs`), since it needs the
+//! multibody's Jacobians.
+//!
+//! Conventions: gravity in rapier is zero and every link's gravity scale is zero; weight and
+//! buoyancy are forces of ours, so that added mass in the mass properties adds inertia but no
+//! weight. Forces are reset and added every step (rapier keeps user forces until reset, and
+//! `reset_forces` does not clear torques). rapier runs in f32.
+
+mod added_mass;
+mod bodies;
+mod servo;
+mod systems;
+
+pub use bodies::{BodySpec, LinkBody, PhysicsBridge};
+pub(crate) use servo::{push_servos, write_back_joint_states};
+pub(crate) use systems::{
+    DivergenceReport, detect_divergence, push_wrenches, record_added_mass, step_physics, write_back_link_states,
+};

@@ -1,0 +1,107 @@
+//! The bridge's systems: push, step, write back, detect divergence.
+
+use super::bodies::{LinkBody, PhysicsBridge};
+use crate::components::{Link, LinkState, Robot};
+use crate::error::{Divergence, DivergenceReason};
+use crate::forces::LinkWrench;
+use crate::water::SimClock;
+use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
+
+/// The first divergence seen, if any: the engine stops on it.
+#[derive(Resource, Default, Debug)]
+pub(crate) struct DivergenceReport(pub Option<Divergence>);
+
+/// Step, first: every link's rapier forces are reset and the step's wrench total is added.
+pub(crate) fn push_wrenches(mut bridge: ResMut<PhysicsBridge>, links: Query<(&LinkBody, &LinkWrench)>) {
+    for (body, wrench) in &links {
+        if let Some(rb) = bridge.world.bodies.get_mut(body.0) {
+            rb.reset_forces(false);
+            rb.reset_torques(false);
+            rb.add_force(wrench.total.force.as_vec3(), false);
+            rb.add_torque(wrench.total.torque.as_vec3(), false);
+        }
+    }
+}
+
+/// Step: rapier advances the world by one timestep, the implicit added mass corrects it; the
+/// clock counts it.
+pub(crate) fn step_physics(mut bridge: ResMut<PhysicsBridge>, mut clock: ResMut<SimClock>) {
+    let bridge = &mut *bridge;
+    bridge.implicit_added_mass.prepare(&mut bridge.world);
+    bridge.world.step();
+    bridge.implicit_added_mass.correct(&mut bridge.world, clock.dt);
+    clock.step += 1;
+}
+
+/// Sync: the added-mass force the implicit correction applied is recorded on each link.
+pub(crate) fn record_added_mass(bridge: Res<PhysicsBridge>, mut wrenches: Query<&mut LinkWrench>) {
+    for &(entity, force) in &bridge.implicit_added_mass.applied {
+        if let Ok(mut wrench) = wrenches.get_mut(entity) {
+            wrench.add(crate::forces::ForceModel::AddedMass, nekton_hydro::Wrench::new(force, glam::DVec3::ZERO));
+        }
+    }
+}
+
+/// Sync: link poses and velocities come back from rapier; accelerations are the finite
+/// difference of velocities over the step.
+pub(crate) fn write_back_link_states(
+    bridge: Res<PhysicsBridge>,
+    clock: Res<SimClock>,
+    mut links: Query<(&LinkBody, &mut LinkState)>,
+) {
+    let inv_dt = (1.0 / clock.dt) as f32;
+    for (body, mut state) in &mut links {
+        let Some(rb) = bridge.world.bodies.get(body.0) else { continue };
+        let (v, w) = (rb.linvel(), rb.angvel());
+        state.linear_acceleration = (v - state.linear_velocity) * inv_dt;
+        state.angular_acceleration = (w - state.angular_velocity) * inv_dt;
+        state.position = rb.translation();
+        state.rotation = *rb.rotation();
+        state.linear_velocity = v;
+        state.angular_velocity = w;
+    }
+}
+
+/// Sync, last: a link whose state is not finite, whose body rapier disabled (quarantine), or whose
+/// speed passed the bound, stops the run. rapier caps speeds, so a blow-up rarely shows as NaN.
+pub(crate) fn detect_divergence(
+    bridge: Res<PhysicsBridge>,
+    clock: Res<SimClock>,
+    mut report: ResMut<DivergenceReport>,
+    links: Query<(&Link, &LinkBody, &LinkState)>,
+    robots: Query<&Robot>,
+) {
+    if report.0.is_some() {
+        return;
+    }
+    for (link, body, state) in &links {
+        let enabled = bridge.world.bodies.get(body.0).is_some_and(|rb| rb.is_enabled());
+        let finite = state.position.is_finite()
+            && state.rotation.is_finite()
+            && state.linear_velocity.is_finite()
+            && state.angular_velocity.is_finite();
+        let reason = if !finite {
+            Some(DivergenceReason::NonFinite)
+        } else if !enabled || bridge.world.quarantine().bodies().contains(&body.0) {
+            Some(DivergenceReason::Disabled)
+        } else if state.linear_velocity.length() > bridge.max_speed {
+            Some(DivergenceReason::Speed {
+                speed: state.linear_velocity.length() as f64,
+                bound: bridge.max_speed as f64,
+            })
+        } else if state.angular_velocity.length() > bridge.max_angular_speed {
+            Some(DivergenceReason::AngularSpeed {
+                speed: state.angular_velocity.length() as f64,
+                bound: bridge.max_angular_speed as f64,
+            })
+        } else {
+            None
+        };
+        if let Some(reason) = reason {
+            let robot = robots.get(link.robot).map(|r| r.name.clone()).unwrap_or_default();
+            report.0 =
+                Some(Divergence { robot, link: link.name.clone(), step: clock.step, time: clock.time(), reason });
+            return;
+        }
+    }
+}

@@ -1,0 +1,301 @@
+//! The engine: a world, its step schedule, and what can be read of it.
+
+use crate::bridge::{DivergenceReport, LinkBody, PhysicsBridge};
+use crate::components::{Joint, JointState, JointTarget, Link, LinkState, Robot};
+use crate::error::{Divergence, EngineError, SpawnError};
+use crate::forces::{AddedMass, Buoyancy, Drag, DragLaw};
+use crate::measure::{RobotMetrics, RobotSummary};
+use crate::schedule::build_schedule;
+use crate::spawn::{RobotSpec, spawn_robot};
+use crate::water::{SimClock, Water};
+use bevy_ecs::prelude::{Entity, Schedule, World};
+use glam::{DVec3, Quat, Vec3};
+use nekton_hydro::{AddedMassMatrices, Shape};
+
+/// Settings of a world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EngineSettings {
+    /// Fixed timestep, s (1 ms by default).
+    pub dt: f64,
+    /// The water.
+    pub water: Water,
+    /// rapier substeps per step (1 by default: more makes rapier apply user forces to a
+    /// multibody's first substep one step late).
+    pub solver_iterations: usize,
+    /// Speed beyond which a link counts as diverged, m/s (50 by default; rapier caps at 400).
+    pub max_speed: f64,
+    /// Angular speed beyond which a link counts as diverged, rad/s (2000 by default).
+    pub max_angular_speed: f64,
+}
+
+impl Default for EngineSettings {
+    fn default() -> Self {
+        Self { dt: 1e-3, water: Water::default(), solver_iterations: 1, max_speed: 50.0, max_angular_speed: 2000.0 }
+    }
+}
+
+/// A simulated pool: the ECS world with its robots and the rapier world, stepped by one schedule.
+pub struct Engine {
+    world: World,
+    schedule: Schedule,
+}
+
+/// A robot's state for recorders: the root link's state and every joint's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotReport {
+    /// Robot name.
+    pub name: String,
+    /// Root position, m (rapier's f32).
+    pub position: Vec3,
+    /// Root orientation.
+    pub rotation: Quat,
+    /// Root velocity, m/s.
+    pub linear_velocity: Vec3,
+    /// Root angular velocity, rad/s.
+    pub angular_velocity: Vec3,
+    /// Joints in the robot's order.
+    pub joints: Vec<JointReport>,
+}
+
+/// A joint's state for recorders.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointReport {
+    /// Joint name.
+    pub name: String,
+    /// Measured state.
+    pub state: JointState,
+    /// Target.
+    pub target: JointTarget,
+}
+
+/// What the engine built for a link (for `nekton inspect`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinkReport {
+    /// Robot name.
+    pub robot: String,
+    /// Link name.
+    pub link: String,
+    /// Geometry.
+    pub shape: Shape,
+    /// True mass, kg.
+    pub mass: f64,
+    /// Own principal inertia, kg m^2.
+    pub inertia: DVec3,
+    /// Mass rapier holds (true plus isotropic added), kg.
+    pub rapier_mass: f64,
+    /// Principal inertia rapier holds (own plus added), kg m^2.
+    pub rapier_inertia: DVec3,
+    /// Added-mass matrices (body frame).
+    pub added_mass: AddedMassMatrices,
+    /// Displaced volume, m^3.
+    pub volume: f64,
+    /// Centre of buoyancy relative to the centre of mass, body frame, m.
+    pub buoyancy_offset: DVec3,
+    /// Names of the force models attached.
+    pub force_models: Vec<String>,
+}
+
+impl Engine {
+    /// An empty pool.
+    pub fn new(settings: EngineSettings) -> Result<Self, EngineError> {
+        for (what, value) in [
+            ("dt", settings.dt),
+            ("water density", settings.water.density),
+            ("max speed", settings.max_speed),
+            ("max angular speed", settings.max_angular_speed),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(EngineError::NotPositive { what, value });
+            }
+        }
+        let mut world = World::new();
+        world.insert_resource(settings.water);
+        world.insert_resource(SimClock { dt: settings.dt, step: 0 });
+        world.insert_resource(PhysicsBridge::new(
+            settings.dt,
+            settings.solver_iterations,
+            settings.max_speed,
+            settings.max_angular_speed,
+        ));
+        world.insert_resource(DivergenceReport::default());
+        Ok(Self { world, schedule: build_schedule() })
+    }
+
+    /// Builds a robot from its spec.
+    pub fn spawn_robot(&mut self, spec: RobotSpec) -> Result<Entity, SpawnError> {
+        spawn_robot(&mut self.world, spec)
+    }
+
+    /// Advances one step. A divergence stops the run: this and every later call return it.
+    pub fn step(&mut self) -> Result<(), Divergence> {
+        if let Some(divergence) = &self.world.resource::<DivergenceReport>().0 {
+            return Err(divergence.clone());
+        }
+        self.schedule.run(&mut self.world);
+        match &self.world.resource::<DivergenceReport>().0 {
+            Some(divergence) => Err(divergence.clone()),
+            None => Ok(()),
+        }
+    }
+
+    /// Simulated time, s.
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.world.resource::<SimClock>().time()
+    }
+
+    /// Steps completed.
+    #[must_use]
+    pub fn steps(&self) -> u64 {
+        self.world.resource::<SimClock>().step
+    }
+
+    /// Timestep, s.
+    #[must_use]
+    pub fn dt(&self) -> f64 {
+        self.world.resource::<SimClock>().dt
+    }
+
+    /// The ECS world, for systems and recorders that read components.
+    #[must_use]
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The ECS world, mutable (plugins adding components).
+    pub fn world_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+
+    /// The schedule, for plugins adding systems to its sets.
+    pub fn schedule_mut(&mut self) -> &mut Schedule {
+        &mut self.schedule
+    }
+
+    fn robots_in_order(&mut self) -> Vec<(Entity, Robot)> {
+        let mut robots: Vec<(Entity, Robot)> =
+            self.world.query::<(Entity, &Robot)>().iter(&self.world).map(|(e, r)| (e, r.clone())).collect();
+        robots.sort_by_key(|(e, _)| *e);
+        robots
+    }
+
+    /// Every robot's state, in spawn order.
+    pub fn robot_reports(&mut self) -> Vec<RobotReport> {
+        let robots = self.robots_in_order();
+        robots
+            .into_iter()
+            .map(|(_, robot)| {
+                let root = *self.world.get::<LinkState>(robot.root).expect("robot root has a state");
+                let joints = robot
+                    .joints
+                    .iter()
+                    .map(|&e| JointReport {
+                        name: self.world.get::<Joint>(e).map(|j| j.name.clone()).unwrap_or_default(),
+                        state: self.world.get::<JointState>(e).copied().unwrap_or_default(),
+                        target: self.world.get::<JointTarget>(e).copied().unwrap_or_default(),
+                    })
+                    .collect();
+                RobotReport {
+                    name: robot.name,
+                    position: root.position,
+                    rotation: root.rotation,
+                    linear_velocity: root.linear_velocity,
+                    angular_velocity: root.angular_velocity,
+                    joints,
+                }
+            })
+            .collect()
+    }
+
+    /// Every robot's summary so far, in spawn order.
+    pub fn summaries(&mut self) -> Vec<RobotSummary> {
+        let time = self.time();
+        let robots = self.robots_in_order();
+        robots
+            .into_iter()
+            .filter_map(|(e, robot)| self.world.get::<RobotMetrics>(e).map(|m| m.summary(&robot, time)))
+            .collect()
+    }
+
+    /// The state of one link of one robot.
+    #[must_use]
+    pub fn link_state(&self, robot: &str, link: &str) -> Option<LinkState> {
+        let robot = self.find_robot(robot)?;
+        robot.links.iter().find_map(|&e| {
+            let l = self.world.get::<Link>(e)?;
+            (l.name == link).then(|| *self.world.get::<LinkState>(e).expect("links have states"))
+        })
+    }
+
+    /// The state of one joint of one robot (`mount` for the hinge of a mounted robot).
+    #[must_use]
+    pub fn joint_state(&self, robot: &str, joint: &str) -> Option<JointState> {
+        let robot = self.find_robot(robot)?;
+        robot.joints.iter().find_map(|&e| {
+            let j = self.world.get::<Joint>(e)?;
+            (j.name == joint).then(|| self.world.get::<JointState>(e).copied().unwrap_or_default())
+        })
+    }
+
+    fn find_robot(&self, name: &str) -> Option<&Robot> {
+        let mut robots = self.world.try_query::<&Robot>()?;
+        robots.iter(&self.world).find(|r| r.name == name)
+    }
+
+    /// What the engine built for every link, in spawn order.
+    pub fn link_reports(&mut self) -> Vec<LinkReport> {
+        let robots = self.robots_in_order();
+        let bridge = self.world.resource::<PhysicsBridge>();
+        let mut reports = Vec::new();
+        for (_, robot) in robots {
+            for &e in &robot.links {
+                let link = self.world.get::<Link>(e).expect("robot links are links");
+                let handle = self.world.get::<LinkBody>(e).expect("links have bodies").0;
+                let (rapier_mass, rapier_inertia) = bridge.mass_properties(handle).unwrap_or_default();
+                let buoyancy = self.world.get::<Buoyancy>(e);
+                let mut force_models = vec!["weight".to_owned()];
+                if buoyancy.is_some() {
+                    force_models.push("buoyancy".to_owned());
+                }
+                if let Some(drag) = self.world.get::<Drag>(e) {
+                    for law in &drag.laws {
+                        force_models.push(match law {
+                            DragLaw::Quadratic(q) => format!(
+                                "drag: quadratic k = {:?} kg/m, {:?} kg m^2",
+                                q.linear.to_array(),
+                                q.angular.to_array()
+                            ),
+                            DragLaw::Slender(s) => {
+                                format!("drag: slender c_t = {} kg/m, c_n = {:?} kg/m", s.tangential, s.normal)
+                            }
+                            DragLaw::Strips(strips) => format!("drag: {} strips", strips.len()),
+                            DragLaw::Stokes(r) => format!("drag: Stokes r = {r} m"),
+                        });
+                    }
+                    if drag.implicit {
+                        force_models.push("drag: implicit factor on".to_owned());
+                    }
+                }
+                let added_mass = self.world.get::<AddedMass>(e).map(|a| a.matrices).unwrap_or_default();
+                if added_mass != AddedMassMatrices::ZERO {
+                    force_models
+                        .push("added mass: isotropic part in rapier's mass, velocity terms explicit".to_owned());
+                }
+                reports.push(LinkReport {
+                    robot: robot.name.clone(),
+                    link: link.name.clone(),
+                    shape: link.shape,
+                    mass: link.mass,
+                    inertia: link.inertia,
+                    rapier_mass,
+                    rapier_inertia,
+                    added_mass,
+                    volume: buoyancy.map_or(0.0, |b| b.volume),
+                    buoyancy_offset: buoyancy.map_or(DVec3::ZERO, |b| b.centre_offset),
+                    force_models,
+                });
+            }
+        }
+        reports
+    }
+}

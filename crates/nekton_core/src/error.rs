@@ -1,0 +1,120 @@
+//! Typed errors of the engine core.
+
+use std::fmt;
+use thiserror::Error;
+
+/// A robot spec the engine cannot build.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SpawnError {
+    /// Two robots share a name.
+    #[error("a robot named `{0}` already exists")]
+    DuplicateRobot(String),
+    /// A robot has no links.
+    #[error("robot `{0}` has no links")]
+    NoLinks(String),
+    /// A joint names a link index that does not exist.
+    #[error("joint `{joint}` refers to link {index}, but the robot has {count} links")]
+    NoSuchLink {
+        /// Joint name.
+        joint: String,
+        /// The index it gave.
+        index: usize,
+        /// How many links there are.
+        count: usize,
+    },
+    /// The joints do not form a tree rooted at link 0.
+    #[error("link `{link}` {problem}")]
+    NotATree {
+        /// Link name.
+        link: String,
+        /// What is wrong (no parent, two parents, part of a loop).
+        problem: &'static str,
+    },
+    /// A physical value is out of range.
+    #[error("{what} of link `{link}` must be {expected}, got {value}")]
+    BadValue {
+        /// Link name.
+        link: String,
+        /// The quantity.
+        what: &'static str,
+        /// What was expected.
+        expected: &'static str,
+        /// What was given.
+        value: f64,
+    },
+    /// rapier refused the joint (it would close a loop in the multibody).
+    #[error("rapier refused joint `{joint}` (it would close a loop)")]
+    JointRejected {
+        /// Joint name.
+        joint: String,
+    },
+}
+
+/// Why a run was judged diverged.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DivergenceReason {
+    /// A pose or velocity is NaN or infinite.
+    NonFinite,
+    /// rapier disabled the body (its quarantine of non-finite states).
+    Disabled,
+    /// The link's speed passed the bound.
+    Speed {
+        /// Speed, m/s.
+        speed: f64,
+        /// Bound, m/s.
+        bound: f64,
+    },
+    /// The link's angular speed passed the bound.
+    AngularSpeed {
+        /// Angular speed, rad/s.
+        speed: f64,
+        /// Bound, rad/s.
+        bound: f64,
+    },
+}
+
+impl fmt::Display for DivergenceReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DivergenceReason::NonFinite => write!(f, "its state is not finite"),
+            DivergenceReason::Disabled => write!(f, "rapier disabled its body (non-finite state)"),
+            DivergenceReason::Speed { speed, bound } => {
+                write!(f, "its speed {speed:.3} m/s passed the bound {bound} m/s")
+            }
+            DivergenceReason::AngularSpeed { speed, bound } => {
+                write!(f, "its angular speed {speed:.3} rad/s passed the bound {bound} rad/s")
+            }
+        }
+    }
+}
+
+/// A run that diverged: which robot and link, at which step and time, and why.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[error("the run diverged: robot `{robot}`, link `{link}`, step {step}, t = {time:.6} s: {reason}")]
+pub struct Divergence {
+    /// Robot name.
+    pub robot: String,
+    /// Link name.
+    pub link: String,
+    /// The step after which it was seen.
+    pub step: u64,
+    /// Simulated time, s.
+    pub time: f64,
+    /// What was seen.
+    pub reason: DivergenceReason,
+}
+
+/// Engine settings out of range.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum EngineError {
+    /// A setting is not a positive finite number.
+    #[error("{what} must be a positive finite number, got {value}")]
+    NotPositive {
+        /// The setting.
+        what: &'static str,
+        /// The value.
+        value: f64,
+    },
+}

@@ -1,0 +1,124 @@
+//! Force-model components and the per-link wrench accumulator.
+
+use bevy_ecs::prelude::Component;
+use glam::DVec3;
+use nekton_hydro::drag::{DragStrip, QuadraticDrag, SlenderDrag};
+use nekton_hydro::{AddedMassMatrices, Wrench};
+
+/// The force models whose contributions a link's wrench keeps apart, for recording.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ForceModel {
+    /// Weight `m g` at the centre of mass.
+    Weight,
+    /// Buoyancy at the centre of buoyancy.
+    Buoyancy,
+    /// Drag (every law of the link's [`Drag`]).
+    Drag,
+    /// The explicit added-mass terms (the isotropic part lives in the mass properties).
+    AddedMass,
+    /// Servo torques.
+    Actuator,
+    /// Prescribed external loads.
+    Applied,
+}
+
+impl ForceModel {
+    /// Every model, in accumulation order.
+    pub const ALL: [ForceModel; 6] = [
+        ForceModel::Weight,
+        ForceModel::Buoyancy,
+        ForceModel::Drag,
+        ForceModel::AddedMass,
+        ForceModel::Actuator,
+        ForceModel::Applied,
+    ];
+
+    /// A short lower-case name, used in entity paths and CSV headers.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            ForceModel::Weight => "weight",
+            ForceModel::Buoyancy => "buoyancy",
+            ForceModel::Drag => "drag",
+            ForceModel::AddedMass => "added_mass",
+            ForceModel::Actuator => "actuator",
+            ForceModel::Applied => "applied",
+        }
+    }
+}
+
+/// The wrench on a link this step, world frame, about its centre of mass: the total and one
+/// entry per force model. Cleared at the start of every step and filled in a fixed order, so that
+/// the sum is the same bit for bit on every run.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct LinkWrench {
+    /// Sum of every model's wrench.
+    pub total: Wrench,
+    /// Per-model entries, indexed as [`ForceModel::ALL`].
+    pub by_model: [Wrench; 6],
+}
+
+impl LinkWrench {
+    /// Adds one model's wrench.
+    pub fn add(&mut self, model: ForceModel, wrench: Wrench) {
+        self.by_model[model as usize] += wrench;
+        self.total += wrench;
+    }
+
+    /// One model's entry.
+    #[must_use]
+    pub fn of(&self, model: ForceModel) -> Wrench {
+        self.by_model[model as usize]
+    }
+}
+
+/// Buoyancy: displaced volume and the centre of buoyancy relative to the centre of mass.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct Buoyancy {
+    /// Displaced volume, m^3.
+    pub volume: f64,
+    /// Centre of buoyancy relative to the centre of mass, body frame, m.
+    pub centre_offset: DVec3,
+}
+
+/// One drag law (`PHYSICS.md` section 1).
+#[derive(Clone, Debug, PartialEq)]
+pub enum DragLaw {
+    /// Per-axis quadratic drag (also paper 003's lumped form).
+    Quadratic(QuadraticDrag),
+    /// Kelasidi's slender-link drag.
+    Slender(SlenderDrag),
+    /// Drag by strips.
+    Strips(Vec<DragStrip>),
+    /// Stokes drag of a sphere of this radius, m.
+    Stokes(f64),
+}
+
+/// Drag on a link: its laws, summed, and whether the linearised implicit factor is on.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct Drag {
+    /// The laws acting on the link.
+    pub laws: Vec<DragLaw>,
+    /// Mass on each body axis including added mass, kg, for the implicit factor.
+    pub effective_mass: DVec3,
+    /// Apply `F / (1 + 2 k |v| dt / m_eff)` per axis to the quadratic and slender laws.
+    pub implicit: bool,
+}
+
+/// Added mass of a link (`PHYSICS.md` section 2). The isotropic part `m_iso` and the diagonal
+/// added inertia are in the link's rapier mass properties; the velocity terms of the anisotropic
+/// rest `dM = M11 - m_iso I` (including the Munk moment) are applied explicitly in the Hydro set,
+/// and its acceleration term implicitly by the bridge after rapier's step.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct AddedMass {
+    /// The full diagonal matrices, body frame.
+    pub matrices: AddedMassMatrices,
+}
+
+/// A prescribed external load (world frame, at the centre of mass) acting on a link between two
+/// times: for experiments and closed-form checks.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct AppliedLoad {
+    /// Loads on this link: (force N, torque N m, start s, end s).
+    pub loads: Vec<(DVec3, DVec3, f64, f64)>,
+}

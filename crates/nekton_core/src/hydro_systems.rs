@@ -1,0 +1,115 @@
+//! Systems of the Hydro set: every force model adds its wrench to the link's accumulator.
+//!
+//! Each system takes the link's state, brings the velocity relative to the water into the body
+//! frame, calls the pure model in `nekton_hydro`, rotates the result back into the world frame and
+//! adds it. They run chained in a fixed order so that sums are deterministic.
+
+use crate::components::{Link, LinkState};
+use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench};
+use crate::water::{SimClock, Water};
+use bevy_ecs::prelude::{Query, Res};
+use glam::DVec3;
+use nekton_hydro::added_mass::kirchhoff_velocity_terms;
+use nekton_hydro::buoyancy::{buoyancy_wrench, weight_wrench};
+use nekton_hydro::drag::{implicit_drag_factor, stokes_wrench, strip_drag_wrench};
+use nekton_hydro::{BodyVelocity, Wrench};
+
+fn body_velocity(state: &LinkState, water: &Water) -> BodyVelocity {
+    BodyVelocity::relative_to_water(
+        state.rotation_f64(),
+        state.linear_velocity.as_dvec3(),
+        state.angular_velocity.as_dvec3(),
+        water.current,
+    )
+}
+
+/// Weight `m g` on every link's true mass (rapier's gravity is off: its mass includes added mass).
+pub fn compute_weight(water: Res<Water>, mut links: Query<(&Link, &mut LinkWrench)>) {
+    for (link, mut wrench) in &mut links {
+        wrench.add(ForceModel::Weight, weight_wrench(link.mass, water.gravity));
+    }
+}
+
+/// Buoyancy `rho V g` at the centre of buoyancy.
+pub fn compute_buoyancy(water: Res<Water>, mut links: Query<(&Buoyancy, &LinkState, &mut LinkWrench)>) {
+    for (buoyancy, state, mut wrench) in &mut links {
+        let w = buoyancy_wrench(
+            water.density,
+            buoyancy.volume,
+            water.gravity,
+            state.rotation_f64(),
+            buoyancy.centre_offset,
+        );
+        wrench.add(ForceModel::Buoyancy, w);
+    }
+}
+
+/// Every drag law of the link, with the implicit factor on the per-axis laws where asked.
+pub fn compute_drag(water: Res<Water>, clock: Res<SimClock>, mut links: Query<(&Drag, &LinkState, &mut LinkWrench)>) {
+    for (drag, state, mut wrench) in &mut links {
+        let v = body_velocity(state, &water);
+        let mut body = Wrench::ZERO;
+        for law in &drag.laws {
+            body += match law {
+                DragLaw::Quadratic(q) => {
+                    let mut w = q.wrench(&v);
+                    if drag.implicit {
+                        w.force *= implicit_factors(q.linear, v.linear, clock.dt, drag.effective_mass);
+                    }
+                    w
+                }
+                DragLaw::Slender(s) => {
+                    let mut w = s.wrench(&v);
+                    if drag.implicit {
+                        let k = DVec3::new(s.tangential, s.normal.0, s.normal.1);
+                        w.force *= implicit_factors(k, v.linear, clock.dt, drag.effective_mass);
+                    }
+                    w
+                }
+                DragLaw::Strips(strips) => strip_drag_wrench(strips, &v),
+                DragLaw::Stokes(radius) => stokes_wrench(water.viscosity, *radius, &v),
+            };
+        }
+        wrench.add(ForceModel::Drag, body.rotated(state.rotation_f64()));
+    }
+}
+
+fn implicit_factors(k: DVec3, v: DVec3, dt: f64, mass: DVec3) -> DVec3 {
+    DVec3::new(
+        implicit_drag_factor(k.x, v.x, dt, mass.x),
+        implicit_drag_factor(k.y, v.y, dt, mass.y),
+        implicit_drag_factor(k.z, v.z, dt, mass.z),
+    )
+}
+
+/// The velocity terms of the anisotropic rest of the added mass, `dM = M11 - m_iso I`, explicit
+/// (they are safe). Kirchhoff's force in the body frame is `-dM dv_b/dt - omega x (dM v)` and his
+/// moment `-v x (dM v)` (the Munk moment). The bridge applies the acceleration part implicitly on
+/// the world-frame acceleration of the centre of mass, `a = R (dv_b/dt + omega x v_b)`, that is
+/// `-dM dv_b/dt - dM (omega x v)`; so the force added here is `-omega x (dM v) + dM (omega x v)`,
+/// which makes the sum Kirchhoff's. The isotropic part and the rotational added inertia are in
+/// rapier's mass properties, whose own gyroscopic term covers `omega x (M22 omega)`.
+pub fn compute_added_mass(water: Res<Water>, mut links: Query<(&AddedMass, &LinkState, &mut LinkWrench)>) {
+    for (added, state, mut wrench) in &mut links {
+        let rest = added.matrices.anisotropic_rest();
+        if rest == DVec3::ZERO {
+            continue;
+        }
+        let v = body_velocity(state, &water);
+        let mut w = kirchhoff_velocity_terms(rest, DVec3::ZERO, v.linear, v.angular);
+        w.force += rest * v.angular.cross(v.linear);
+        wrench.add(ForceModel::AddedMass, w.rotated(state.rotation_f64()));
+    }
+}
+
+/// Prescribed loads active at the start of this step (`start <= t < end`).
+pub fn compute_applied_loads(clock: Res<SimClock>, mut links: Query<(&AppliedLoad, &mut LinkWrench)>) {
+    let t = clock.time();
+    for (applied, mut wrench) in &mut links {
+        for &(force, torque, start, end) in &applied.loads {
+            if t >= start && t < end {
+                wrench.add(ForceModel::Applied, Wrench::new(force, torque));
+            }
+        }
+    }
+}

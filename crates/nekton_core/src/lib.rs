@@ -1,0 +1,32 @@
+//! Nekton's engine core: ECS components for robots, links, joints and force models; the rapier
+//! bridge (the only code that touches rapier state); the step schedule; the spawning API that
+//! morphologies call; and the metrics of a run.
+//!
+//! The step is one schedule of seven chained sets (see [`StepSet`]); [`Engine`] owns the world
+//! and runs it. Core knows no file format, no plugin and no recorder.
+
+mod bridge;
+mod components;
+mod control;
+mod engine;
+mod error;
+mod forces;
+mod hydro_systems;
+mod measure;
+mod schedule;
+mod spawn;
+mod water;
+
+pub use bridge::{LinkBody, PhysicsBridge};
+pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
+pub use control::{Gait, RobotGait};
+pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};
+pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
+pub use forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench};
+pub use measure::{RobotMetrics, RobotSummary};
+pub use schedule::StepSet;
+pub use spawn::{JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use water::{SimClock, Water};
+
+pub use nekton_gait as gait;
+pub use nekton_hydro as hydro;

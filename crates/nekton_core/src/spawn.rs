@@ -1,0 +1,338 @@
+//! The spawning API that morphologies call: a [`RobotSpec`] in, entities and rapier bodies out.
+
+use crate::bridge::{BodySpec, LinkBody, PhysicsBridge};
+use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
+use crate::control::{Gait, RobotGait};
+use crate::error::SpawnError;
+use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, LinkWrench};
+use crate::measure::RobotMetrics;
+use bevy_ecs::prelude::{Entity, World};
+use glam::{DQuat, DVec3};
+use nekton_gait::PdGains;
+use nekton_hydro::{AddedMassMatrices, Shape};
+use std::collections::VecDeque;
+
+/// How a robot's root link is held.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Mount {
+    /// Free-swimming (six degrees of freedom).
+    #[default]
+    Free,
+    /// Rigidly fixed to the world.
+    Fixed,
+    /// On a hinge to the world (a pendulum, a roll test).
+    Hinge {
+        /// Hinge axis in the root link's frame (unit).
+        axis: DVec3,
+        /// Hinge point in the root link's frame, m.
+        anchor: DVec3,
+    },
+}
+
+/// One link of a robot spec. Its reference point is its centre of mass.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinkSpec {
+    /// Name, unique within the robot.
+    pub name: String,
+    /// Geometry.
+    pub shape: Shape,
+    /// True mass, kg (> 0).
+    pub mass: f64,
+    /// Principal inertia about body x, y, z, kg m^2 (each > 0).
+    pub inertia: DVec3,
+    /// Displaced volume, m^3 (0: no buoyancy).
+    pub volume: f64,
+    /// Centre of buoyancy relative to the centre of mass, body frame, m.
+    pub buoyancy_offset: DVec3,
+    /// Added-mass matrices (diagonal, body frame).
+    pub added_mass: AddedMassMatrices,
+    /// Drag laws.
+    pub drag: Vec<DragLaw>,
+    /// Linearised implicit drag factor on (`PHYSICS.md` section 1).
+    pub implicit_drag: bool,
+}
+
+/// One joint of a robot spec, joining `child` to `parent` (indices into the links).
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointSpec {
+    /// Name, unique within the robot.
+    pub name: String,
+    /// Parent link index.
+    pub parent: usize,
+    /// Child link index.
+    pub child: usize,
+    /// Kind and axis.
+    pub kind: JointKind,
+    /// Anchor in the parent's frame, m.
+    pub parent_anchor: DVec3,
+    /// Anchor in the child's frame, m.
+    pub child_anchor: DVec3,
+    /// Servo, if the joint is actuated (revolute joints only).
+    pub servo: Option<PdGains>,
+}
+
+/// A prescribed external load on a link (world frame, at its centre of mass), on from `start`
+/// to `end`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadSpec {
+    /// Link index.
+    pub link: usize,
+    /// Force, N.
+    pub force: DVec3,
+    /// Torque, N m.
+    pub torque: DVec3,
+    /// On from, s.
+    pub start: f64,
+    /// Off from, s.
+    pub end: f64,
+}
+
+/// Everything the engine needs to build a robot. Morphologies produce one; link 0 is the root.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotSpec {
+    /// Unique name.
+    pub name: String,
+    /// The morphology that built it.
+    pub morphology: String,
+    /// World position of the root link's centre of mass, m.
+    pub position: DVec3,
+    /// World orientation of the root link.
+    pub rotation: DQuat,
+    /// How the root is held.
+    pub mount: Mount,
+    /// Links; link 0 is the root.
+    pub links: Vec<LinkSpec>,
+    /// Joints; the links must form a tree rooted at link 0.
+    pub joints: Vec<JointSpec>,
+    /// Gait driving the servoed joints.
+    pub gait: Option<Gait>,
+    /// Prescribed loads.
+    pub loads: Vec<LoadSpec>,
+}
+
+fn check_positive(link: &str, what: &'static str, value: f64) -> Result<(), SpawnError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(SpawnError::BadValue { link: link.to_owned(), what, expected: "a positive finite number", value })
+    }
+}
+
+/// The parent joint of every link (None for the root), checking that the joints form a tree
+/// rooted at link 0, and the links in breadth-first order from the root.
+fn tree_order(spec: &RobotSpec) -> Result<(Vec<Option<usize>>, Vec<usize>), SpawnError> {
+    let count = spec.links.len();
+    let mut parent_joint: Vec<Option<usize>> = vec![None; count];
+    for (j, joint) in spec.joints.iter().enumerate() {
+        for index in [joint.parent, joint.child] {
+            if index >= count {
+                return Err(SpawnError::NoSuchLink { joint: joint.name.clone(), index, count });
+            }
+        }
+        let child = &spec.links[joint.child].name;
+        if joint.child == 0 {
+            return Err(SpawnError::NotATree {
+                link: child.clone(),
+                problem: "is the root and cannot be a joint's child",
+            });
+        }
+        if parent_joint[joint.child].replace(j).is_some() {
+            return Err(SpawnError::NotATree { link: child.clone(), problem: "is the child of two joints" });
+        }
+    }
+    let mut order = vec![0];
+    let mut queue = VecDeque::from([0]);
+    while let Some(link) = queue.pop_front() {
+        for joint in spec.joints.iter().filter(|j| j.parent == link) {
+            order.push(joint.child);
+            queue.push_back(joint.child);
+        }
+    }
+    if let Some(orphan) = (0..count).find(|i| !order.contains(i)) {
+        return Err(SpawnError::NotATree {
+            link: spec.links[orphan].name.clone(),
+            problem: "is not connected to the root",
+        });
+    }
+    Ok((parent_joint, order))
+}
+
+/// Rest length along the root's x axis: the extent of every link's bounding box projected on it.
+fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> f64 {
+    let axis = spec.rotation * DVec3::X;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (link, (position, rotation)) in spec.links.iter().zip(poses) {
+        let h = link.shape.half_extents();
+        for corner in 0..8 {
+            let sign = DVec3::new(
+                if corner & 1 == 0 { -1.0 } else { 1.0 },
+                if corner & 2 == 0 { -1.0 } else { 1.0 },
+                if corner & 4 == 0 { -1.0 } else { 1.0 },
+            );
+            let along = (*position + *rotation * (h * sign)).dot(axis);
+            lo = lo.min(along);
+            hi = hi.max(along);
+        }
+    }
+    hi - lo
+}
+
+/// Builds a robot: validates the spec, places every link at rest (each joint at zero angle),
+/// creates the link entities with their force-model components, the rapier bodies and the
+/// multibody joints, and returns the robot's entity.
+pub fn spawn_robot(world: &mut World, spec: RobotSpec) -> Result<Entity, SpawnError> {
+    if world.query::<&Robot>().iter(world).any(|r| r.name == spec.name) {
+        return Err(SpawnError::DuplicateRobot(spec.name));
+    }
+    if spec.links.is_empty() {
+        return Err(SpawnError::NoLinks(spec.name));
+    }
+    for link in &spec.links {
+        check_positive(&link.name, "mass", link.mass)?;
+        for i in 0..3 {
+            check_positive(&link.name, "inertia", link.inertia[i])?;
+        }
+    }
+    let (parent_joint, order) = tree_order(&spec)?;
+
+    let mut poses = vec![(spec.position, spec.rotation); spec.links.len()];
+    for &link in order.iter().skip(1) {
+        let joint = &spec.joints[parent_joint[link].expect("every non-root link has a parent joint")];
+        let (parent_position, rotation) = poses[joint.parent];
+        poses[link] = (parent_position + rotation * joint.parent_anchor - rotation * joint.child_anchor, rotation);
+    }
+
+    let robot = world.spawn_empty().id();
+    let mut link_entities = Vec::with_capacity(spec.links.len());
+    for (index, link) in spec.links.iter().enumerate() {
+        let (position, rotation) = poses[index];
+        let fixed = index == 0 && spec.mount == Mount::Fixed;
+        let handle = world.resource_mut::<PhysicsBridge>().insert_body(&BodySpec {
+            position,
+            rotation,
+            mass: link.mass + link.added_mass.isotropic_mass(),
+            inertia: link.inertia + link.added_mass.rotational,
+            fixed,
+        });
+        let state = LinkState { position: position.as_vec3(), rotation: rotation.as_quat(), ..LinkState::default() };
+        let mut entity = world.spawn((
+            Link { robot, index, name: link.name.clone(), shape: link.shape, mass: link.mass, inertia: link.inertia },
+            state,
+            LinkWrench::default(),
+            LinkBody(handle),
+        ));
+        if link.volume > 0.0 {
+            entity.insert(Buoyancy { volume: link.volume, centre_offset: link.buoyancy_offset });
+        }
+        if !link.drag.is_empty() {
+            entity.insert(Drag {
+                laws: link.drag.clone(),
+                effective_mass: DVec3::splat(link.mass) + link.added_mass.translational,
+                implicit: link.implicit_drag,
+            });
+        }
+        if link.added_mass != AddedMassMatrices::ZERO {
+            entity.insert(AddedMass { matrices: link.added_mass });
+        }
+        let loads: Vec<_> =
+            spec.loads.iter().filter(|l| l.link == index).map(|l| (l.force, l.torque, l.start, l.end)).collect();
+        if !loads.is_empty() {
+            entity.insert(AppliedLoad { loads });
+        }
+        link_entities.push(entity.id());
+    }
+
+    let mut joint_entities = Vec::new();
+    if let Mount::Hinge { axis, anchor } = spec.mount {
+        let world_anchor = spec.position + spec.rotation * anchor;
+        let mut bridge = world.resource_mut::<PhysicsBridge>();
+        let anchor_body = bridge.insert_anchor(world_anchor, spec.rotation);
+        let root_body = world.get::<LinkBody>(link_entities[0]).expect("just spawned").0;
+        let kind = JointKind::Revolute { axis: axis.normalize() };
+        world.resource_mut::<PhysicsBridge>().insert_joint(
+            anchor_body,
+            root_body,
+            kind,
+            DVec3::ZERO,
+            anchor,
+            "mount",
+        )?;
+        world.entity_mut(link_entities[0]).insert((
+            Joint {
+                robot,
+                name: "mount".to_owned(),
+                parent: None,
+                kind,
+                parent_anchor: DVec3::ZERO,
+                child_anchor: anchor,
+                world_frame: spec.rotation,
+            },
+            JointState::default(),
+            JointTarget::default(),
+        ));
+        joint_entities.push(link_entities[0]);
+    }
+    for joint in &spec.joints {
+        let (parent, child) = (link_entities[joint.parent], link_entities[joint.child]);
+        let parent_body = world.get::<LinkBody>(parent).expect("just spawned").0;
+        let child_body = world.get::<LinkBody>(child).expect("just spawned").0;
+        let kind = match joint.kind {
+            JointKind::Revolute { axis } => JointKind::Revolute { axis: axis.normalize() },
+            other => other,
+        };
+        world.resource_mut::<PhysicsBridge>().insert_joint(
+            parent_body,
+            child_body,
+            kind,
+            joint.parent_anchor,
+            joint.child_anchor,
+            &joint.name,
+        )?;
+        let mut entity = world.entity_mut(child);
+        entity.insert((
+            Joint {
+                robot,
+                name: joint.name.clone(),
+                parent: Some(parent),
+                kind,
+                parent_anchor: joint.parent_anchor,
+                child_anchor: joint.child_anchor,
+                world_frame: DQuat::IDENTITY,
+            },
+            JointState::default(),
+            JointTarget::default(),
+        ));
+        if let (Some(gains), JointKind::Revolute { .. }) = (joint.servo, kind) {
+            entity.insert(JointServo(gains));
+        }
+        joint_entities.push(child);
+    }
+
+    let link_bodies: Vec<_> = link_entities
+        .iter()
+        .zip(&spec.links)
+        .map(|(&e, l)| (world.get::<LinkBody>(e).expect("just spawned").0, e, l.added_mass.anisotropic_rest()))
+        .collect();
+    world.resource_mut::<PhysicsBridge>().finish_robot(link_bodies[0].0, link_bodies);
+
+    let length = body_length(&spec, &poses);
+    let dry_mass = spec.links.iter().map(|l| l.mass).sum();
+    let heading = spec.rotation * DVec3::X;
+    let mut robot_entity = world.entity_mut(robot);
+    robot_entity.insert((
+        Robot {
+            name: spec.name,
+            morphology: spec.morphology,
+            root: link_entities[0],
+            links: link_entities,
+            joints: joint_entities,
+            body_length: length,
+            dry_mass,
+        },
+        RobotMetrics::start(spec.position, heading),
+    ));
+    if let Some(gait) = spec.gait {
+        robot_entity.insert(RobotGait(gait));
+    }
+    Ok(robot)
+}

@@ -1,0 +1,21 @@
+//! Pure gait kinematics and control laws for Nekton: no ECS, no rapier.
+//!
+//! - [`phase_lag`]: phase-lag undulation of a chain's joints (`PHYSICS.md` section 7).
+//! - [`servo`]: the PD joint servo law with a torque limit.
+//! - [`ramp`]: the smooth start that keeps targets from jumping at t = 0.
+
+pub mod phase_lag;
+pub mod ramp;
+pub mod servo;
+
+pub use phase_lag::{Envelope, PhaseLagWave};
+pub use servo::PdGains;
+
+/// A joint command: target angle (rad) and target rate (rad/s).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct JointCommand {
+    /// Target angle, rad.
+    pub angle: f64,
+    /// Target rate, rad/s.
+    pub rate: f64,
+}

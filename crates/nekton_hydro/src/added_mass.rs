@@ -1,0 +1,342 @@
+//! Added mass (`PHYSICS.md` section 2).
+//!
+//! Every shape's added mass is returned as the diagonal of `M11` (translation, kg) and `M22`
+//! (rotation, kg m^2) in the body frame; the off-diagonal couplings vanish for the symmetric
+//! shapes treated here.
+
+use crate::shape::Shape;
+use crate::wrench::Wrench;
+use glam::DVec3;
+use std::f64::consts::PI;
+
+/// Diagonal added-mass matrices of a body in its own frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AddedMassMatrices {
+    /// Diagonal of `M11`, kg: added mass for translation along body x, y, z.
+    pub translational: DVec3,
+    /// Diagonal of `M22`, kg m^2: added inertia for rotation about body x, y, z.
+    pub rotational: DVec3,
+}
+
+impl AddedMassMatrices {
+    /// No added mass.
+    pub const ZERO: Self = Self { translational: DVec3::ZERO, rotational: DVec3::ZERO };
+
+    /// The isotropic part `m_iso`: the smallest diagonal entry of `M11`, which rapier can carry
+    /// exactly in a link's scalar mass.
+    #[must_use]
+    pub fn isotropic_mass(&self) -> f64 {
+        self.translational.min_element()
+    }
+
+    /// The anisotropic rest `M11 - m_iso I`, kg.
+    #[must_use]
+    pub fn anisotropic_rest(&self) -> DVec3 {
+        self.translational - DVec3::splat(self.isotropic_mass())
+    }
+}
+
+/// Sphere of radius `r`: `m_a = 1/2 rho V = 2/3 pi rho r^3` on every axis, no rotational added
+/// mass (Lamb, *Hydrodynamics*, art. 92).
+#[must_use]
+pub fn sphere(density: f64, radius: f64) -> AddedMassMatrices {
+    AddedMassMatrices {
+        translational: DVec3::splat(2.0 / 3.0 * PI * density * radius.powi(3)),
+        rotational: DVec3::ZERO,
+    }
+}
+
+/// Lamb's k-factors of a prolate spheroid (Lamb, *Hydrodynamics*, art. 373; Newman, *Marine
+/// Hydrodynamics*, 4.13): with `e = sqrt(1 - b^2/a^2)`, `L = ln((1+e)/(1-e))`,
+/// `alpha0 = 2(1-e^2)/e^3 (L/2 - e)`, `beta0 = 1/e^2 - (1-e^2)/(2 e^3) L`,
+/// `k1 = alpha0/(2 - alpha0)`, `k2 = beta0/(2 - beta0)`,
+/// `k' = e^4 (beta0 - alpha0) / ((2 - e^2)(2 e^2 - (2 - e^2)(beta0 - alpha0)))`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LambFactors {
+    /// Longitudinal factor (translation along the long axis).
+    pub k1: f64,
+    /// Transverse factor (translation across the long axis).
+    pub k2: f64,
+    /// Rotational factor (rotation about a transverse axis).
+    pub k_prime: f64,
+}
+
+impl LambFactors {
+    /// The factors of a prolate spheroid with semi-axes `a > b = c`.
+    ///
+    /// A sphere (`a = b`) is the limit `k1 = k2 = 1/2`, `k' = 0`; below an eccentricity of 1e-4
+    /// that limit is returned, since the closed form loses all its digits there.
+    #[must_use]
+    pub fn prolate_spheroid(a: f64, b: f64) -> Self {
+        let e = (1.0 - (b * b) / (a * a)).sqrt();
+        if e < 1e-4 {
+            return Self { k1: 0.5, k2: 0.5, k_prime: 0.0 };
+        }
+        let e2 = e * e;
+        let e3 = e2 * e;
+        let l = ((1.0 + e) / (1.0 - e)).ln();
+        let alpha0 = 2.0 * (1.0 - e2) / e3 * (0.5 * l - e);
+        let beta0 = 1.0 / e2 - (1.0 - e2) / (2.0 * e3) * l;
+        let k1 = alpha0 / (2.0 - alpha0);
+        let k2 = beta0 / (2.0 - beta0);
+        let d = beta0 - alpha0;
+        let k_prime = e2 * e2 * d / ((2.0 - e2) * (2.0 * e2 - (2.0 - e2) * d));
+        Self { k1, k2, k_prime }
+    }
+
+    /// `M11 = diag(k1, k2, k2) m`, `M22 = diag(0, k', k') I` on a chosen basis: `m` and `I` are
+    /// the displaced water's mass and transverse inertia (Lamb), or the robot's own mass and
+    /// inertia (as paper 002 does, its eqs. 27-29).
+    #[must_use]
+    pub fn on_basis(&self, mass: f64, transverse_inertia: f64) -> AddedMassMatrices {
+        AddedMassMatrices {
+            translational: DVec3::new(self.k1, self.k2, self.k2) * mass,
+            rotational: DVec3::new(0.0, self.k_prime, self.k_prime) * transverse_inertia,
+        }
+    }
+}
+
+/// Prolate spheroid `a > b = c` (long axis x) by Lamb's factors on the displaced water:
+/// `m_f = rho 4/3 pi a b^2`, `I_f = m_f (a^2 + b^2)/5`.
+#[must_use]
+pub fn prolate_spheroid(density: f64, a: f64, b: f64) -> AddedMassMatrices {
+    let m_f = density * 4.0 / 3.0 * PI * a * b * b;
+    let i_f = m_f * (a * a + b * b) / 5.0;
+    LambFactors::prolate_spheroid(a, b).on_basis(m_f, i_f)
+}
+
+/// The shape integrals of an ellipsoid with semi-axes `r = (r_x, r_y, r_z)`:
+/// `kappa_i = r_x r_y r_z * integral_0^inf ds / ((r_i^2 + s) sqrt((r_x^2+s)(r_y^2+s)(r_z^2+s)))`
+/// (Lamb art. 114, his alpha0, beta0, gamma0; they sum to 2), by quadrature in `u = ln s`, where
+/// the integrand is smooth whatever the axis ratios (its features sit at `s ~ r_i^2`):
+/// composite 8-point Gauss-Legendre on panels of width 1/4 from `s_lo = 1e-10 r_min^2` to
+/// `s_hi = 1e8 r_max^2`, plus both tails in closed form (below `s_lo` the integrand is its value
+/// at 0; above `s_hi` it is `s^(-5/2)`, to first order). Relative error below 1e-12 for axis
+/// ratios up to 1000 (checked by `kappas_sum_to_two`).
+#[must_use]
+pub fn ellipsoid_kappa(r: DVec3) -> DVec3 {
+    let r2 = r * r;
+    let product = r.x * r.y * r.z;
+    let integrand = |s: f64| -> DVec3 {
+        let d = r2 + DVec3::splat(s);
+        let root = (d.x * d.y * d.z).sqrt();
+        DVec3::ONE / (d * root)
+    };
+    let (s_lo, s_hi) = (1e-10 * r2.min_element(), 1e8 * r2.max_element());
+    let (u_lo, u_hi) = (s_lo.ln(), s_hi.ln());
+    let panels = ((u_hi - u_lo) * 4.0).ceil() as usize;
+    let body = gauss_legendre(|u| integrand(u.exp()) * u.exp(), u_lo, u_hi, panels);
+    let below = integrand(0.0) * s_lo;
+    let above = DVec3::splat(2.0 / 3.0 * s_hi.powf(-1.5));
+    product * (body + below + above)
+}
+
+/// Composite 8-point Gauss-Legendre quadrature of a vector function over `[a, b]`.
+fn gauss_legendre(f: impl Fn(f64) -> DVec3, a: f64, b: f64, panels: usize) -> DVec3 {
+    const NODES: [f64; 4] =
+        [0.183_434_642_495_649_8, 0.525_532_409_916_329, 0.796_666_477_413_626_7, 0.960_289_856_497_536_3];
+    const WEIGHTS: [f64; 4] =
+        [0.362_683_783_378_362, 0.313_706_645_877_887_3, 0.222_381_034_453_374_5, 0.101_228_536_290_376_3];
+    let h = (b - a) / panels as f64;
+    let mut sum = DVec3::ZERO;
+    for p in 0..panels {
+        let mid = a + (p as f64 + 0.5) * h;
+        for (x, w) in NODES.iter().zip(WEIGHTS) {
+            sum += w * (f(mid - 0.5 * h * x) + f(mid + 0.5 * h * x));
+        }
+    }
+    sum * 0.5 * h
+}
+
+/// General ellipsoid with semi-axes `r` (Lamb art. 114 and 121; Korotkin, *Added Masses of Ship
+/// Structures*, 2009, 2.1): with `V = 4/3 pi r_x r_y r_z` and the `kappa` of [`ellipsoid_kappa`],
+/// `m_A,i = rho V kappa_i / (2 - kappa_i)`,
+/// `I_A,i = rho V / 5 (r_j^2 - r_k^2)^2 (kappa_k - kappa_j) / (2 (r_j^2 - r_k^2) + (r_j^2 + r_k^2)(kappa_j - kappa_k))`.
+/// The rotational formula is 0/0 about an axis of symmetry (`r_j = r_k`): the added inertia about
+/// it is zero, and that is returned when the two semi-axes agree to 1e-9 relative.
+#[must_use]
+pub fn ellipsoid(density: f64, r: DVec3) -> AddedMassMatrices {
+    let volume = 4.0 / 3.0 * PI * r.x * r.y * r.z;
+    let kappa = ellipsoid_kappa(r);
+    let translational = density * volume * kappa / (DVec3::splat(2.0) - kappa);
+    let rot = |rj: f64, rk: f64, kj: f64, kk: f64| -> f64 {
+        let (a, b) = (rj * rj, rk * rk);
+        if (a - b).abs() <= 1e-9 * (a + b) {
+            return 0.0;
+        }
+        density * volume / 5.0 * (a - b).powi(2) * (kk - kj) / (2.0 * (a - b) + (a + b) * (kj - kk))
+    };
+    let rotational =
+        DVec3::new(rot(r.y, r.z, kappa.y, kappa.z), rot(r.z, r.x, kappa.z, kappa.x), rot(r.x, r.y, kappa.x, kappa.y));
+    AddedMassMatrices { translational, rotational }
+}
+
+/// Added-mass coefficient `k` of a rectangular flat plate moving normal to itself, against its
+/// aspect ratio span/chord (Brennen 1982, "A review of added mass and fluid inertial forces",
+/// NCEL CR 82.010, table for rectangular plates, after Patton 1965): `M_a = k pi rho c^2 b / 4`,
+/// `k -> 1` for a long plate (strip theory). Linear interpolation between the table's entries;
+/// for an aspect ratio below 1 the plate is turned so that the longer side is the span.
+#[must_use]
+pub fn rectangular_plate_factor(aspect_ratio: f64) -> f64 {
+    const TABLE: [(f64, f64); 11] = [
+        (1.0, 0.579),
+        (1.25, 0.642),
+        (1.59, 0.704),
+        (2.0, 0.757),
+        (2.5, 0.801),
+        (3.17, 0.830),
+        (4.0, 0.871),
+        (5.0, 0.897),
+        (6.25, 0.917),
+        (8.0, 0.934),
+        (10.0, 0.947),
+    ];
+    let ar = if aspect_ratio < 1.0 { 1.0 / aspect_ratio } else { aspect_ratio };
+    if ar >= 10.0 {
+        // Beyond the table: approach 1 as 1 - 0.53/AR, which meets the last entry at AR = 10.
+        return 1.0 - 0.53 / ar;
+    }
+    let i = TABLE.iter().position(|&(a, _)| a > ar).unwrap_or(TABLE.len() - 1).max(1);
+    let (a0, k0) = TABLE[i - 1];
+    let (a1, k1) = TABLE[i];
+    k0 + (k1 - k0) * (ar - a0) / (a1 - a0)
+}
+
+/// Flat plate by strip theory (chord `c` along x, span `b` along z, normal y), scaled by the
+/// aspect-ratio factor `k`: normal added mass `M_a = k pi rho c^2 b / 4`; none in the plate's
+/// plane. Rotation: about the span axis z each strip adds `pi rho c^4 / 128` per unit span (a 2D
+/// plate turning about its mid-chord, Newman 4.13), so `k pi rho c^4 b / 128`; about the chord
+/// axis x the strips' normal added mass at lever z gives `k pi rho c^2 b^3 / 48`; none about the
+/// normal.
+#[must_use]
+pub fn flat_plate(density: f64, chord: f64, span: f64, k: f64) -> AddedMassMatrices {
+    let c = chord;
+    AddedMassMatrices {
+        translational: DVec3::new(0.0, k * PI * density * c * c * span / 4.0, 0.0),
+        rotational: DVec3::new(
+            k * PI * density * c * c * span.powi(3) / 48.0,
+            0.0,
+            k * PI * density * c.powi(4) * span / 128.0,
+        ),
+    }
+}
+
+/// Long circular cylinder of radius `r` and length `L` along x, by strip theory: normal added mass
+/// `rho pi r^2 L` on y and z, none along the axis; rotation about a transverse axis through the
+/// centre `rho pi r^2 L^3 / 12`, none about the axis (Newman 4.13).
+#[must_use]
+pub fn long_cylinder(density: f64, radius: f64, length: f64) -> AddedMassMatrices {
+    let normal = density * PI * radius * radius * length;
+    let transverse = normal * length * length / 12.0;
+    AddedMassMatrices {
+        translational: DVec3::new(0.0, normal, normal),
+        rotational: DVec3::new(0.0, transverse, transverse),
+    }
+}
+
+/// The default added mass of a shape: sphere and ellipsoid exactly, plate and cylinder by strip
+/// theory, box and capsule by the enclosing ellipsoid (as MuJoCo does).
+#[must_use]
+pub fn for_shape(density: f64, shape: &Shape) -> AddedMassMatrices {
+    match *shape {
+        Shape::Sphere { radius } => sphere(density, radius),
+        Shape::Ellipsoid { semi_axes } => ellipsoid(density, semi_axes),
+        Shape::Box { .. } | Shape::Capsule { .. } => ellipsoid(density, shape.enclosing_ellipsoid()),
+        Shape::Cylinder { radius, length } => long_cylinder(density, radius, length),
+        Shape::Plate { chord, span, .. } => flat_plate(density, chord, span, rectangular_plate_factor(span / chord)),
+    }
+}
+
+/// The velocity-only Kirchhoff terms of added mass (`PHYSICS.md` section 2) for diagonal `M11`
+/// and `M22` in the body frame: `f = -omega x (M11 v)`, `g = -v x (M11 v) - omega x (M22 omega)`.
+/// The middle term is the Munk moment, which turns a slender body broadside. The acceleration
+/// terms `-M11 dv/dt`, `-M22 domega/dt` are not here: they are the solver's business.
+#[must_use]
+pub fn kirchhoff_velocity_terms(translational: DVec3, rotational: DVec3, v: DVec3, omega: DVec3) -> Wrench {
+    let p = translational * v;
+    let h = rotational * omega;
+    Wrench::new(-omega.cross(p), -v.cross(p) - omega.cross(h))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        ((a - b) / b).abs()
+    }
+
+    #[test]
+    fn sphere_added_mass_is_half_the_displaced_water() {
+        // CASES.md A1: r = 0.05 m -> 0.2618 kg.
+        let m = sphere(1000.0, 0.05);
+        assert!((m.translational.x - 0.2618).abs() < 1e-4);
+    }
+
+    #[test]
+    fn lamb_factors_match_the_table() {
+        // CASES.md A4: L/D = 2, 5, 10.
+        for (ratio, k1, k2, kp) in
+            [(2.0, 0.2100, 0.7042, 0.2394), (5.0, 0.0591, 0.8943, 0.6999), (10.0, 0.0207, 0.9602, 0.8835)]
+        {
+            let f = LambFactors::prolate_spheroid(ratio, 1.0);
+            assert!(
+                (f.k1 - k1).abs() < 1e-3 && (f.k2 - k2).abs() < 1e-3 && (f.k_prime - kp).abs() < 1e-3,
+                "{ratio}: {f:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn ellipsoid_integrals_agree_with_lamb_on_a_spheroid() {
+        // CASES.md A5: a = 0.25, b = c = 0.05.
+        let lamb = prolate_spheroid(1000.0, 0.25, 0.05);
+        let general = ellipsoid(1000.0, DVec3::new(0.25, 0.05, 0.05));
+        assert!(rel(lamb.translational.x, 0.1548) < 3e-4 && rel(lamb.translational.y, 2.3412) < 1e-4);
+        assert!(rel(lamb.rotational.y, 0.02382) < 3e-4 && lamb.rotational.x == 0.0);
+        for i in 0..3 {
+            assert!(rel(general.translational[i], lamb.translational[i]) < 1e-9, "axis {i}");
+        }
+        assert!(rel(general.rotational.y, lamb.rotational.y) < 1e-9 && general.rotational.x == 0.0);
+    }
+
+    #[test]
+    fn a_sphere_is_the_ellipsoid_limit() {
+        let k = ellipsoid_kappa(DVec3::splat(0.3));
+        assert!((k - DVec3::splat(2.0 / 3.0)).abs().max_element() < 1e-12);
+        assert_eq!(LambFactors::prolate_spheroid(1.0, 1.0).k1, 0.5);
+    }
+
+    #[test]
+    fn kappas_sum_to_two() {
+        // alpha0 + beta0 + gamma0 = 2 for any ellipsoid (Lamb art. 114).
+        for r in [DVec3::new(0.4, 0.1, 0.03), DVec3::new(1.0, 0.5, 0.001), DVec3::new(0.002, 1.0, 0.3)] {
+            let k = ellipsoid_kappa(r);
+            assert!((k.x + k.y + k.z - 2.0).abs() < 1e-12, "{r:?}: {k:?}");
+        }
+    }
+
+    #[test]
+    fn a_long_plate_approaches_strip_theory() {
+        // chord 0.1, span 0.5, k = 1: M_a = pi * 1000 * 0.01 * 0.5 / 4 = 3.92699 kg.
+        let m = flat_plate(1000.0, 0.1, 0.5, 1.0);
+        assert!((m.translational.y - 3.926_991).abs() < 1e-6);
+        assert_eq!(m.translational.x, 0.0);
+        assert_eq!(m.translational.z, 0.0);
+        assert_eq!(rectangular_plate_factor(1.0), 0.579);
+        assert_eq!(rectangular_plate_factor(0.5), 0.757);
+        assert!(rectangular_plate_factor(100.0) > 0.99);
+    }
+
+    #[test]
+    fn munk_moment_turns_a_slender_body_broadside() {
+        // Spheroid moving at 45 deg between its long axis x and y: M11 v has more y than v,
+        // and -v x (M11 v) yaws the body away from the flow (positive z torque for v = (1, 1, 0)
+        // with m_y > m_x means -(m_y - m_x) about z).
+        let m = prolate_spheroid(1000.0, 0.25, 0.05);
+        let w = kirchhoff_velocity_terms(m.translational, m.rotational, DVec3::new(1.0, 1.0, 0.0), DVec3::ZERO);
+        let expected = -(m.translational.y - m.translational.x);
+        assert!((w.torque.z - expected).abs() < 1e-12);
+        assert!(w.force.length() == 0.0);
+    }
+}

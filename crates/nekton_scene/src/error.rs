@@ -1,0 +1,77 @@
+//! Scene errors, each with its place in the file.
+
+use std::fmt;
+use thiserror::Error;
+
+/// A place in a scene file: 1-based line and column.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Location {
+    /// File path as given.
+    pub file: String,
+    /// Line, from 1.
+    pub line: usize,
+    /// Column, from 1 (characters).
+    pub col: usize,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}:{}", self.file, self.line, self.col)
+    }
+}
+
+/// Why a scene cannot be used.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum SceneError {
+    /// The file cannot be read.
+    #[error("cannot read scene `{path}`: {source}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The text is not valid RON, or a value has the wrong type, or a field is unknown or missing.
+    #[error("{location}: {message}")]
+    Syntax {
+        /// Where.
+        location: Location,
+        /// ron's account of it.
+        message: String,
+    },
+    /// A value parsed but is not acceptable.
+    #[error("{location}: {field}: {message}")]
+    Invalid {
+        /// Where.
+        location: Location,
+        /// Field path, e.g. `robots[fish].links[2].mass`.
+        field: String,
+        /// What was expected and what was found.
+        message: String,
+    },
+}
+
+impl SceneError {
+    /// Where the error is, if it is in the file.
+    #[must_use]
+    pub fn location(&self) -> Option<&Location> {
+        match self {
+            SceneError::Io { .. } => None,
+            SceneError::Syntax { location, .. } | SceneError::Invalid { location, .. } => Some(location),
+        }
+    }
+}
+
+impl SceneError {
+    /// The same error with a leading `.` dropped from its field path (top-level fields).
+    #[must_use]
+    pub fn unprefixed(self) -> Self {
+        match self {
+            SceneError::Invalid { location, field, message } => {
+                SceneError::Invalid { location, field: field.trim_start_matches('.').to_owned(), message }
+            }
+            other => other,
+        }
+    }
+}

@@ -1,0 +1,157 @@
+//! Scene text that knows where every raw value sits in its file.
+
+use crate::error::{Location, SceneError};
+use ron::value::RawValue;
+use serde::Deserialize;
+
+/// A scene's text and the name it was read under.
+#[derive(Clone, Debug)]
+pub struct SceneSource {
+    /// Path (or name) used in error messages.
+    pub path: String,
+    /// The whole text.
+    pub text: String,
+}
+
+/// The ron options every scene is parsed with: `Some(...)` may be left out around optional values.
+pub(crate) fn ron_options() -> ron::Options {
+    ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+}
+
+impl SceneSource {
+    /// A source from its path and text.
+    #[must_use]
+    pub fn new(path: impl Into<String>, text: impl Into<String>) -> Self {
+        Self { path: path.into(), text: text.into() }
+    }
+
+    /// Byte offset of `part` in the text: `part` must be a slice of it (as raw values parsed from
+    /// the text are). A slice from elsewhere maps to 0.
+    #[must_use]
+    pub fn offset_of(&self, part: &str) -> usize {
+        let base = self.text.as_ptr() as usize;
+        let at = part.as_ptr() as usize;
+        if at >= base && at + part.len() <= base + self.text.len() { at - base } else { 0 }
+    }
+
+    /// Line and column of a byte offset.
+    #[must_use]
+    pub fn location_at(&self, offset: usize) -> Location {
+        let before = &self.text[..offset.min(self.text.len())];
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        let col = before[line_start..].chars().count() + 1;
+        Location { file: self.path.clone(), line, col }
+    }
+
+    /// Where a raw value starts (its first non-blank character).
+    #[must_use]
+    pub fn location_of(&self, raw: &RawValue) -> Location {
+        let text = raw.get_ron();
+        let skipped = text.len() - text.trim_start().len();
+        self.location_at(self.offset_of(text) + skipped)
+    }
+
+    /// Where the field `key` of the struct written in `raw` is (its name), or where `raw` starts if
+    /// it has no such field written out.
+    #[must_use]
+    pub fn field_location(&self, raw: &RawValue, key: &str) -> Location {
+        let text = raw.get_ron();
+        match find_field(text, key) {
+            Some(at) => self.location_at(self.offset_of(text) + at),
+            None => self.location_of(raw),
+        }
+    }
+
+    /// Converts a ron error in text that starts at byte `offset` of this source.
+    pub(crate) fn syntax_error(&self, offset: usize, error: &ron::error::SpannedError) -> SceneError {
+        let part = &self.text[offset..];
+        let (line, col) = (error.span.start.line.max(1), error.span.start.col.max(1));
+        let line_start: usize = part.split_inclusive('\n').take(line - 1).map(str::len).sum();
+        let within: usize = part[line_start.min(part.len())..].chars().take(col - 1).map(char::len_utf8).sum();
+        // ron points at the blank before a value it could not read; point at the value.
+        let at = offset + line_start + within;
+        let at =
+            at + self.text[at.min(self.text.len())..].len() - self.text[at.min(self.text.len())..].trim_start().len();
+        SceneError::Syntax { location: self.location_at(at), message: error.code.to_string() }
+    }
+
+    /// Parses the raw value as `T`, with errors located in the file.
+    pub fn parse<'a, T: Deserialize<'a>>(&self, raw: &'a RawValue) -> Result<T, SceneError> {
+        let text = raw.get_ron();
+        ron_options().from_str(text).map_err(|e| self.syntax_error(self.offset_of(text), &e))
+    }
+
+    /// An [`SceneError::Invalid`] at `field` of the struct in `raw`.
+    #[must_use]
+    pub fn invalid(&self, raw: &RawValue, key: &str, field: String, message: impl Into<String>) -> SceneError {
+        SceneError::Invalid { location: self.field_location(raw, key), field, message: message.into() }
+    }
+}
+
+/// Byte offset of `key:` among the top-level fields of the RON struct in `text` (depth 1 inside
+/// its outer parentheses), skipping strings, characters and comments.
+fn find_field(text: &str, key: &str) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'"' => {
+                i += 1;
+                while i < bytes.len() && bytes[i] != b'"' {
+                    i += if bytes[i] == b'\\' { 2 } else { 1 };
+                }
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                while i < bytes.len() && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                i += 2;
+                while i + 1 < bytes.len() && !(bytes[i] == b'*' && bytes[i + 1] == b'/') {
+                    i += 1;
+                }
+                i += 1;
+            }
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
+            c if depth == 1 && (c.is_ascii_alphabetic() || c == b'_') => {
+                let start = i;
+                while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+                    i += 1;
+                }
+                let word = &text[start..i];
+                let rest = text[i..].trim_start();
+                if word == key && rest.starts_with(':') {
+                    return Some(start);
+                }
+                continue;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_a_top_level_field_and_skips_nested_ones() {
+        let text = "(inner: (mass: 1.0), // mass: 2\n \"mass:\", mass: 3.0)";
+        let at = find_field(text, "mass").expect("found");
+        assert_eq!(&text[at..at + 9], "mass: 3.0");
+        assert_eq!(find_field(text, "volume"), None);
+    }
+
+    #[test]
+    fn locations_count_lines_and_columns_from_one() {
+        let source = SceneSource::new("s.ron", "(\n  a: 1,\n  b: x)");
+        let loc = source.location_at(source.text.find('x').expect("x"));
+        assert_eq!((loc.line, loc.col), (3, 6));
+    }
+}

@@ -1,0 +1,415 @@
+//! Schema pieces shared by the scene and by morphologies: vectors, shapes, drag, added mass,
+//! servos, gaits, poses, mounts and loads, with their checks.
+
+use crate::error::SceneError;
+use crate::located::SceneSource;
+use glam::{DQuat, DVec3};
+use nekton_core::Gait;
+use nekton_gait::{Envelope, PdGains, PhaseLagWave};
+use nekton_hydro::Shape;
+use ron::value::RawValue;
+use serde::Deserialize;
+
+/// A vector written `(x, y, z)`.
+pub type Vec3Spec = (f64, f64, f64);
+
+pub(crate) fn vec3(v: Vec3Spec) -> DVec3 {
+    DVec3::new(v.0, v.1, v.2)
+}
+
+/// Checks of parsed values, located at a field of the struct in `raw`, with a field path prefix.
+pub struct Checker<'s> {
+    pub(crate) source: &'s SceneSource,
+    pub(crate) raw: &'s RawValue,
+    pub(crate) path: String,
+}
+
+impl<'s> Checker<'s> {
+    /// A checker for the struct written in `raw`, whose field path is `path`.
+    #[must_use]
+    pub fn new(source: &'s SceneSource, raw: &'s RawValue, path: impl Into<String>) -> Self {
+        Self { source, raw, path: path.into() }
+    }
+
+    /// An error at field `key`.
+    #[must_use]
+    pub fn error(&self, key: &str, message: impl Into<String>) -> SceneError {
+        let field = if key.is_empty() { self.path.clone() } else { format!("{}.{key}", self.path) };
+        self.source.invalid(self.raw, key.split(['.', '[']).next().unwrap_or(key), field, message)
+    }
+
+    /// `value` must be finite and > 0.
+    pub fn positive(&self, key: &str, value: f64) -> Result<f64, SceneError> {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(self.error(key, format!("expected a positive finite number, got {value}")))
+        }
+    }
+
+    /// `value` must be finite and >= 0.
+    pub fn non_negative(&self, key: &str, value: f64) -> Result<f64, SceneError> {
+        if value.is_finite() && value >= 0.0 {
+            Ok(value)
+        } else {
+            Err(self.error(key, format!("expected a finite number >= 0, got {value}")))
+        }
+    }
+
+    /// `value` must be finite.
+    pub fn finite(&self, key: &str, value: f64) -> Result<f64, SceneError> {
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(self.error(key, format!("expected a finite number, got {value}")))
+        }
+    }
+
+    /// Every component finite.
+    pub fn finite_vec(&self, key: &str, v: Vec3Spec) -> Result<DVec3, SceneError> {
+        let d = vec3(v);
+        if d.is_finite() { Ok(d) } else { Err(self.error(key, format!("expected three finite numbers, got {v:?}"))) }
+    }
+
+    /// Finite and not zero; returned normalised.
+    pub fn unit_vec(&self, key: &str, v: Vec3Spec) -> Result<DVec3, SceneError> {
+        let d = self.finite_vec(key, v)?;
+        if d.length() > 1e-12 {
+            Ok(d.normalize())
+        } else {
+            Err(self.error(key, "expected a non-zero axis, got (0, 0, 0)"))
+        }
+    }
+}
+
+/// A link's geometry as written in a scene (lengths in m; long axes along body x).
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum ShapeSpec {
+    /// `Sphere(radius: r)`.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// `Ellipsoid(semi_axes: (rx, ry, rz))`.
+    Ellipsoid {
+        /// Semi-axes, m.
+        semi_axes: Vec3Spec,
+    },
+    /// `Box(half_extents: (hx, hy, hz))`.
+    Box {
+        /// Half-extents, m.
+        half_extents: Vec3Spec,
+    },
+    /// `Cylinder(radius: r, length: l)`, along x.
+    Cylinder {
+        /// Radius, m.
+        radius: f64,
+        /// Length, m.
+        length: f64,
+    },
+    /// `Capsule(radius: r, length: l)`, along x, total length.
+    Capsule {
+        /// Radius, m.
+        radius: f64,
+        /// Total length, m.
+        length: f64,
+    },
+    /// `Plate(chord: c, span: b, thickness: t)`: chord along x, normal y, span z.
+    Plate {
+        /// Chord, m.
+        chord: f64,
+        /// Span, m.
+        span: f64,
+        /// Thickness, m.
+        thickness: f64,
+    },
+}
+
+impl ShapeSpec {
+    /// The checked shape (every dimension positive and finite).
+    pub fn check(&self, c: &Checker<'_>) -> Result<Shape, SceneError> {
+        let shape = match *self {
+            ShapeSpec::Sphere { radius } => Shape::Sphere { radius: c.positive("shape.radius", radius)? },
+            ShapeSpec::Ellipsoid { semi_axes } => {
+                let r = c.finite_vec("shape.semi_axes", semi_axes)?;
+                if r.min_element() <= 0.0 {
+                    return Err(
+                        c.error("shape.semi_axes", format!("expected three positive semi-axes, got {semi_axes:?}"))
+                    );
+                }
+                Shape::Ellipsoid { semi_axes: r }
+            }
+            ShapeSpec::Box { half_extents } => {
+                let h = c.finite_vec("shape.half_extents", half_extents)?;
+                if h.min_element() <= 0.0 {
+                    return Err(c.error(
+                        "shape.half_extents",
+                        format!("expected three positive half-extents, got {half_extents:?}"),
+                    ));
+                }
+                Shape::Box { half_extents: h }
+            }
+            ShapeSpec::Cylinder { radius, length } => Shape::Cylinder {
+                radius: c.positive("shape.radius", radius)?,
+                length: c.positive("shape.length", length)?,
+            },
+            ShapeSpec::Capsule { radius, length } => {
+                let radius = c.positive("shape.radius", radius)?;
+                let length = c.positive("shape.length", length)?;
+                if length < 2.0 * radius {
+                    return Err(c.error(
+                        "shape.length",
+                        format!("expected a capsule length >= 2 radius = {}, got {length}", 2.0 * radius),
+                    ));
+                }
+                Shape::Capsule { radius, length }
+            }
+            ShapeSpec::Plate { chord, span, thickness } => Shape::Plate {
+                chord: c.positive("shape.chord", chord)?,
+                span: c.positive("shape.span", span)?,
+                thickness: c.positive("shape.thickness", thickness)?,
+            },
+        };
+        Ok(shape)
+    }
+}
+
+/// On what mass Lamb's k-factors are taken.
+#[derive(Deserialize, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum AddedMassBasis {
+    /// The displaced water (Lamb): `m_f = rho V`, `I_f = m_f (a^2 + b^2)/5`.
+    #[default]
+    DisplacedWater,
+    /// The link's own mass and transverse inertia, as paper 002 does (its eqs. 27-29).
+    BodyMass,
+}
+
+/// How a link's added mass is obtained.
+#[derive(Deserialize, Clone, Copy, Debug, Default, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum AddedMassSpec {
+    /// The shape's default: sphere and ellipsoid exactly, plate and cylinder by strip theory, box
+    /// and capsule by the enclosing ellipsoid.
+    #[default]
+    Auto,
+    /// No added mass.
+    Off,
+    /// Lamb's prolate-spheroid factors of the shape's enclosing ellipsoid (long axis x, equal
+    /// y and z semi-axes), on the chosen basis.
+    Lamb {
+        /// Displaced water or the link's own mass.
+        #[serde(default)]
+        basis: AddedMassBasis,
+    },
+    /// The general-ellipsoid integrals on the shape's enclosing ellipsoid.
+    Ellipsoid,
+    /// Flat-plate strip theory with an explicit factor `k` (`None`: from the aspect ratio).
+    Plate {
+        /// Aspect-ratio factor.
+        #[serde(default)]
+        k: Option<f64>,
+    },
+    /// Given diagonals (body frame): translational kg, rotational kg m^2.
+    Explicit {
+        /// Diagonal of M11, kg.
+        translational: Vec3Spec,
+        /// Diagonal of M22, kg m^2.
+        #[serde(default)]
+        rotational: Vec3Spec,
+    },
+}
+
+/// One drag law as written in a scene.
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum DragSpec {
+    /// `Quadratic(cd: (x, y, z), area: None)`: per-axis `1/2 rho C_D A v|v|`; areas default to the
+    /// shape's projected areas. `angular` gives rotational coefficients, kg m^2.
+    Quadratic {
+        /// Drag coefficient per body axis.
+        cd: Vec3Spec,
+        /// Reference area per body axis, m^2 (default: projected areas).
+        #[serde(default)]
+        area: Option<Vec3Spec>,
+        /// Rotational coefficients, kg m^2.
+        #[serde(default)]
+        angular: Vec3Spec,
+    },
+    /// `Lumped(tangential: f_t, normal: f_n)`: paper 003's `w = -f v|v|`, f in kg/m.
+    Lumped {
+        /// Tangential coefficient, kg/m.
+        tangential: f64,
+        /// Normal coefficient, kg/m.
+        normal: f64,
+    },
+    /// `Slender(c_f: .., c_d: ..)`: Kelasidi's slender-link drag from the shape's length and
+    /// half-extents.
+    Slender {
+        /// Skin-friction coefficient.
+        c_f: f64,
+        /// Normal drag coefficient.
+        c_d: f64,
+    },
+    /// `Strips(strips: [(centre: (..), cd: (..), area: (..))])`.
+    Strips {
+        /// The strips.
+        strips: Vec<StripSpec>,
+    },
+    /// `Stokes(radius: r)`: linear drag of a sphere.
+    Stokes {
+        /// Radius, m.
+        radius: f64,
+    },
+}
+
+/// One drag strip.
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct StripSpec {
+    /// Centre in the body frame, m.
+    pub centre: Vec3Spec,
+    /// Drag coefficient per axis.
+    pub cd: Vec3Spec,
+    /// Area per axis, m^2.
+    pub area: Vec3Spec,
+}
+
+/// A PD servo as written in a scene.
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ServoSpec {
+    /// Proportional gain, N m/rad.
+    pub stiffness: f64,
+    /// Derivative gain, N m s/rad.
+    pub damping: f64,
+    /// Torque limit, N m.
+    pub max_torque: f64,
+}
+
+impl ServoSpec {
+    /// The checked gains.
+    pub fn check(&self, c: &Checker<'_>) -> Result<PdGains, SceneError> {
+        Ok(PdGains {
+            stiffness: c.non_negative("servo.stiffness", self.stiffness)?,
+            damping: c.non_negative("servo.damping", self.damping)?,
+            max_torque: c.positive("servo.max_torque", self.max_torque)?,
+        })
+    }
+}
+
+/// A gait as written in a scene.
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum GaitSpec {
+    /// Phase-lag undulation of the servoed joints, head to tail.
+    PhaseLag {
+        /// Joint amplitude, degrees.
+        amplitude_deg: f64,
+        /// Frequency, Hz.
+        frequency: f64,
+        /// Phase lag between neighbouring joints, degrees.
+        phase_lag_deg: f64,
+        /// Offset, degrees.
+        #[serde(default)]
+        offset_deg: f64,
+        /// Amplitude envelope.
+        #[serde(default)]
+        envelope: Envelope,
+        /// Smooth start, s (default one period).
+        #[serde(default)]
+        ramp: Option<f64>,
+    },
+}
+
+impl GaitSpec {
+    /// The checked gait.
+    pub fn check(&self, c: &Checker<'_>) -> Result<Gait, SceneError> {
+        match *self {
+            GaitSpec::PhaseLag { amplitude_deg, frequency, phase_lag_deg, offset_deg, envelope, ramp } => {
+                let frequency = c.positive("gait.frequency", frequency)?;
+                Ok(Gait::PhaseLag(PhaseLagWave {
+                    amplitude: c.finite("gait.amplitude_deg", amplitude_deg)?.to_radians(),
+                    frequency,
+                    phase_lag: c.finite("gait.phase_lag_deg", phase_lag_deg)?.to_radians(),
+                    offset: c.finite("gait.offset_deg", offset_deg)?.to_radians(),
+                    envelope,
+                    ramp: match ramp {
+                        Some(r) => c.non_negative("gait.ramp", r)?,
+                        None => 1.0 / frequency,
+                    },
+                }))
+            }
+        }
+    }
+}
+
+/// A robot's initial pose: the root link's centre of mass and its yaw, pitch, roll (applied as
+/// `Rz(yaw) Ry(pitch) Rx(roll)`).
+#[derive(Deserialize, Clone, Copy, Debug, Default, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PoseSpec {
+    /// Position, m.
+    #[serde(default)]
+    pub position: Vec3Spec,
+    /// Yaw about world z, degrees.
+    #[serde(default)]
+    pub yaw_deg: f64,
+    /// Pitch about y, degrees.
+    #[serde(default)]
+    pub pitch_deg: f64,
+    /// Roll about x, degrees.
+    #[serde(default)]
+    pub roll_deg: f64,
+}
+
+impl PoseSpec {
+    /// The checked position and orientation.
+    pub fn check(&self, c: &Checker<'_>) -> Result<(DVec3, DQuat), SceneError> {
+        let position = c.finite_vec("pose.position", self.position)?;
+        let yaw = c.finite("pose.yaw_deg", self.yaw_deg)?.to_radians();
+        let pitch = c.finite("pose.pitch_deg", self.pitch_deg)?.to_radians();
+        let roll = c.finite("pose.roll_deg", self.roll_deg)?.to_radians();
+        Ok((position, DQuat::from_rotation_z(yaw) * DQuat::from_rotation_y(pitch) * DQuat::from_rotation_x(roll)))
+    }
+}
+
+/// How a robot is held, as written in a scene.
+#[derive(Deserialize, Clone, Copy, Debug, Default, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum MountSpec {
+    /// Free-swimming.
+    #[default]
+    Free,
+    /// Rigidly fixed to the world.
+    Fixed,
+    /// `Hinge(axis: (..), anchor: (..))`: a hinge to the world, axis and anchor in the root
+    /// link's frame.
+    Hinge {
+        /// Axis, root frame.
+        axis: Vec3Spec,
+        /// Hinge point, root frame, m.
+        #[serde(default)]
+        anchor: Vec3Spec,
+    },
+}
+
+/// A prescribed load, as written in a scene.
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct LoadEntry {
+    /// Link name.
+    pub link: String,
+    /// Force, world frame, N.
+    #[serde(default)]
+    pub force: Vec3Spec,
+    /// Torque, world frame, N m.
+    #[serde(default)]
+    pub torque: Vec3Spec,
+    /// On from, s.
+    #[serde(default)]
+    pub start: f64,
+    /// Off from, s (default: never).
+    #[serde(default)]
+    pub end: Option<f64>,
+}

@@ -1,0 +1,14 @@
+//! Nekton: a simulation engine for bio-inspired underwater robots.
+//!
+//! This facade re-exports the engine's crates:
+//! - [`hydro`]: pure hydrodynamic force models (drag, added mass, buoyancy);
+//! - [`gait`]: pure gait kinematics and control laws;
+//! - [`core`]: ECS components, the rapier bridge, the step schedule, the spawning API;
+//! - [`scene`]: RON scenes with located errors, the morphology registry, the `chain` morphology;
+//! - [`cli`]: the command line.
+
+pub use nekton_cli as cli;
+pub use nekton_core as core;
+pub use nekton_gait as gait;
+pub use nekton_hydro as hydro;
+pub use nekton_scene as scene;

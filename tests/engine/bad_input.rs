@@ -1,0 +1,200 @@
+//! Bad input: each mistake gives a located error (file:line:col, the field path) and exit code 2,
+//! and nothing panics. The line:col literals below were read off the scene text by hand.
+
+use crate::support::scene_text;
+use nekton::scene::SceneError;
+use std::process::Command;
+
+/// A valid three-link scene; every test breaks one thing in it. Line numbers start at 1 on `(`.
+const BASE: &str = r#"(
+    version: 1,
+    dt: 0.001,
+    duration: 1.0,
+    robots: [
+        (
+            name: "fish",
+            morphology: "chain",
+            params: (
+                links: [
+                    (name: "head", shape: Sphere(radius: 0.05), mass: 0.5),
+                    (name: "body", shape: Capsule(radius: 0.02, length: 0.1), mass: 0.1),
+                    (name: "tail", shape: Plate(chord: 0.05, span: 0.05, thickness: 0.002), mass: 0.01),
+                ],
+                joints: [
+                    (name: "j1", parent: "head", child: "body", kind: Revolute(axis: (0.0, 0.0, 1.0))),
+                    (name: "j2", parent: "body", child: "tail", kind: Revolute(axis: (0.0, 0.0, 1.0))),
+                ],
+            ),
+        ),
+    ],
+)
+"#;
+
+fn broken(from: &str, to: &str) -> String {
+    assert!(BASE.contains(from), "the base scene contains {from}");
+    BASE.replacen(from, to, 1)
+}
+
+/// Loads the text, expecting an error; returns (line, col, field, message).
+fn error_of(text: &str) -> (usize, usize, String, String) {
+    let error = scene_text("bad.ron", text).map(|_| ()).expect_err("the scene is rejected");
+    let shown = error.to_string();
+    assert!(shown.starts_with("bad.ron:"), "the message names the file: {shown}");
+    match error {
+        SceneError::Invalid { location, field, message } => (location.line, location.col, field, message),
+        SceneError::Syntax { location, message } => (location.line, location.col, String::new(), message),
+        other => panic!("expected a located error, got {other}"),
+    }
+}
+
+#[test]
+fn the_base_scene_is_valid() {
+    let scene = scene_text("base.ron", BASE).expect("valid");
+    scene.build_engine().expect("builds");
+}
+
+#[test]
+fn negative_mass() {
+    let (line, col, field, message) = error_of(&broken("mass: 0.01", "mass: -0.01"));
+    assert_eq!((line, col), (13, 93));
+    assert_eq!(field, "robots[fish].params.links[2].mass");
+    assert!(message.contains("positive") && message.contains("-0.01"), "{message}");
+}
+
+#[test]
+fn zero_mass() {
+    let (line, col, field, _) = error_of(&broken("mass: 0.01", "mass: 0.0"));
+    assert_eq!((line, col, field.as_str()), (13, 93, "robots[fish].params.links[2].mass"));
+}
+
+#[test]
+fn zero_length_link() {
+    let (line, col, field, message) = error_of(&broken("length: 0.1", "length: 0.0"));
+    assert_eq!((line, col), (12, 36));
+    assert_eq!(field, "robots[fish].params.links[1].shape.length");
+    assert!(message.contains("positive"), "{message}");
+}
+
+#[test]
+fn nan_and_infinite_numbers() {
+    for bad in ["NaN", "inf", "-inf"] {
+        let (line, col, field, message) = error_of(&broken("mass: 0.01", &format!("mass: {bad}")));
+        assert_eq!((line, col, field.as_str()), (13, 93, "robots[fish].params.links[2].mass"), "{bad}");
+        assert!(message.contains("finite"), "{bad}: {message}");
+    }
+}
+
+#[test]
+fn joint_whose_parent_does_not_exist() {
+    let (line, col, field, message) = error_of(&broken(r#"parent: "head""#, r#"parent: "hed""#));
+    assert_eq!((line, col), (16, 34));
+    assert_eq!(field, "robots[fish].params.joints[0].parent");
+    assert!(message.contains("`hed`") && message.contains("`head`, `body`, `tail`"), "{message}");
+}
+
+#[test]
+fn two_robots_with_the_same_name() {
+    // The robot block runs from line 6 to line 20; a copy follows it from line 21.
+    let start = BASE.find("        (\n            name").expect("robot block");
+    let end = BASE.find("    ],\n)").expect("end of robots");
+    let block = &BASE[start..end];
+    let text = format!("{}{}{}", &BASE[..end], block, &BASE[end..]);
+    let (line, col, field, message) = error_of(&text);
+    assert_eq!((line, col), (22, 13), "the second robot's name");
+    assert_eq!(field, "robots[fish].name");
+    assert!(message.contains("bad.ron:6:9"), "names where the first one is: {message}");
+}
+
+#[test]
+fn unknown_field() {
+    let (line, col, _, message) = error_of(&broken(r#"(name: "head","#, r#"(name: "head", colour: "red","#));
+    assert_eq!((line, col), (11, 36));
+    assert!(message.contains("colour") && message.contains("mass"), "names the field and the expected ones: {message}");
+}
+
+#[test]
+fn wrong_type() {
+    let (line, col, _, message) = error_of(&broken("mass: 0.5", r#"mass: "heavy""#));
+    assert_eq!((line, col), (11, 71));
+    assert!(message.to_lowercase().contains("expected"), "{message}");
+}
+
+#[test]
+fn unknown_morphology_lists_the_registered_ones() {
+    let (line, col, field, message) = error_of(&broken(r#"morphology: "chain""#, r#"morphology: "fsh""#));
+    assert_eq!((line, col, field.as_str()), (8, 13, "robots[fish].morphology"));
+    assert!(message.contains("`fsh`") && message.contains("registered: chain"), "{message}");
+}
+
+#[test]
+fn unsupported_version() {
+    let (line, col, field, message) = error_of(&broken("version: 1", "version: 7"));
+    assert_eq!((line, col, field.as_str()), (2, 5, "version"));
+    assert!(message.contains('7') && message.contains('1'), "{message}");
+}
+
+#[test]
+fn syntax_error_is_located() {
+    let (line, col, _, _) = error_of(&broken("dt: 0.001,", "dt: 0.001"));
+    assert_eq!((line, col), (4, 5), "the missing comma shows at the next field");
+}
+
+fn nekton(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_nekton")).args(args).output().expect("the binary runs");
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn missing_file_exits_2_and_names_it() {
+    let (code, _, err) = nekton(&["run", "no/such/scene.ron"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("no/such/scene.ron"), "{err}");
+}
+
+#[test]
+fn a_bad_scene_exits_2_with_its_location() {
+    let path = std::env::temp_dir().join(format!("nekton-bad-{}.ron", std::process::id()));
+    std::fs::write(&path, broken("mass: 0.01", "mass: -0.01")).expect("written");
+    let shown = path.to_string_lossy().into_owned();
+    for command in ["run", "check", "inspect"] {
+        let (code, _, err) = nekton(&[command, &shown]);
+        assert_eq!(code, Some(2), "{command}");
+        assert!(err.contains(&format!("{shown}:13:93: robots[fish].params.links[2].mass")), "{command}: {err}");
+        assert!(!err.contains("panicked"), "{command}: {err}");
+    }
+    std::fs::remove_file(&path).ok();
+}
+
+#[test]
+fn bad_usage_exits_2() {
+    let (code, _, _) = nekton(&["run", "--duration", "-1", "scenes/swimmer.ron"]);
+    assert_eq!(code, Some(2));
+    let (code, _, _) = nekton(&["frobnicate"]);
+    assert_eq!(code, Some(2));
+}
+
+#[test]
+fn a_diverging_run_exits_1_names_the_place_and_keeps_its_csv() {
+    // tests/scenes/diverging.ron: the bound is passed at step 7, t = 0.007 s (worked in the scene).
+    let dir = std::env::temp_dir().join(format!("nekton-diverged-{}", std::process::id()));
+    let scene = crate::support::root().join("tests/scenes/diverging.ron");
+    let (code, out, err) = nekton(&["run", &scene.to_string_lossy(), "--csv", &dir.to_string_lossy()]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("robot `rocket`, link `ball`, step 7, t = 0.007000 s"), "{err}");
+    assert!(err.contains("CSV written so far is kept"), "{err}");
+    assert!(out.contains("rocket"), "the summary of what ran is printed: {out}");
+    let rows = std::fs::read_to_string(dir.join("rocket.csv")).expect("kept").lines().count();
+    assert_eq!(rows, 1 + 8, "the header, steps 0 to 6, and the diverged step 7");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_demo_runs_with_no_scene() {
+    let (code, out, _) = nekton(&["run", "--duration", "0.5"]);
+    assert_eq!(code, Some(0));
+    assert!(out.contains("swimmer") && out.contains("BL/s"), "{out}");
+}

@@ -1,0 +1,49 @@
+//! Helpers shared by the integration tests.
+
+use nekton::core::Engine;
+use nekton::scene::{LoadedScene, MorphologyRegistry, SceneError, SceneSource, load_scene, load_scene_str};
+use std::path::PathBuf;
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Loads a scene file by its path relative to the repository root.
+pub fn scene(path: &str) -> LoadedScene {
+    let full = root().join(path);
+    load_scene(&full.to_string_lossy(), &MorphologyRegistry::with_builtins())
+        .unwrap_or_else(|e| panic!("{path} should load: {e}"))
+}
+
+/// Loads scene text under a name; the error if it does not load.
+pub fn scene_text(name: &str, text: &str) -> Result<LoadedScene, SceneError> {
+    load_scene_str(SceneSource::new(name, text), &MorphologyRegistry::with_builtins())
+}
+
+/// An engine for a scene file.
+pub fn engine(path: &str) -> Engine {
+    scene(path).build_engine().unwrap_or_else(|e| panic!("{path} should build: {e}"))
+}
+
+/// Steps `n` times, panicking on divergence.
+pub fn steps(engine: &mut Engine, n: u64) {
+    for _ in 0..n {
+        engine.step().unwrap_or_else(|e| panic!("{e}"));
+    }
+}
+
+/// Relative error |a - b| / |b|.
+pub fn relative_error(value: f64, expected: f64) -> f64 {
+    ((value - expected) / expected).abs()
+}
+
+/// Asserts `value` is within `tolerance` (relative) of `expected`, naming the case.
+pub fn assert_close(case: &str, value: f64, expected: f64, tolerance: f64) {
+    let error = relative_error(value, expected);
+    println!("{case}: got {value:.6}, expected {expected} (relative error {error:.2e}, tolerance {tolerance:e})");
+    assert!(
+        error <= tolerance,
+        "{case}: got {value}, expected {expected} (relative error {error:.3e} > tolerance {tolerance:e})"
+    );
+}
