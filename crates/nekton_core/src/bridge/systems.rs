@@ -43,16 +43,28 @@ pub(crate) fn record_added_mass(bridge: Res<PhysicsBridge>, mut wrenches: Query<
 }
 
 /// Sync: link poses and velocities come back from rapier; accelerations are the finite
-/// difference of velocities over the step.
+/// difference of velocities over the step. A multibody link's velocity is `J qd`, its body
+/// Jacobian (at the end-of-step pose) times the multibody's generalized velocity: rapier leaves
+/// the link bodies' own velocities at their start-of-step values after its last substep.
 pub(crate) fn write_back_link_states(
     bridge: Res<PhysicsBridge>,
     clock: Res<SimClock>,
     mut links: Query<(&LinkBody, &mut LinkState)>,
 ) {
     let inv_dt = (1.0 / clock.dt) as f32;
+    let world = &bridge.world;
     for (body, mut state) in &mut links {
-        let Some(rb) = bridge.world.bodies.get(body.0) else { continue };
-        let (v, w) = (rb.linvel(), rb.angvel());
+        let Some(rb) = world.bodies.get(body.0) else { continue };
+        let (v, w) = match world.multibody_joints.rigid_body_link(body.0) {
+            Some(link) => {
+                let multibody = world.multibody_joints.get_multibody(link.multibody).expect("the link's multibody");
+                let (j, qd) = (multibody.body_jacobian(link.id), multibody.generalized_velocity());
+                let n = qd.len().min(j.ncols());
+                let row = |r: usize| (0..n).map(|c| j[(r, c)] * qd[c]).sum::<f32>();
+                (glam::Vec3::new(row(0), row(1), row(2)), glam::Vec3::new(row(3), row(4), row(5)))
+            }
+            None => (rb.linvel(), rb.angvel()),
+        };
         state.linear_acceleration = (v - state.linear_velocity) * inv_dt;
         state.angular_acceleration = (w - state.angular_velocity) * inv_dt;
         state.position = rb.translation();
