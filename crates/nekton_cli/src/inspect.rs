@@ -74,10 +74,11 @@ pub(crate) fn inspect(args: &SceneArg, registry: &MorphologyRegistry) -> ExitCod
         println!("  shape                {}", shape_text(&l.shape));
         println!("  mass                 {:.6} kg", l.mass);
         println!("  inertia              {} kg m^2", triple(l.inertia));
+        println!("  added mass basis     {}", l.added_mass_basis);
         println!("  added mass M11 diag  {} kg", triple(l.added_mass.translational));
         println!("  added mass M22 diag  {} kg m^2", triple(l.added_mass.rotational));
         println!(
-            "  isotropic part       {:.6e} kg in rapier's mass; anisotropic rest {} kg explicit",
+            "  isotropic part       {:.6e} kg in rapier's mass; anisotropic rest {} kg implicit in joint space",
             l.added_mass.isotropic_mass(),
             triple(l.added_mass.anisotropic_rest())
         );

@@ -84,6 +84,17 @@ pub enum JointKind {
     Spherical,
     /// No relative motion.
     Fixed,
+    /// Two rotational degrees of freedom, as two revolutes: about `first` (parent frame), then
+    /// about `second` (the intermediate frame, equal to the parent's at zero angle). The spawner
+    /// expands it into joints `<name>.1` and `<name>.2` with a small intermediate link
+    /// `<name>.stage` (rapier's multibody cannot take a joint with exactly two free angular
+    /// degrees of freedom); a spawned [`Joint`] is never of this kind.
+    TwoAxis {
+        /// First axis (unit), parent frame.
+        first: DVec3,
+        /// Second axis (unit).
+        second: DVec3,
+    },
 }
 
 /// A joint: on the entity of its child link.

@@ -1,6 +1,6 @@
 //! The engine: a world, its step schedule, and what can be read of it.
 
-use crate::bridge::{DivergenceReport, LinkBody, PhysicsBridge};
+use crate::bridge::{DivergenceReport, LinkBody, PhysicsBridge, PoolSpec};
 use crate::components::{Joint, JointState, JointTarget, Link, LinkState, Robot};
 use crate::error::{Divergence, EngineError, SpawnError};
 use crate::forces::{AddedMass, Buoyancy, Drag, DragLaw};
@@ -26,11 +26,27 @@ pub struct EngineSettings {
     pub max_speed: f64,
     /// Angular speed beyond which a link counts as diverged, rad/s (2000 by default).
     pub max_angular_speed: f64,
+    /// The pool's floor and walls, if any.
+    pub pool: Option<PoolSpec>,
+    /// Links get colliders and touch each other, the floor and the walls.
+    pub contacts: bool,
 }
+
+/// Whether links get colliders (a world resource read by the spawner).
+#[derive(bevy_ecs::prelude::Resource, Clone, Copy, Debug)]
+pub(crate) struct Contacts(pub bool);
 
 impl Default for EngineSettings {
     fn default() -> Self {
-        Self { dt: 1e-3, water: Water::default(), solver_iterations: 1, max_speed: 50.0, max_angular_speed: 2000.0 }
+        Self {
+            dt: 1e-3,
+            water: Water::default(),
+            solver_iterations: 1,
+            max_speed: 50.0,
+            max_angular_speed: 2000.0,
+            pool: None,
+            contacts: false,
+        }
     }
 }
 
@@ -87,6 +103,8 @@ pub struct LinkReport {
     pub rapier_inertia: DVec3,
     /// Added-mass matrices (body frame).
     pub added_mass: AddedMassMatrices,
+    /// How they were obtained (method and basis).
+    pub added_mass_basis: String,
     /// Displaced volume, m^3.
     pub volume: f64,
     /// Centre of buoyancy relative to the centre of mass, body frame, m.
@@ -118,6 +136,10 @@ impl Engine {
             settings.max_angular_speed,
         ));
         world.insert_resource(DivergenceReport::default());
+        world.insert_resource(Contacts(settings.contacts));
+        if let Some(pool) = &settings.pool {
+            world.resource_mut::<PhysicsBridge>().insert_pool(pool);
+        }
         Ok(Self { world, schedule: build_schedule() })
     }
 
@@ -276,10 +298,17 @@ impl Engine {
                         force_models.push("drag: implicit factor on".to_owned());
                     }
                 }
-                let added_mass = self.world.get::<AddedMass>(e).map(|a| a.matrices).unwrap_or_default();
+                let added = self.world.get::<AddedMass>(e);
+                let added_mass = added.map(|a| a.matrices).unwrap_or_default();
+                let added_mass_basis = added.map_or_else(|| "none".to_owned(), |a| a.basis.clone());
                 if added_mass != AddedMassMatrices::ZERO {
-                    force_models
-                        .push("added mass: isotropic part in rapier's mass, velocity terms explicit".to_owned());
+                    force_models.push(if added_mass.anisotropic_rest() == DVec3::ZERO {
+                        "added mass: isotropic, in rapier's mass".to_owned()
+                    } else {
+                        "added mass: isotropic part in rapier's mass, anisotropic rest implicit in joint space, \
+                         velocity terms explicit"
+                            .to_owned()
+                    });
                 }
                 reports.push(LinkReport {
                     robot: robot.name.clone(),
@@ -290,6 +319,7 @@ impl Engine {
                     rapier_mass,
                     rapier_inertia,
                     added_mass,
+                    added_mass_basis,
                     volume: buoyancy.map_or(0.0, |b| b.volume),
                     buoyancy_offset: buoyancy.map_or(DVec3::ZERO, |b| b.centre_offset),
                     force_models,

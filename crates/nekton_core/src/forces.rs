@@ -109,10 +109,12 @@ pub struct Drag {
 /// added inertia are in the link's rapier mass properties; the velocity terms of the anisotropic
 /// rest `dM = M11 - m_iso I` (including the Munk moment) are applied explicitly in the Hydro set,
 /// and its acceleration term implicitly by the bridge after rapier's step.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
+#[derive(Component, Clone, Debug, PartialEq)]
 pub struct AddedMass {
     /// The full diagonal matrices, body frame.
     pub matrices: AddedMassMatrices,
+    /// How they were obtained (method and basis).
+    pub basis: String,
 }
 
 /// A prescribed external load (world frame, at the centre of mass) acting on a link between two

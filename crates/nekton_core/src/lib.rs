@@ -17,7 +17,7 @@ mod schedule;
 mod spawn;
 mod water;
 
-pub use bridge::{LinkBody, PhysicsBridge};
+pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec};
 pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 pub use control::{Gait, RobotGait};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};

@@ -46,6 +46,8 @@ pub struct LinkSpec {
     pub buoyancy_offset: DVec3,
     /// Added-mass matrices (diagonal, body frame).
     pub added_mass: AddedMassMatrices,
+    /// How they were obtained (method and basis), for inspection.
+    pub added_mass_basis: String,
     /// Drag laws.
     pub drag: Vec<DragLaw>,
     /// Linearised implicit drag factor on (`PHYSICS.md` section 1).
@@ -177,10 +179,60 @@ fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> f64 {
     hi - lo
 }
 
+/// Mass of a two-axis joint's intermediate link relative to its child's (and at least 1 mg): small
+/// enough not to matter, large enough for rapier's f32 mass matrix.
+const STAGE_MASS_FRACTION: f64 = 1e-3;
+
+/// Replaces every two-axis joint by two revolutes around a small intermediate link, appended to
+/// the links.
+fn expand_two_axis_joints(spec: &mut RobotSpec) {
+    let joints = std::mem::take(&mut spec.joints);
+    for joint in joints {
+        let JointKind::TwoAxis { first, second } = joint.kind else {
+            spec.joints.push(joint);
+            continue;
+        };
+        let child = &spec.links[joint.child];
+        let stage = spec.links.len();
+        spec.links.push(LinkSpec {
+            name: format!("{}.stage", joint.name),
+            shape: Shape::Sphere { radius: 1e-3 },
+            mass: (STAGE_MASS_FRACTION * child.mass).max(1e-6),
+            inertia: (STAGE_MASS_FRACTION * child.inertia).max(DVec3::splat(1e-12)),
+            volume: 0.0,
+            buoyancy_offset: DVec3::ZERO,
+            added_mass: AddedMassMatrices::ZERO,
+            added_mass_basis: "none (a two-axis joint's intermediate link)".to_owned(),
+            drag: Vec::new(),
+            implicit_drag: false,
+        });
+        spec.joints.push(JointSpec {
+            name: format!("{}.1", joint.name),
+            parent: joint.parent,
+            child: stage,
+            kind: JointKind::Revolute { axis: first },
+            parent_anchor: joint.parent_anchor,
+            child_anchor: DVec3::ZERO,
+            servo: joint.servo,
+        });
+        spec.joints.push(JointSpec {
+            name: format!("{}.2", joint.name),
+            parent: stage,
+            child: joint.child,
+            kind: JointKind::Revolute { axis: second },
+            parent_anchor: DVec3::ZERO,
+            child_anchor: joint.child_anchor,
+            servo: joint.servo,
+        });
+    }
+}
+
 /// Builds a robot: validates the spec, places every link at rest (each joint at zero angle),
 /// creates the link entities with their force-model components, the rapier bodies and the
 /// multibody joints, and returns the robot's entity.
-pub fn spawn_robot(world: &mut World, spec: RobotSpec) -> Result<Entity, SpawnError> {
+pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, SpawnError> {
+    expand_two_axis_joints(&mut spec);
+    let contacts = world.resource::<crate::engine::Contacts>().0;
     if world.query::<&Robot>().iter(world).any(|r| r.name == spec.name) {
         return Err(SpawnError::DuplicateRobot(spec.name));
     }
@@ -213,6 +265,7 @@ pub fn spawn_robot(world: &mut World, spec: RobotSpec) -> Result<Entity, SpawnEr
             mass: link.mass + link.added_mass.isotropic_mass(),
             inertia: link.inertia + link.added_mass.rotational,
             fixed,
+            collider: contacts.then_some(link.shape),
         });
         let state = LinkState { position: position.as_vec3(), rotation: rotation.as_quat(), ..LinkState::default() };
         let mut entity = world.spawn((
@@ -232,7 +285,7 @@ pub fn spawn_robot(world: &mut World, spec: RobotSpec) -> Result<Entity, SpawnEr
             });
         }
         if link.added_mass != AddedMassMatrices::ZERO {
-            entity.insert(AddedMass { matrices: link.added_mass });
+            entity.insert(AddedMass { matrices: link.added_mass, basis: link.added_mass_basis.clone() });
         }
         let loads: Vec<_> =
             spec.loads.iter().filter(|l| l.link == index).map(|l| (l.force, l.torque, l.start, l.end)).collect();

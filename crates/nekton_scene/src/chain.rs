@@ -18,14 +18,11 @@
 //! volume of the shape (0 for no buoyancy), buoyancy at the centre of mass, the shape's added
 //! mass, no drag.
 
+use crate::coefficients::drag_laws;
 use crate::error::SceneError;
 use crate::morphology::{Morphology, MorphologyContext, RobotBody};
-use crate::values::{AddedMassBasis, AddedMassSpec, Checker, DragSpec, ServoSpec, ShapeSpec, Vec3Spec};
-use glam::DVec3;
-use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
-use nekton_hydro::added_mass::{self, LambFactors};
-use nekton_hydro::drag::{DragStrip, QuadraticDrag, SlenderDrag};
-use nekton_hydro::{AddedMassMatrices, Shape};
+use crate::values::{AddedMassSpec, Checker, DragSpec, ServoSpec, ShapeSpec, Vec3Spec};
+use nekton_core::{JointKind, JointSpec, LinkSpec};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -77,6 +74,7 @@ enum JointKindSpec {
     Revolute { axis: Vec3Spec },
     Spherical,
     Fixed,
+    TwoAxis { first: Vec3Spec, second: Vec3Spec },
 }
 
 #[derive(Deserialize, Clone, Debug, PartialEq)]
@@ -116,9 +114,8 @@ impl LinkEntry {
             None => shape.volume(),
         };
         let buoyancy_offset = c.finite_vec("buoyancy_offset", self.buoyancy_offset)?;
-        let added = self.added_mass(c, &shape, rho, mass, inertia)?;
-        let drag =
-            self.drag.iter().enumerate().map(|(i, d)| drag_law(d, c, i, &shape, rho)).collect::<Result<_, _>>()?;
+        let (added_mass, added_mass_basis) = self.added_mass.build(c, &shape, rho, mass, inertia)?;
+        let drag = drag_laws(&self.drag, c, &shape, rho)?;
         Ok(LinkSpec {
             name: self.name.clone(),
             shape,
@@ -126,109 +123,12 @@ impl LinkEntry {
             inertia,
             volume,
             buoyancy_offset,
-            added_mass: added,
+            added_mass,
+            added_mass_basis,
             drag,
             implicit_drag: self.implicit_drag,
         })
     }
-
-    fn added_mass(
-        &self,
-        c: &Checker<'_>,
-        shape: &Shape,
-        rho: f64,
-        mass: f64,
-        inertia: DVec3,
-    ) -> Result<AddedMassMatrices, SceneError> {
-        Ok(match self.added_mass {
-            AddedMassSpec::Auto => added_mass::for_shape(rho, shape),
-            AddedMassSpec::Off => AddedMassMatrices::ZERO,
-            AddedMassSpec::Lamb { basis } => {
-                let r = shape.enclosing_ellipsoid();
-                if (r.y - r.z).abs() > 1e-9 * r.y || r.x <= r.y {
-                    return Err(c.error(
-                        "added_mass",
-                        format!(
-                            "Lamb's factors need a prolate spheroid (x semi-axis > y = z), got semi-axes {:?}",
-                            r.to_array()
-                        ),
-                    ));
-                }
-                match basis {
-                    AddedMassBasis::DisplacedWater => added_mass::prolate_spheroid(rho, r.x, r.y),
-                    AddedMassBasis::BodyMass => LambFactors::prolate_spheroid(r.x, r.y).on_basis(mass, inertia.z),
-                }
-            }
-            AddedMassSpec::Ellipsoid => added_mass::ellipsoid(rho, shape.enclosing_ellipsoid()),
-            AddedMassSpec::Plate { k } => {
-                let Shape::Plate { chord, span, .. } = *shape else {
-                    return Err(c.error("added_mass", "plate added mass needs a Plate shape"));
-                };
-                let k = match k {
-                    Some(k) => c.positive("added_mass.k", k)?,
-                    None => added_mass::rectangular_plate_factor(span / chord),
-                };
-                added_mass::flat_plate(rho, chord, span, k)
-            }
-            AddedMassSpec::Explicit { translational, rotational } => {
-                let t = c.finite_vec("added_mass.translational", translational)?;
-                let r = c.finite_vec("added_mass.rotational", rotational)?;
-                if t.min_element() < 0.0 || r.min_element() < 0.0 {
-                    return Err(c.error("added_mass", "expected added-mass diagonals >= 0"));
-                }
-                AddedMassMatrices { translational: t, rotational: r }
-            }
-        })
-    }
-}
-
-fn drag_law(spec: &DragSpec, c: &Checker<'_>, i: usize, shape: &Shape, rho: f64) -> Result<DragLaw, SceneError> {
-    let key = format!("drag[{i}]");
-    let non_negative_vec = |v: Vec3Spec, what: &str| -> Result<DVec3, SceneError> {
-        let d = c.finite_vec(&key, v)?;
-        if d.min_element() < 0.0 {
-            return Err(c.error(&key, format!("expected {what} >= 0, got {v:?}")));
-        }
-        Ok(d)
-    };
-    Ok(match spec {
-        DragSpec::Quadratic { cd, area, angular } => {
-            let cd = non_negative_vec(*cd, "drag coefficients")?;
-            let area = match area {
-                Some(a) => non_negative_vec(*a, "areas")?,
-                None => shape.projected_areas(),
-            };
-            let mut q = QuadraticDrag::from_coefficients(rho, cd, area);
-            q.angular = non_negative_vec(*angular, "rotational coefficients")?;
-            DragLaw::Quadratic(q)
-        }
-        DragSpec::Lumped { tangential, normal } => DragLaw::Quadratic(QuadraticDrag::lumped(
-            c.non_negative(&key, *tangential)?,
-            c.non_negative(&key, *normal)?,
-        )),
-        DragSpec::Slender { c_f, c_d } => {
-            let h = shape.half_extents();
-            DragLaw::Slender(SlenderDrag::for_link(
-                rho,
-                h.x,
-                h.y,
-                h.z,
-                c.non_negative(&key, *c_f)?,
-                c.non_negative(&key, *c_d)?,
-            ))
-        }
-        DragSpec::Strips { strips } => {
-            let mut out = Vec::with_capacity(strips.len());
-            for s in strips {
-                let centre = c.finite_vec(&key, s.centre)?;
-                let coefficients =
-                    0.5 * rho * non_negative_vec(s.cd, "drag coefficients")? * non_negative_vec(s.area, "areas")?;
-                out.push(DragStrip { centre, coefficients });
-            }
-            DragLaw::Strips(out)
-        }
-        DragSpec::Stokes { radius } => DragLaw::Stokes(c.positive(&key, *radius)?),
-    })
 }
 
 impl Morphology for Chain {
@@ -285,10 +185,13 @@ impl Morphology for Chain {
                 JointKindSpec::Revolute { axis } => JointKind::Revolute { axis: c.unit_vec("kind", axis)? },
                 JointKindSpec::Spherical => JointKind::Spherical,
                 JointKindSpec::Fixed => JointKind::Fixed,
+                JointKindSpec::TwoAxis { first, second } => {
+                    JointKind::TwoAxis { first: c.unit_vec("kind", first)?, second: c.unit_vec("kind", second)? }
+                }
             };
             let servo = match (&entry.servo, kind) {
-                (Some(s), JointKind::Revolute { .. }) => Some(s.check(&c)?),
-                (Some(_), _) => return Err(c.error("servo", "a servo needs a revolute joint")),
+                (Some(s), JointKind::Revolute { .. } | JointKind::TwoAxis { .. }) => Some(s.check(&c)?),
+                (Some(_), _) => return Err(c.error("servo", "a servo needs a revolute or two-axis joint")),
                 (None, _) => None,
             };
             body.joints.push(JointSpec {

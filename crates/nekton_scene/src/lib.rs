@@ -8,6 +8,7 @@
 //! into an engine until the whole scene is valid.
 
 mod chain;
+mod coefficients;
 mod error;
 mod located;
 mod morphology;

@@ -15,11 +15,12 @@
 //! )
 //! ```
 
+use crate::coefficients::drag_laws;
 use crate::error::{Location, SceneError};
 use crate::located::{SceneSource, ron_options};
 use crate::morphology::{MorphologyContext, MorphologyRegistry};
-use crate::values::{Checker, GaitSpec, LoadEntry, MountSpec, PoseSpec, Vec3Spec};
-use nekton_core::{Engine, EngineSettings, LoadSpec, Mount, RobotSpec, Water};
+use crate::values::{AddedMassSpec, Checker, DragSpec, GaitSpec, LoadEntry, MountSpec, PoseSpec, Vec3Spec};
+use nekton_core::{Engine, EngineSettings, LoadSpec, Mount, PoolSpec, RobotSpec, Water};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -103,8 +104,24 @@ struct SceneFile<'a> {
     record_hz: Option<f64>,
     #[serde(default)]
     solver: SolverSpec,
+    #[serde(default)]
+    pool: Option<PoolEntry>,
+    #[serde(default)]
+    contacts: Option<bool>,
     #[serde(borrow)]
     robots: Vec<&'a RawValue>,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct PoolEntry {
+    size: Vec3Spec,
+    #[serde(default = "yes")]
+    walls: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 #[derive(Deserialize)]
@@ -120,8 +137,23 @@ struct RobotEntry<'a> {
     gait: Option<GaitSpec>,
     #[serde(default)]
     loads: Vec<LoadEntry>,
+    #[serde(default)]
+    overrides: Vec<OverrideEntry>,
     #[serde(borrow)]
     params: &'a RawValue,
+}
+
+/// Coefficients of one link replaced after its morphology built it.
+#[derive(Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+struct OverrideEntry {
+    link: String,
+    #[serde(default)]
+    drag: Option<Vec<DragSpec>>,
+    #[serde(default)]
+    added_mass: Option<AddedMassSpec>,
+    #[serde(default)]
+    implicit_drag: Option<bool>,
 }
 
 /// A scene that parsed and validated: ready to build an engine.
@@ -191,12 +223,24 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
         current: water_c.finite_vec("current", file.water.current)?,
         gravity: top.non_negative("gravity", file.gravity).map_err(SceneError::unprefixed)?,
     };
+    let pool = match file.pool {
+        Some(p) => {
+            let size = top.finite_vec("pool", p.size).map_err(SceneError::unprefixed)?;
+            if size.min_element() <= 0.0 {
+                return Err(top.error("pool", format!("expected a positive pool size, got {:?}", p.size)).unprefixed());
+            }
+            Some(PoolSpec { size, walls: p.walls })
+        }
+        None => None,
+    };
     let settings = EngineSettings {
         dt: top.positive("dt", file.dt).map_err(SceneError::unprefixed)?,
         water,
         solver_iterations: file.solver.iterations.max(1),
         max_speed: top.positive("solver", file.solver.max_speed).map_err(SceneError::unprefixed)?,
         max_angular_speed: top.positive("solver", file.solver.max_angular_speed).map_err(SceneError::unprefixed)?,
+        pool,
+        contacts: file.contacts.unwrap_or(pool.is_some()),
     };
     let duration = top.positive("duration", file.duration).map_err(SceneError::unprefixed)?;
     let record_hz = match file.record_hz {
@@ -229,8 +273,41 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
             ));
         };
         let ctx = MorphologyContext { source: &source, robot: &entry.name, path: format!("{path}.params"), water };
-        let body = morphology.build(entry.params, &ctx)?;
+        let mut body = morphology.build(entry.params, &ctx)?;
+        for (i, o) in entry.overrides.iter().enumerate() {
+            let key = format!("overrides[{i}]");
+            let Some(index) = body.link_index(&o.link) else {
+                let known = body.links.iter().map(|l| format!("`{}`", l.name)).collect::<Vec<_>>().join(", ");
+                return Err(c.error(&key, format!("no link named `{}`; the links are {known}", o.link)));
+            };
+            let link = &mut body.links[index];
+            let oc = Checker::new(&source, raw, format!("{path}.{key}"));
+            if let Some(drag) = &o.drag {
+                link.drag = drag_laws(drag, &oc, &link.shape, water.density)?;
+            }
+            if let Some(added) = &o.added_mass {
+                (link.added_mass, link.added_mass_basis) =
+                    added.build(&oc, &link.shape, water.density, link.mass, link.inertia)?;
+            }
+            if let Some(implicit) = o.implicit_drag {
+                link.implicit_drag = implicit;
+            }
+        }
         let (position, rotation) = entry.pose.check(&c)?;
+        if let Some(pool) = &pool
+            && !pool.contains(position)
+        {
+            return Err(c.error(
+                "pose",
+                format!(
+                    "the robot starts at {:?}, outside the pool (|x| <= {}, |y| <= {}, 0 <= z <= {})",
+                    position.to_array(),
+                    pool.size.x / 2.0,
+                    pool.size.y / 2.0,
+                    pool.size.z
+                ),
+            ));
+        }
         let mount = match entry.mount {
             MountSpec::Free => Mount::Free,
             MountSpec::Fixed => Mount::Fixed,

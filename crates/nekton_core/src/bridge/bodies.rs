@@ -38,6 +38,8 @@ pub struct BodySpec {
     pub inertia: DVec3,
     /// A fixed body (a robot mounted rigidly to the world).
     pub fixed: bool,
+    /// Contact geometry, if contacts are on.
+    pub collider: Option<nekton_hydro::Shape>,
 }
 
 impl PhysicsBridge {
@@ -60,13 +62,17 @@ impl PhysicsBridge {
         }
     }
 
-    /// Inserts a link's body: dynamic (or fixed), no collider, centre of mass at the body origin.
+    /// Inserts a link's body: dynamic (or fixed), centre of mass at the body origin, with a
+    /// massless collider when contacts are on.
     pub fn insert_body(&mut self, spec: &BodySpec) -> RigidBodyHandle {
         let pose = Pose::from_parts(spec.position.as_vec3(), spec.rotation.as_quat().normalize());
         let builder = if spec.fixed { RigidBodyBuilder::fixed() } else { RigidBodyBuilder::dynamic() };
         let props = MassProperties::new(Vec3::ZERO, spec.mass as f32, spec.inertia.as_vec3());
         let body = builder.pose(pose).additional_mass_properties(props).gravity_scale(0.0).can_sleep(false).build();
         let handle = self.world.insert_body(body);
+        if let Some(shape) = &spec.collider {
+            super::colliders::attach(&mut self.world, handle, shape);
+        }
         let PhysicsWorld { bodies, colliders, .. } = &mut self.world;
         bodies[handle].recompute_mass_properties_from_colliders(colliders);
         handle
@@ -84,8 +90,14 @@ impl PhysicsBridge {
             // degrees of freedom do not change at the first step.
             multibody.forward_kinematics(bodies, true);
             multibody.damping_mut().fill(0.0);
+            multibody.set_self_contacts_enabled(false);
         }
         self.implicit_added_mass.register(root, links);
+    }
+
+    /// Builds the pool's floor and walls.
+    pub fn insert_pool(&mut self, pool: &super::PoolSpec) {
+        super::colliders::insert_pool(&mut self.world, pool);
     }
 
     /// Inserts a fixed anchor body in the world (the world side of a mounted robot's joint).
@@ -117,6 +129,8 @@ impl PhysicsBridge {
             JointKind::Fixed => {
                 FixedJointBuilder::new().local_anchor1(a1).local_anchor2(a2).contacts_enabled(false).into()
             }
+            // Expanded into two revolutes by the spawner before it reaches rapier.
+            JointKind::TwoAxis { .. } => return Err(SpawnError::JointRejected { joint: name.to_owned() }),
         };
         self.world
             .insert_multibody_joint(parent, child, joint)

@@ -14,10 +14,12 @@
 
 mod added_mass;
 mod bodies;
+mod colliders;
 mod servo;
 mod systems;
 
 pub use bodies::{BodySpec, LinkBody, PhysicsBridge};
+pub use colliders::{FRICTION, PoolSpec};
 pub(crate) use servo::{push_servos, write_back_joint_states};
 pub(crate) use systems::{
     DivergenceReport, detect_divergence, push_wrenches, record_added_mass, step_physics, write_back_link_states,

@@ -1,0 +1,118 @@
+//! Contact geometry: a collider per link from its shape, and the pool's floor and walls.
+//!
+//! parry has no ellipsoid: an ellipsoid's collider is the convex hull of 98 points on its surface
+//! (a latitude-longitude grid), which lies inside it and is at most 3 % short of it between the
+//! grid points. Cylinders are rotated onto the body x axis. Link colliders carry no mass (the
+//! link's mass properties are ours) and the links of one robot do not collide with each other.
+
+use glam::{DVec3, Vec3};
+use nekton_hydro::Shape;
+use rapier3d::prelude::{ColliderBuilder, PhysicsWorld, Pose, RigidBodyHandle};
+
+/// Friction of every contact: wet plastic and painted surfaces (0.2-0.4).
+pub const FRICTION: f32 = 0.3;
+
+/// Thickness of the pool's floor and walls, m.
+const WALL_THICKNESS: f64 = 0.1;
+
+/// The pool: a floor at z = 0 and four walls around `x in [-L/2, L/2]`, `y in [-W/2, W/2]`, up to
+/// the depth, whose centre of the floor is the world origin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoolSpec {
+    /// Inner length (x), width (y) and depth (z), m.
+    pub size: DVec3,
+    /// Whether to build the four walls (the floor is always built).
+    pub walls: bool,
+}
+
+impl PoolSpec {
+    /// Whether a point lies inside the pool's water volume.
+    #[must_use]
+    pub fn contains(&self, point: DVec3) -> bool {
+        point.x.abs() <= self.size.x / 2.0
+            && point.y.abs() <= self.size.y / 2.0
+            && point.z >= 0.0
+            && point.z <= self.size.z
+    }
+}
+
+fn ellipsoid_points(r: DVec3) -> Vec<Vec3> {
+    let mut points = vec![Vec3::new(0.0, 0.0, r.z as f32), Vec3::new(0.0, 0.0, -r.z as f32)];
+    for i in 1..8 {
+        let polar = std::f64::consts::PI * i as f64 / 8.0;
+        for j in 0..12 {
+            let azimuth = std::f64::consts::TAU * j as f64 / 12.0;
+            let d = DVec3::new(polar.sin() * azimuth.cos(), polar.sin() * azimuth.sin(), polar.cos());
+            points.push((d * r).as_vec3());
+        }
+    }
+    points
+}
+
+/// The collider of a link of this shape (no mass).
+pub(crate) fn link_collider(shape: &Shape) -> ColliderBuilder {
+    let builder = match *shape {
+        Shape::Sphere { radius } => ColliderBuilder::ball(radius as f32),
+        Shape::Ellipsoid { semi_axes } => {
+            ColliderBuilder::convex_hull(&ellipsoid_points(semi_axes)).expect("an ellipsoid's points span a volume")
+        }
+        Shape::Box { half_extents: h } => ColliderBuilder::cuboid(h.x as f32, h.y as f32, h.z as f32),
+        Shape::Cylinder { radius, length } => ColliderBuilder::cylinder(0.5 * length as f32, radius as f32)
+            .rotation(Vec3::new(0.0, 0.0, -std::f32::consts::FRAC_PI_2)),
+        Shape::Capsule { radius, length } => {
+            ColliderBuilder::capsule_x((0.5 * length - radius).max(0.0) as f32, radius as f32)
+        }
+        Shape::Plate { chord, span, thickness } => {
+            ColliderBuilder::cuboid(0.5 * chord as f32, 0.5 * thickness as f32, 0.5 * span as f32)
+        }
+    };
+    builder.density(0.0).friction(FRICTION)
+}
+
+/// Attaches a link's collider to its body.
+pub(crate) fn attach(world: &mut PhysicsWorld, body: RigidBodyHandle, shape: &Shape) {
+    world.insert_collider(link_collider(shape), Some(body));
+}
+
+/// Builds the pool's floor and walls as fixed colliders.
+pub(crate) fn insert_pool(world: &mut PhysicsWorld, pool: &PoolSpec) {
+    let t = WALL_THICKNESS;
+    let (l, w, d) = (pool.size.x, pool.size.y, pool.size.z);
+    let mut boxes = vec![(DVec3::new(l / 2.0 + t, w / 2.0 + t, t / 2.0), DVec3::new(0.0, 0.0, -t / 2.0))];
+    if pool.walls {
+        let x_wall = DVec3::new(t / 2.0, w / 2.0 + t, d / 2.0);
+        let y_wall = DVec3::new(l / 2.0 + t, t / 2.0, d / 2.0);
+        boxes.push((x_wall, DVec3::new(l / 2.0 + t / 2.0, 0.0, d / 2.0)));
+        boxes.push((x_wall, DVec3::new(-l / 2.0 - t / 2.0, 0.0, d / 2.0)));
+        boxes.push((y_wall, DVec3::new(0.0, w / 2.0 + t / 2.0, d / 2.0)));
+        boxes.push((y_wall, DVec3::new(0.0, -w / 2.0 - t / 2.0, d / 2.0)));
+    }
+    for (half, centre) in boxes {
+        let collider = ColliderBuilder::cuboid(half.x as f32, half.y as f32, half.z as f32)
+            .position(Pose::from_translation(centre.as_vec3()))
+            .friction(FRICTION);
+        world.insert_collider(collider, None);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_ellipsoids_hull_points_lie_on_its_surface() {
+        let r = DVec3::new(0.3, 0.1, 0.05);
+        for p in ellipsoid_points(r) {
+            let q = p.as_dvec3() / r;
+            assert!((q.length() - 1.0).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn the_pool_contains_its_middle_and_not_beyond_its_walls() {
+        let pool = PoolSpec { size: DVec3::new(6.0, 3.0, 1.5), walls: true };
+        assert!(pool.contains(DVec3::new(0.0, 0.0, 0.7)));
+        assert!(!pool.contains(DVec3::new(3.1, 0.0, 0.7)));
+        assert!(!pool.contains(DVec3::new(0.0, 0.0, -0.01)));
+    }
+}

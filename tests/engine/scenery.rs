@@ -1,0 +1,80 @@
+//! The pool, contacts, two-axis joints and coefficient overrides, through scene files.
+
+use crate::support::{assert_close, engine, scene_text, steps};
+
+#[test]
+fn bodies_dropped_on_the_floor_come_to_rest_on_it() {
+    // tests/scenes/floor_contact.ron: the sphere rests at z = 0.05 m, the plate at 0.0005 m.
+    let mut e = engine("tests/scenes/floor_contact.ron");
+    steps(&mut e, 3000);
+    let ball = e.link_state("sphere", "ball").expect("ball");
+    let fin = e.link_state("plate", "fin").expect("fin");
+    println!("resting heights: sphere {} m, plate {} m", ball.position.z, fin.position.z);
+    assert!((ball.position.z as f64 - 0.05).abs() < 2e-3, "sphere at {}", ball.position.z);
+    assert!(ball.linear_velocity.length() < 1e-2, "sphere at rest: {}", ball.linear_velocity);
+    assert!((fin.position.z as f64 - 0.0005).abs() < 2e-3, "plate at {}", fin.position.z);
+    assert!(fin.linear_velocity.length() < 1e-2, "plate at rest: {}", fin.linear_velocity);
+}
+
+#[test]
+fn a_two_axis_joint_turns_about_each_of_its_axes() {
+    // tests/scenes/two_axis.ron: 0.742574 rad/s^2 about each axis, worked in the scene; 1 %.
+    let mut e = engine("tests/scenes/two_axis.ron");
+    steps(&mut e, 100);
+    let yaw = e.joint_state("arm", "shoulder.1").expect("first axis");
+    let pitch = e.joint_state("arm", "shoulder.2").expect("second axis");
+    assert_close("two-axis joint, first axis", yaw.rate / 0.1, 0.742574, 0.01);
+    assert!(pitch.rate.abs() < 1e-6, "no pitch yet: {}", pitch.rate);
+    steps(&mut e, 100);
+    let pitch = e.joint_state("arm", "shoulder.2").expect("second axis");
+    // The bar has yawed by about 0.742574 * 0.1^2 / 2 + 0.0742574 * 0.1 = 0.011 rad, so the
+    // world-y torque is 0.99994 of a torque about its pitch axis.
+    assert_close("two-axis joint, second axis", pitch.rate / 0.1, 0.742574, 0.01);
+}
+
+const ONE_FIN: &str = r#"(
+    version: 1,
+    duration: 1.0,
+    pool: (size: (2.0, 2.0, 1.0)),
+    robots: [
+        (
+            name: "fin",
+            morphology: "chain",
+            pose: (position: (0.0, 0.0, 0.5)),
+            overrides: [(link: "plate", added_mass: Plate(k: 1.0), drag: [Lumped(tangential: 0.1, normal: 2.0)])],
+            params: (links: [(name: "plate", shape: Plate(chord: 0.1, span: 0.2, thickness: 0.002), mass: 0.04)]),
+        ),
+    ],
+)"#;
+
+#[test]
+fn overrides_replace_a_links_coefficients() {
+    // Plate(k: 1.0): M_a = pi rho c^2 b / 4 = pi * 1000 * 0.01 * 0.2 / 4 = 1.570796 kg.
+    let scene = scene_text("one_fin.ron", ONE_FIN).expect("valid");
+    let mut e = scene.build_engine().expect("builds");
+    let reports = e.link_reports();
+    // pi * 1000 * 0.01 * 0.2 / 4 is exactly pi / 2.
+    assert_close(
+        "overridden plate added mass",
+        reports[0].added_mass.translational.y,
+        std::f64::consts::FRAC_PI_2,
+        1e-6,
+    );
+    assert!(reports[0].added_mass_basis.contains("k = 1.0000"), "{}", reports[0].added_mass_basis);
+    assert!(reports[0].force_models.iter().any(|m| m.contains("[0.1, 2.0, 2.0]")), "{:?}", reports[0].force_models);
+}
+
+#[test]
+fn an_override_of_an_unknown_link_is_located() {
+    let text = ONE_FIN.replace(r#"(link: "plate","#, r#"(link: "plat","#);
+    let error = scene_text("one_fin.ron", &text).map(|_| ()).expect_err("rejected").to_string();
+    assert!(error.starts_with("one_fin.ron:10:13: robots[fin].overrides[0]: no link named `plat`"), "{error}");
+}
+
+#[test]
+fn a_robot_outside_the_pool_is_located() {
+    let text = ONE_FIN.replace("position: (0.0, 0.0, 0.5)", "position: (0.0, 0.0, 1.5)");
+    let error = scene_text("one_fin.ron", &text).map(|_| ()).expect_err("rejected").to_string();
+    assert!(error.starts_with("one_fin.ron:9:13: robots[fin].pose: the robot starts at"), "{error}");
+    assert!(error.contains("outside the pool"), "{error}");
+}
