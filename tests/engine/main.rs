@@ -6,5 +6,6 @@ mod support;
 mod bad_input;
 
 mod closed_form;
+mod metrics;
 mod scenery;
 mod swimmer;

@@ -11,9 +11,13 @@ use std::path::Path;
 
 /// Writes every robot's state at the sampled steps.
 pub struct CsvRecorder {
+    dir: std::path::PathBuf,
     robots: Vec<BufWriter<File>>,
     joints: Vec<BufWriter<File>>,
 }
+
+/// Header of a robot's cycles file.
+pub const CYCLE_COLUMNS: &str = "cycle,start,end,surge,heave,max_speed,mean_speed,final_pitch_deg,final_yaw_deg,tail_excursion,positive_work,net_work";
 
 /// Header of a robot's file.
 pub const ROBOT_COLUMNS: &str = "step,time,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz";
@@ -34,13 +38,13 @@ impl CsvRecorder {
             let mut joint = open(format!("{}_joints.csv", report.name))?;
             let mut header = String::from("step,time");
             for j in &report.joints {
-                header.push_str(&format!(",{0}_angle,{0}_target,{0}_torque", j.name));
+                header.push_str(&format!(",{0}_angle,{0}_target,{0}_torque,{0}_power", j.name));
             }
             writeln!(joint, "{header}")?;
             robots.push(robot);
             joints.push(joint);
         }
-        Ok(Self { robots, joints })
+        Ok(Self { dir: dir.to_owned(), robots, joints })
     }
 
     /// Appends one row per robot for the engine's current step.
@@ -50,9 +54,40 @@ impl CsvRecorder {
             write_robot_row(robot, step, time, report)?;
             write!(joint, "{step},{time}")?;
             for j in &report.joints {
-                write!(joint, ",{},{},{}", j.state.angle, j.target.angle, j.state.torque)?;
+                write!(joint, ",{},{},{},{}", j.state.angle, j.target.angle, j.state.torque, j.metrics.power)?;
             }
             writeln!(joint)?;
+        }
+        Ok(())
+    }
+
+    /// Writes `<dir>/<robot>_cycles.csv` for every robot: one row per whole gait cycle after
+    /// settling (none for a robot without a gait).
+    pub fn write_cycles(&mut self, engine: &mut Engine) -> Result<()> {
+        for (name, cycles) in engine.cycles() {
+            let path = self.dir.join(format!("{name}_cycles.csv"));
+            let mut w =
+                BufWriter::new(File::create(&path).with_context(|| format!("cannot create {}", path.display()))?);
+            writeln!(w, "{CYCLE_COLUMNS}")?;
+            for c in cycles {
+                writeln!(
+                    w,
+                    "{},{},{},{},{},{},{},{},{},{},{},{}",
+                    c.index,
+                    c.start,
+                    c.end,
+                    c.surge,
+                    c.heave,
+                    c.max_speed,
+                    c.mean_speed,
+                    c.final_pitch_deg,
+                    c.final_yaw_deg,
+                    c.tail_excursion,
+                    c.positive_work,
+                    c.net_work
+                )?;
+            }
+            w.flush()?;
         }
         Ok(())
     }

@@ -45,6 +45,7 @@ pub fn run_scene(
             if let Some(csv) = csv.as_deref_mut() {
                 // The diverged step's state is the last row: it shows the blow-up.
                 csv.record(engine)?;
+                csv.write_cycles(engine)?;
                 csv.flush()?;
             }
             return Ok(RunOutcome::Diverged(engine.summaries(), divergence));
@@ -59,23 +60,42 @@ pub fn run_scene(
         }
     }
     if let Some(csv) = csv {
+        csv.write_cycles(engine)?;
         csv.flush()?;
     }
     Ok(RunOutcome::Done(engine.summaries()))
 }
 
+fn optional(value: Option<f64>, precision: usize) -> String {
+    value.map_or_else(|| "-".to_owned(), |v| format!("{v:.precision$}"))
+}
+
 fn print_summary(summaries: &[RobotSummary], time: f64) {
     println!("simulated {time:.3} s");
     println!(
-        "{:<16} {:<12} {:>12} {:>14} {:>8} {:>12}",
-        "robot", "morphology", "distance m", "mean speed m/s", "BL/s", "body len m"
+        "{:<16} {:<12} {:>11} {:>9} {:>6} {:>7} {:>6} {:>6} {:>9} {:>9} {:>9}",
+        "robot", "morphology", "distance m", "U m/s", "cycles", "BL/s", "St", "A/L", "P+ W", "E+ J/m", "length m"
     );
     for s in summaries {
         println!(
-            "{:<16} {:<12} {:>12.4} {:>14.4} {:>8.3} {:>12.3}",
-            s.name, s.morphology, s.distance, s.mean_speed, s.body_lengths_per_second, s.body_length
+            "{:<16} {:<12} {:>11.4} {:>9.4} {:>6} {:>7.3} {:>6} {:>6} {:>9.3e} {:>9} {:>9.3}",
+            s.name,
+            s.morphology,
+            s.distance,
+            s.forward_speed,
+            s.cycles,
+            s.body_lengths_per_second,
+            optional(s.strouhal, 3),
+            optional(s.amplitude_ratio, 3),
+            s.mean_positive_power,
+            s.energy_per_metre.map_or_else(|| "-".to_owned(), |e| format!("{e:.3e}")),
+            s.body_length
         );
     }
+    println!(
+        "U: mean forward speed over whole gait cycles after settling (or distance / time without a gait); \
+         St = f A_pp / U; A/L: tail peak-to-peak over body length; P+: mean positive servo power; E+: positive work per metre"
+    );
 }
 
 fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome, f64), (anyhow::Error, u8)> {

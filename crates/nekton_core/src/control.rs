@@ -14,6 +14,16 @@ pub enum Gait {
     PhaseLag(PhaseLagWave),
 }
 
+impl Gait {
+    /// The gait's period, s, if it is periodic.
+    #[must_use]
+    pub fn period(&self) -> Option<f64> {
+        match self {
+            Gait::PhaseLag(wave) => Some(1.0 / wave.frequency),
+        }
+    }
+}
+
 /// The gait of a robot: on the robot's entity.
 #[derive(Component, Clone, Debug, PartialEq)]
 pub struct RobotGait(pub Gait);

@@ -4,7 +4,7 @@ use crate::bridge::{DivergenceReport, LinkBody, PhysicsBridge, PoolSpec};
 use crate::components::{Joint, JointState, JointTarget, Link, LinkState, Robot};
 use crate::error::{Divergence, EngineError, SpawnError};
 use crate::forces::{AddedMass, Buoyancy, Drag, DragLaw};
-use crate::measure::{RobotMetrics, RobotSummary};
+use crate::measure::{CycleRecord, JointMetrics, RobotMetrics, RobotSummary};
 use crate::schedule::build_schedule;
 use crate::spawn::{RobotSpec, spawn_robot};
 use crate::water::{SimClock, Water};
@@ -82,6 +82,8 @@ pub struct JointReport {
     pub state: JointState,
     /// Target.
     pub target: JointTarget,
+    /// Power and work.
+    pub metrics: JointMetrics,
 }
 
 /// What the engine built for a link (for `nekton inspect`).
@@ -215,6 +217,7 @@ impl Engine {
                         name: self.world.get::<Joint>(e).map(|j| j.name.clone()).unwrap_or_default(),
                         state: self.world.get::<JointState>(e).copied().unwrap_or_default(),
                         target: self.world.get::<JointTarget>(e).copied().unwrap_or_default(),
+                        metrics: self.world.get::<JointMetrics>(e).copied().unwrap_or_default(),
                     })
                     .collect();
                 RobotReport {
@@ -236,6 +239,17 @@ impl Engine {
         robots
             .into_iter()
             .filter_map(|(e, robot)| self.world.get::<RobotMetrics>(e).map(|m| m.summary(&robot, time)))
+            .collect()
+    }
+
+    /// Every robot's whole gait cycles so far, in spawn order.
+    pub fn cycles(&mut self) -> Vec<(String, Vec<CycleRecord>)> {
+        let robots = self.robots_in_order();
+        robots
+            .into_iter()
+            .map(|(e, robot)| {
+                (robot.name, self.world.get::<RobotMetrics>(e).map(|m| m.cycles.clone()).unwrap_or_default())
+            })
             .collect()
     }
 

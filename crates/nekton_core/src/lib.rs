@@ -23,7 +23,7 @@ pub use control::{Gait, RobotGait};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};
 pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
 pub use forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench};
-pub use measure::{RobotMetrics, RobotSummary};
+pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSummary};
 pub use schedule::StepSet;
 pub use spawn::{JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
 pub use water::{SimClock, Water};

@@ -1,33 +1,188 @@
-//! Metrics of a run (Measure set).
+//! Metrics of a run (Measure set, `PHYSICS.md` section 8).
+//!
+//! Per robot: the root's net displacement along its initial heading, path and top speed; for a
+//! robot with a gait period, one [`CycleRecord`] per whole cycle after the settling time (surge and
+//! heave distance, max and mean speed, final pitch and yaw, tail excursion across the heading,
+//! joint work), from which the forward speed, Strouhal number and A/L follow. Per joint: power
+//! `tau qd` and its positive and net work.
 
-use crate::components::{LinkState, Robot};
+use crate::components::{JointState, LinkState, Robot};
 use crate::water::SimClock;
-use bevy_ecs::prelude::{Component, Query, Res};
+use bevy_ecs::prelude::{Component, Entity, Query, Res};
 use glam::DVec3;
 
+/// How a robot's metrics are taken.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MetricSpec {
+    /// Settling time before the first counted cycle, s.
+    pub settling: f64,
+    /// Gait period, s; `None` for a robot without a periodic gait (no cycles are counted).
+    pub period: Option<f64>,
+}
+
+/// One whole gait cycle of a robot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CycleRecord {
+    /// Cycle number from 0 (the first after settling).
+    pub index: usize,
+    /// Start and end time, s.
+    pub start: f64,
+    /// End time, s.
+    pub end: f64,
+    /// Root displacement along the initial heading, m.
+    pub surge: f64,
+    /// Root displacement along world z, m.
+    pub heave: f64,
+    /// Highest root speed, m/s.
+    pub max_speed: f64,
+    /// Mean root speed (magnitude), m/s.
+    pub mean_speed: f64,
+    /// Root pitch at the end: the angle of its x axis above the horizontal, degrees (nose up > 0).
+    pub final_pitch_deg: f64,
+    /// Root yaw at the end relative to the initial heading, degrees (left > 0).
+    pub final_yaw_deg: f64,
+    /// Peak-to-peak excursion of the tail tip across the heading, m.
+    pub tail_excursion: f64,
+    /// Positive work of the robot's servos over the cycle, J.
+    pub positive_work: f64,
+    /// Net work of the robot's servos over the cycle, J.
+    pub net_work: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct OpenCycle {
+    start: f64,
+    position: DVec3,
+    tail_min: f64,
+    tail_max: f64,
+    max_speed: f64,
+    speed_sum: f64,
+    samples: u64,
+    positive_work: f64,
+    net_work: f64,
+}
+
 /// Running metrics of a robot: on the robot's entity, updated every step.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
+#[derive(Component, Clone, Debug, PartialEq)]
 pub struct RobotMetrics {
+    /// How they are taken.
+    pub spec: MetricSpec,
     /// Root position at the start, m.
     pub start: DVec3,
     /// Forward: the root's initial x axis projected on the horizontal plane (unit), or the
     /// initial x axis itself if it points straight up or down.
     pub heading: DVec3,
+    /// Across: world z cross heading (unit, to the left).
+    pub across: DVec3,
     /// Root position now, m.
     pub position: DVec3,
     /// Length of the path the root travelled, m.
     pub path_length: f64,
     /// Highest root speed seen, m/s.
     pub max_speed: f64,
+    /// The tail tip: a link and a point in its frame (the rest body's rearmost point).
+    pub tail: (Entity, DVec3),
+    /// Positive work of every servo of the robot so far, J.
+    pub positive_work: f64,
+    /// Net work of every servo of the robot so far, J.
+    pub net_work: f64,
+    /// Whole cycles after settling.
+    pub cycles: Vec<CycleRecord>,
+    open: Option<OpenCycle>,
+}
+
+/// Power and work of a joint's servo: on the joint's entity.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct JointMetrics {
+    /// Power `tau qd` this step, W.
+    pub power: f64,
+    /// Integral of the positive part of the power, J.
+    pub positive_work: f64,
+    /// Integral of the power, J.
+    pub net_work: f64,
 }
 
 impl RobotMetrics {
-    /// Metrics of a robot starting at `start` facing `forward`.
+    /// Metrics of a robot starting at `start` facing `forward`, with its tail tip.
     #[must_use]
-    pub fn start(start: DVec3, forward: DVec3) -> Self {
+    pub fn start(start: DVec3, forward: DVec3, tail: (Entity, DVec3), spec: MetricSpec) -> Self {
         let horizontal = DVec3::new(forward.x, forward.y, 0.0);
         let heading = if horizontal.length() > 1e-9 { horizontal.normalize() } else { forward.normalize() };
-        Self { start, heading, position: start, path_length: 0.0, max_speed: 0.0 }
+        let across = DVec3::Z.cross(heading).try_normalize().unwrap_or(DVec3::Y);
+        Self {
+            spec,
+            start,
+            heading,
+            across,
+            position: start,
+            path_length: 0.0,
+            max_speed: 0.0,
+            tail,
+            positive_work: 0.0,
+            net_work: 0.0,
+            cycles: Vec::new(),
+            open: None,
+        }
+    }
+
+    fn advance(&mut self, t: f64, dt: f64, root: &LinkState, tail: DVec3) {
+        let position = root.position_f64();
+        let speed = root.linear_velocity.as_dvec3().length();
+        self.path_length += (position - self.position).length();
+        self.position = position;
+        self.max_speed = self.max_speed.max(speed);
+        let Some(period) = self.spec.period else { return };
+        if t + 0.5 * dt < self.spec.settling {
+            return;
+        }
+        let lateral = (tail - self.start).dot(self.across);
+        let open = self.open.get_or_insert(OpenCycle {
+            start: t,
+            position,
+            tail_min: lateral,
+            tail_max: lateral,
+            max_speed: speed,
+            speed_sum: 0.0,
+            samples: 0,
+            positive_work: self.positive_work,
+            net_work: self.net_work,
+        });
+        open.tail_min = open.tail_min.min(lateral);
+        open.tail_max = open.tail_max.max(lateral);
+        open.max_speed = open.max_speed.max(speed);
+        if t > open.start {
+            open.speed_sum += speed;
+            open.samples += 1;
+        }
+        if t + 0.5 * dt >= open.start + period {
+            let x_axis = root.rotation_f64() * DVec3::X;
+            let displacement = position - open.position;
+            self.cycles.push(CycleRecord {
+                index: self.cycles.len(),
+                start: open.start,
+                end: t,
+                surge: displacement.dot(self.heading),
+                heave: displacement.z,
+                max_speed: open.max_speed,
+                mean_speed: open.speed_sum / open.samples.max(1) as f64,
+                final_pitch_deg: x_axis.z.clamp(-1.0, 1.0).asin().to_degrees(),
+                final_yaw_deg: x_axis.dot(self.across).atan2(x_axis.dot(self.heading)).to_degrees(),
+                tail_excursion: open.tail_max - open.tail_min,
+                positive_work: self.positive_work - open.positive_work,
+                net_work: self.net_work - open.net_work,
+            });
+            self.open = Some(OpenCycle {
+                start: t,
+                position,
+                tail_min: lateral,
+                tail_max: lateral,
+                max_speed: speed,
+                speed_sum: 0.0,
+                samples: 0,
+                positive_work: self.positive_work,
+                net_work: self.net_work,
+            });
+        }
     }
 }
 
@@ -40,10 +195,21 @@ pub struct RobotSummary {
     pub morphology: String,
     /// Net displacement of the root projected on the initial heading, m.
     pub distance: f64,
-    /// `distance / time`, m/s.
-    pub mean_speed: f64,
-    /// Mean speed over the rest body length, 1/s.
+    /// Forward speed U: mean over whole cycles after settling, or `distance / time` for a robot
+    /// without a periodic gait (or before its first whole cycle), m/s.
+    pub forward_speed: f64,
+    /// Whole cycles counted in `forward_speed` (0: it is `distance / time`).
+    pub cycles: usize,
+    /// `U / L`, 1/s.
     pub body_lengths_per_second: f64,
+    /// Strouhal number `f A_pp / U` over the counted cycles.
+    pub strouhal: Option<f64>,
+    /// `A_pp / L`, the tail's mean peak-to-peak excursion over the body length.
+    pub amplitude_ratio: Option<f64>,
+    /// Mean positive servo power over the counted cycles (or the run), W.
+    pub mean_positive_power: f64,
+    /// Positive servo work per metre travelled over the counted cycles (or the run), J/m.
+    pub energy_per_metre: Option<f64>,
     /// Length of the root's path, m.
     pub path_length: f64,
     /// Highest root speed, m/s.
@@ -57,13 +223,30 @@ impl RobotMetrics {
     #[must_use]
     pub fn summary(&self, robot: &Robot, time: f64) -> RobotSummary {
         let distance = (self.position - self.start).dot(self.heading);
-        let mean_speed = if time > 0.0 { distance / time } else { 0.0 };
+        let n = self.cycles.len();
+        let (forward_speed, span, work, travelled) = if n > 0 {
+            let span: f64 = self.cycles.iter().map(|c| c.end - c.start).sum();
+            let surge: f64 = self.cycles.iter().map(|c| c.surge).sum();
+            (surge / span, span, self.cycles.iter().map(|c| c.positive_work).sum::<f64>(), surge)
+        } else {
+            (if time > 0.0 { distance / time } else { 0.0 }, time, self.positive_work, distance)
+        };
+        let excursion = (n > 0).then(|| self.cycles.iter().map(|c| c.tail_excursion).sum::<f64>() / n as f64);
+        let strouhal = match (self.spec.period, excursion) {
+            (Some(period), Some(a)) if forward_speed.abs() > 1e-12 => Some(a / (period * forward_speed)),
+            _ => None,
+        };
         RobotSummary {
             name: robot.name.clone(),
             morphology: robot.morphology.clone(),
             distance,
-            mean_speed,
-            body_lengths_per_second: mean_speed / robot.body_length,
+            forward_speed,
+            cycles: n,
+            body_lengths_per_second: forward_speed / robot.body_length,
+            strouhal,
+            amplitude_ratio: excursion.map(|a| a / robot.body_length),
+            mean_positive_power: if span > 0.0 { work / span } else { 0.0 },
+            energy_per_metre: (travelled.abs() > 1e-9).then(|| work / travelled.abs()),
             path_length: self.path_length,
             max_speed: self.max_speed,
             body_length: robot.body_length,
@@ -71,17 +254,36 @@ impl RobotMetrics {
     }
 }
 
-/// Measure: the root's position, path and top speed.
+/// Measure, first: every servo's power and work.
+pub fn accumulate_joint_work(clock: Res<SimClock>, mut joints: Query<(&JointState, &mut JointMetrics)>) {
+    for (state, mut metrics) in &mut joints {
+        let power = state.torque * state.rate;
+        metrics.power = power;
+        metrics.positive_work += power.max(0.0) * clock.dt;
+        metrics.net_work += power * clock.dt;
+    }
+}
+
+/// Measure: the root's position, path and top speed, the robot's servo work, and its cycles.
 pub fn accumulate_metrics(
-    _clock: Res<SimClock>,
+    clock: Res<SimClock>,
     mut robots: Query<(&Robot, &mut RobotMetrics)>,
     links: Query<&LinkState>,
+    joints: Query<&JointMetrics>,
 ) {
+    let (t, dt) = (clock.time(), clock.dt);
     for (robot, mut metrics) in &mut robots {
         let Ok(root) = links.get(robot.root) else { continue };
-        let position = root.position_f64();
-        metrics.path_length += (position - metrics.position).length();
-        metrics.position = position;
-        metrics.max_speed = metrics.max_speed.max(root.linear_velocity.as_dvec3().length());
+        let (positive, net) = robot
+            .joints
+            .iter()
+            .filter_map(|&j| joints.get(j).ok())
+            .fold((0.0, 0.0), |(p, n), m| (p + m.positive_work, n + m.net_work));
+        metrics.positive_work = positive;
+        metrics.net_work = net;
+        let (tail_link, tail_point) = metrics.tail;
+        let tail =
+            links.get(tail_link).map_or(root.position_f64(), |s| s.position_f64() + s.rotation_f64() * tail_point);
+        metrics.advance(t, dt, root, tail);
     }
 }

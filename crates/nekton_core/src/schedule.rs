@@ -72,6 +72,7 @@ pub fn build_schedule() -> Schedule {
             .chain()
             .in_set(StepSet::Sync),
     );
-    schedule.add_systems(measure::accumulate_metrics.in_set(StepSet::Measure));
+    schedule
+        .add_systems((measure::accumulate_joint_work, measure::accumulate_metrics).chain().in_set(StepSet::Measure));
     schedule
 }

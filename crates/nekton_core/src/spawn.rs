@@ -5,7 +5,7 @@ use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, L
 use crate::control::{Gait, RobotGait};
 use crate::error::SpawnError;
 use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, LinkWrench};
-use crate::measure::RobotMetrics;
+use crate::measure::{JointMetrics, MetricSpec, RobotMetrics};
 use bevy_ecs::prelude::{Entity, World};
 use glam::{DQuat, DVec3};
 use nekton_gait::PdGains;
@@ -110,6 +110,8 @@ pub struct RobotSpec {
     pub gait: Option<Gait>,
     /// Prescribed loads.
     pub loads: Vec<LoadSpec>,
+    /// How metrics are taken (`None`: settle three gait periods, cycles of the gait's period).
+    pub metrics: Option<MetricSpec>,
 }
 
 fn check_positive(link: &str, what: &'static str, value: f64) -> Result<(), SpawnError> {
@@ -159,11 +161,21 @@ fn tree_order(spec: &RobotSpec) -> Result<(Vec<Option<usize>>, Vec<usize>), Spaw
     Ok((parent_joint, order))
 }
 
-/// Rest length along the root's x axis: the extent of every link's bounding box projected on it.
-fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> f64 {
+/// Rest length along the root's x axis (the extent of every link's bounding box projected on it),
+/// and the tail tip: the rear end of the centre line of the link that reaches furthest back
+/// (its index and the point in its frame).
+fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> (f64, (usize, DVec3)) {
     let axis = spec.rotation * DVec3::X;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for (link, (position, rotation)) in spec.links.iter().zip(poses) {
+    let mut tail = (0, DVec3::ZERO);
+    let mut tail_along = f64::INFINITY;
+    for (index, (link, (position, rotation))) in spec.links.iter().zip(poses).enumerate() {
+        let tip = DVec3::new(-link.shape.half_extents().x, 0.0, 0.0);
+        let tip_along = (*position + *rotation * tip).dot(axis);
+        if tip_along < tail_along - 1e-12 {
+            tail_along = tip_along;
+            tail = (index, tip);
+        }
         let h = link.shape.half_extents();
         for corner in 0..8 {
             let sign = DVec3::new(
@@ -176,7 +188,7 @@ fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> f64 {
             hi = hi.max(along);
         }
     }
-    hi - lo
+    (hi - lo, tail)
 }
 
 /// Mass of a two-axis joint's intermediate link relative to its child's (and at least 1 mg): small
@@ -322,6 +334,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             },
             JointState::default(),
             JointTarget::default(),
+            JointMetrics::default(),
         ));
         joint_entities.push(link_entities[0]);
     }
@@ -354,6 +367,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             },
             JointState::default(),
             JointTarget::default(),
+            JointMetrics::default(),
         ));
         if let (Some(gains), JointKind::Revolute { .. }) = (joint.servo, kind) {
             entity.insert(JointServo(gains));
@@ -368,7 +382,10 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         .collect();
     world.resource_mut::<PhysicsBridge>().finish_robot(link_bodies[0].0, link_bodies);
 
-    let length = body_length(&spec, &poses);
+    let (length, (tail_link, tail_point)) = body_length(&spec, &poses);
+    let period = spec.gait.as_ref().and_then(Gait::period);
+    let metric_spec = spec.metrics.unwrap_or(MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period });
+    let tail = (link_entities[tail_link], tail_point);
     let dry_mass = spec.links.iter().map(|l| l.mass).sum();
     let heading = spec.rotation * DVec3::X;
     let mut robot_entity = world.entity_mut(robot);
@@ -382,7 +399,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             body_length: length,
             dry_mass,
         },
-        RobotMetrics::start(spec.position, heading),
+        RobotMetrics::start(spec.position, heading, tail, metric_spec),
     ));
     if let Some(gait) = spec.gait {
         robot_entity.insert(RobotGait(gait));

@@ -139,8 +139,19 @@ struct RobotEntry<'a> {
     loads: Vec<LoadEntry>,
     #[serde(default)]
     overrides: Vec<OverrideEntry>,
+    #[serde(default)]
+    metrics: Option<MetricsEntry>,
     #[serde(borrow)]
     params: &'a RawValue,
+}
+
+/// How a robot's metrics are taken: settling time (s) and cycle period (s; default the gait's).
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct MetricsEntry {
+    settling: f64,
+    #[serde(default)]
+    period: Option<f64>,
 }
 
 /// Coefficients of one link replaced after its morphology built it.
@@ -319,6 +330,7 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
             Some(g) => Some(g.check(&c)?),
             None => None,
         };
+        let gait_period = gait.as_ref().and_then(nekton_core::Gait::period);
         if gait.is_some() && body.joints.iter().all(|j| j.servo.is_none()) {
             return Err(c.error("gait", "the gait has no joint to drive: no joint of this robot has a servo"));
         }
@@ -351,6 +363,16 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
             joints: body.joints,
             gait,
             loads,
+            metrics: match entry.metrics {
+                Some(m) => Some(nekton_core::MetricSpec {
+                    settling: c.non_negative("metrics", m.settling)?,
+                    period: match m.period {
+                        Some(p) => Some(c.positive("metrics", p)?),
+                        None => gait_period,
+                    },
+                }),
+                None => None,
+            },
         });
     }
     Ok(LoadedScene { source: source.clone(), settings, duration, record_hz, robots, robot_locations })
