@@ -10,6 +10,8 @@
 //!
 //! Run with `cargo bench --bench step`; divan prints the time per step.
 
+#![allow(missing_docs)]
+
 use nekton::core::Engine;
 use nekton::scene::{MorphologyRegistry, SceneSource, load_scene_str};
 use rapier3d::prelude::{

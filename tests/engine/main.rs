@@ -1,5 +1,8 @@
 //! Nekton's integration tests: every check runs through the real path, scene file -> engine ->
-//! numbers. One test binary (a folder of modules) so that the engine is linked once.
+//! numbers. One test binary (a folder of modules) so that the engine is linked once. Tests print
+//! the numbers they measure (`cargo test -- --nocapture` shows them).
+
+#![allow(clippy::print_stdout, missing_docs)]
 
 mod support;
 

@@ -5,13 +5,15 @@ use crate::components::{JointServo, JointTarget, Robot};
 use crate::forces::LinkWrench;
 use crate::water::SimClock;
 use bevy_ecs::prelude::{Component, Entity, Query, Res};
-use nekton_gait::PhaseLagWave;
+use nekton_gait::{PhaseLagWave, Serpenoid};
 
 /// A gait that drives a robot's servoed joints.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Gait {
     /// Phase-lag undulation over the servoed joints, head to tail.
     PhaseLag(PhaseLagWave),
+    /// The serpenoid curve over the servoed joints, head to tail.
+    Serpenoid(Serpenoid),
 }
 
 impl Gait {
@@ -20,6 +22,7 @@ impl Gait {
     pub fn period(&self) -> Option<f64> {
         match self {
             Gait::PhaseLag(wave) => Some(1.0 / wave.frequency),
+            Gait::Serpenoid(curve) => Some(1.0 / curve.frequency),
         }
     }
 }
@@ -44,6 +47,7 @@ pub fn drive_gaits(
             let Ok(mut target) = targets.get_mut(entity) else { continue };
             let command = match &gait.0 {
                 Gait::PhaseLag(wave) => wave.command(i + 1, n, t),
+                Gait::Serpenoid(curve) => curve.command(i + 1, n, t),
             };
             target.angle = command.angle;
             target.rate = command.rate;

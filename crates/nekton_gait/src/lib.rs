@@ -1,14 +1,17 @@
 //! Pure gait kinematics and control laws for Nekton: no ECS, no rapier.
 //!
 //! - [`phase_lag`]: phase-lag undulation of a chain's joints (`PHYSICS.md` section 7).
+//! - [`serpenoid`]: Hirose's serpenoid curve as a joint gait.
 //! - [`servo`]: the PD joint servo law with a torque limit.
 //! - [`ramp`]: the smooth start that keeps targets from jumping at t = 0.
 
 pub mod phase_lag;
 pub mod ramp;
+pub mod serpenoid;
 pub mod servo;
 
 pub use phase_lag::{Envelope, PhaseLagWave};
+pub use serpenoid::Serpenoid;
 pub use servo::PdGains;
 
 /// A joint command: target angle (rad) and target rate (rad/s).

@@ -320,6 +320,21 @@ pub enum GaitSpec {
         #[serde(default)]
         ramp: Option<f64>,
     },
+    /// The serpenoid curve over the servoed joints, head to tail.
+    Serpenoid {
+        /// Winding angle alpha_0, degrees.
+        winding_deg: f64,
+        /// Waves on the body K.
+        waves: f64,
+        /// Frequency, Hz.
+        frequency: f64,
+        /// Offset, degrees.
+        #[serde(default)]
+        offset_deg: f64,
+        /// Smooth start, s (default one period).
+        #[serde(default)]
+        ramp: Option<f64>,
+    },
 }
 
 impl GaitSpec {
@@ -334,6 +349,19 @@ impl GaitSpec {
                     phase_lag: c.finite("gait.phase_lag_deg", phase_lag_deg)?.to_radians(),
                     offset: c.finite("gait.offset_deg", offset_deg)?.to_radians(),
                     envelope,
+                    ramp: match ramp {
+                        Some(r) => c.non_negative("gait.ramp", r)?,
+                        None => 1.0 / frequency,
+                    },
+                }))
+            }
+            GaitSpec::Serpenoid { winding_deg, waves, frequency, offset_deg, ramp } => {
+                let frequency = c.positive("gait.frequency", frequency)?;
+                Ok(Gait::Serpenoid(nekton_gait::Serpenoid {
+                    winding: c.finite("gait.winding_deg", winding_deg)?.to_radians(),
+                    waves: c.positive("gait.waves", waves)?,
+                    frequency,
+                    offset: c.finite("gait.offset_deg", offset_deg)?.to_radians(),
                     ramp: match ramp {
                         Some(r) => c.non_negative("gait.ramp", r)?,
                         None => 1.0 / frequency,

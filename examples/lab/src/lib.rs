@@ -1,0 +1,177 @@
+//! An example morphology that lives outside the engine's crates: `eel`, a chain of identical
+//! capsule segments with a servo at every joint and Kelasidi's slender-link drag. It shows what a
+//! lab writes to add a robot: parse its own parameters (errors keep their place in the scene file
+//! because the block arrives as raw RON), build a [`RobotBody`], and register it in its own
+//! binary (`src/main.rs`). Nothing in core or scene changes.
+//!
+//! ```ron
+//! (name: "eel", morphology: "eel",
+//!  gait: Serpenoid(winding_deg: 30.0, waves: 1.0, frequency: 1.0),
+//!  params: (segments: 8, segment_length: 0.08, radius: 0.012,
+//!           c_f: 0.03, c_d: 2.0,
+//!           servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.5)))
+//! ```
+
+use glam::DVec3;
+use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
+use nekton_hydro::Shape;
+use nekton_hydro::added_mass;
+use nekton_hydro::drag::SlenderDrag;
+use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError};
+use ron::value::RawValue;
+use serde::Deserialize;
+
+/// The `eel` morphology.
+pub struct Eel;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EelParams {
+    segments: usize,
+    segment_length: f64,
+    radius: f64,
+    #[serde(default = "neutral")]
+    density: f64,
+    c_f: f64,
+    c_d: f64,
+    servo: ServoParams,
+}
+
+fn neutral() -> f64 {
+    1000.0
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ServoParams {
+    stiffness: f64,
+    damping: f64,
+    max_torque: f64,
+}
+
+impl Morphology for Eel {
+    fn name(&self) -> &str {
+        "eel"
+    }
+
+    fn description(&self) -> &str {
+        "a chain of capsule segments with servos and slender-link drag (the lab example)"
+    }
+
+    fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
+        let p: EelParams = ctx.source.parse(params)?;
+        let invalid =
+            |key: &str, message: String| ctx.source.invalid(params, key, format!("{}.{key}", ctx.path), message);
+        if p.segments < 2 {
+            return Err(invalid("segments", format!("expected at least 2 segments, got {}", p.segments)));
+        }
+        for (key, value) in [("segment_length", p.segment_length), ("radius", p.radius), ("density", p.density)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(invalid(key, format!("expected a positive finite number, got {value}")));
+            }
+        }
+        if p.segment_length < 2.0 * p.radius {
+            return Err(invalid("segment_length", format!("expected at least 2 radius = {}", 2.0 * p.radius)));
+        }
+        let rho = ctx.water.density;
+        let shape = Shape::Capsule { radius: p.radius, length: p.segment_length };
+        let mass = p.density * shape.volume();
+        let half = 0.5 * p.segment_length;
+        let link = |i: usize| LinkSpec {
+            name: format!("s{}", i + 1),
+            shape,
+            mass,
+            inertia: shape.solid_inertia(mass),
+            volume: shape.volume(),
+            buoyancy_offset: DVec3::ZERO,
+            added_mass: added_mass::for_shape(rho, &shape),
+            added_mass_basis: "general-ellipsoid integrals on the enclosing ellipsoid".to_owned(),
+            drag: vec![DragLaw::Slender(SlenderDrag::for_link(rho, half, p.radius, p.radius, p.c_f, p.c_d))],
+            implicit_drag: false,
+        };
+        let servo = nekton_core::gait::PdGains {
+            stiffness: p.servo.stiffness,
+            damping: p.servo.damping,
+            max_torque: p.servo.max_torque,
+        };
+        let links: Vec<LinkSpec> = (0..p.segments).map(link).collect();
+        let joints = (1..p.segments)
+            .map(|i| JointSpec {
+                name: format!("j{i}"),
+                parent: i - 1,
+                child: i,
+                kind: JointKind::Revolute { axis: DVec3::Z },
+                parent_anchor: DVec3::new(-half, 0.0, 0.0),
+                child_anchor: DVec3::new(half, 0.0, 0.0),
+                servo: Some(servo),
+            })
+            .collect();
+        Ok(RobotBody { links, joints })
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::print_stdout)] // tests print the numbers they measure
+mod tests {
+    use super::*;
+    use nekton_scene::{MorphologyRegistry, SceneSource, load_scene_str};
+
+    const SCENE: &str = include_str!("../eel.ron");
+
+    fn registry() -> MorphologyRegistry {
+        let mut registry = MorphologyRegistry::with_builtins();
+        registry.register(Eel);
+        registry
+    }
+
+    fn settled_body_lengths_per_second(text: &str) -> f64 {
+        let scene = load_scene_str(SceneSource::new("eel.ron", text), &registry()).expect("valid");
+        let mut engine = scene.build_engine().expect("builds");
+        for _ in 0..8000 {
+            engine.step().expect("no divergence");
+        }
+        let summary = &engine.summaries()[0];
+        println!(
+            "eel: U = {} m/s, {} BL/s over {} cycles",
+            summary.forward_speed, summary.body_lengths_per_second, summary.cycles
+        );
+        assert!(summary.cycles >= 4, "whole cycles after settling: {}", summary.cycles);
+        summary.body_lengths_per_second
+    }
+
+    #[test]
+    fn an_eel_swims_against_its_body_wave() {
+        // A tail-ward wave with normal drag far above tangential drag pushes the body head first
+        // (+x, its initial heading); the same wave sent head-ward (a phase-lag gait with the
+        // serpenoid's amplitude 2 * 30 * sin(pi / 8) = 22.96 deg and lag -45 deg) pushes it tail
+        // first. The bound 0.05 body lengths per second is a tenth of what the serpenoid gives.
+        let forward = settled_body_lengths_per_second(SCENE);
+        assert!(forward > 0.05, "swims head first: {forward} BL/s");
+        let reversed = SCENE.replace(
+            "gait: Serpenoid(winding_deg: 30.0, waves: 1.0, frequency: 1.0)",
+            "gait: PhaseLag(amplitude_deg: 22.96, frequency: 1.0, phase_lag_deg: -45.0)",
+        );
+        assert_ne!(reversed, SCENE);
+        let backward = settled_body_lengths_per_second(&reversed);
+        assert!(backward < -0.05, "a head-ward wave swims tail first: {backward} BL/s");
+    }
+
+    #[test]
+    fn the_plugins_own_errors_are_located_in_the_scene_file() {
+        let text = SCENE.replace("segments: 8", "segmnets: 8");
+        let error = load_scene_str(SceneSource::new("eel.ron", text), &registry()).map(|_| ()).expect_err("rejected");
+        let shown = error.to_string();
+        let line = SCENE.lines().position(|l| l.contains("segments: 8")).expect("in the scene") + 1;
+        assert!(shown.starts_with(&format!("eel.ron:{line}:")), "{shown}");
+        assert!(shown.contains("segmnets"), "{shown}");
+    }
+
+    #[test]
+    fn without_registration_the_morphology_is_unknown() {
+        let error = load_scene_str(SceneSource::new("eel.ron", SCENE), &MorphologyRegistry::with_builtins())
+            .map(|_| ())
+            .expect_err("rejected")
+            .to_string();
+        assert!(error.contains("unknown morphology `eel`; registered: chain"), "{error}");
+    }
+}
