@@ -10,5 +10,6 @@ mod bad_input;
 
 mod closed_form;
 mod metrics;
+mod reactive;
 mod scenery;
 mod swimmer;

@@ -3,7 +3,7 @@
 use crate::bridge::{DivergenceReport, LinkBody, PhysicsBridge, PoolSpec};
 use crate::components::{Joint, JointState, JointTarget, Link, LinkState, Robot};
 use crate::error::{Divergence, EngineError, SpawnError};
-use crate::forces::{AddedMass, Buoyancy, Drag, DragLaw};
+use crate::forces::{AddedMass, Buoyancy, Drag, DragLaw, LinkWrench, TrailingEdge};
 use crate::measure::{CycleRecord, JointMetrics, RobotMetrics, RobotSummary};
 use crate::schedule::build_schedule;
 use crate::spawn::{RobotSpec, spawn_robot};
@@ -263,6 +263,16 @@ impl Engine {
         })
     }
 
+    /// The wrench on one link of one robot this step, with its per-model breakdown.
+    #[must_use]
+    pub fn link_wrench(&self, robot: &str, link: &str) -> Option<LinkWrench> {
+        let robot = self.find_robot(robot)?;
+        robot.links.iter().find_map(|&e| {
+            let l = self.world.get::<Link>(e)?;
+            (l.name == link).then(|| self.world.get::<LinkWrench>(e).copied().unwrap_or_default())
+        })
+    }
+
     /// The state of one joint of one robot (`mount` for the hinge of a mounted robot).
     #[must_use]
     pub fn joint_state(&self, robot: &str, joint: &str) -> Option<JointState> {
@@ -315,7 +325,10 @@ impl Engine {
                 let added = self.world.get::<AddedMass>(e);
                 let added_mass = added.map(|a| a.matrices).unwrap_or_default();
                 let added_mass_basis = added.map_or_else(|| "none".to_owned(), |a| a.basis.clone());
-                if added_mass != AddedMassMatrices::ZERO {
+                let prescribed = self.world.get::<crate::prescribed::PrescribedLink>(e).is_some();
+                if prescribed && added_mass != AddedMassMatrices::ZERO {
+                    force_models.push("added mass: the whole Kirchhoff force on the prescribed motion".to_owned());
+                } else if added_mass != AddedMassMatrices::ZERO {
                     force_models.push(if added_mass.anisotropic_rest() == DVec3::ZERO {
                         "added mass: isotropic, in rapier's mass".to_owned()
                     } else {
@@ -323,6 +336,16 @@ impl Engine {
                          velocity terms explicit"
                             .to_owned()
                     });
+                }
+                if let Some(edge) = self.world.get::<TrailingEdge>(e) {
+                    force_models.push(format!(
+                        "reactive: trailing-edge force, m = {:.6} kg/m at {:?} m",
+                        edge.added_mass_per_length,
+                        edge.tip.to_array()
+                    ));
+                }
+                if prescribed {
+                    force_models.push("motion prescribed (kinematic): forces are measured, not applied".to_owned());
                 }
                 reports.push(LinkReport {
                     robot: robot.name.clone(),

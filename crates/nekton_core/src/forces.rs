@@ -20,17 +20,20 @@ pub enum ForceModel {
     Actuator,
     /// Prescribed external loads.
     Applied,
+    /// Lighthill's trailing-edge force.
+    Reactive,
 }
 
 impl ForceModel {
     /// Every model, in accumulation order.
-    pub const ALL: [ForceModel; 6] = [
+    pub const ALL: [ForceModel; 7] = [
         ForceModel::Weight,
         ForceModel::Buoyancy,
         ForceModel::Drag,
         ForceModel::AddedMass,
         ForceModel::Actuator,
         ForceModel::Applied,
+        ForceModel::Reactive,
     ];
 
     /// A short lower-case name, used in entity paths and CSV headers.
@@ -43,6 +46,7 @@ impl ForceModel {
             ForceModel::AddedMass => "added_mass",
             ForceModel::Actuator => "actuator",
             ForceModel::Applied => "applied",
+            ForceModel::Reactive => "reactive",
         }
     }
 }
@@ -55,7 +59,7 @@ pub struct LinkWrench {
     /// Sum of every model's wrench.
     pub total: Wrench,
     /// Per-model entries, indexed as [`ForceModel::ALL`].
-    pub by_model: [Wrench; 6],
+    pub by_model: [Wrench; 7],
 }
 
 impl LinkWrench {
@@ -115,6 +119,16 @@ pub struct AddedMass {
     pub matrices: AddedMassMatrices,
     /// How they were obtained (method and basis).
     pub basis: String,
+}
+
+/// Lighthill's trailing-edge force on the link that ends the body (`PHYSICS.md` section 4):
+/// `F_TE = -m w u n + 1/2 m w^2 t` at the tip, `t` the link's x axis (head-ward), `n` its y axis.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct TrailingEdge {
+    /// Lateral added mass per unit length at the trailing edge, kg/m.
+    pub added_mass_per_length: f64,
+    /// The tip in the link's frame, m.
+    pub tip: DVec3,
 }
 
 /// A prescribed external load (world frame, at the centre of mass) acting on a link between two

@@ -5,13 +5,15 @@
 //! adds it. They run chained in a fixed order so that sums are deterministic.
 
 use crate::components::{Link, LinkState};
-use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench};
+use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench, TrailingEdge};
+use crate::prescribed::PrescribedLink;
 use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Query, Res};
 use glam::DVec3;
 use nekton_hydro::added_mass::kirchhoff_velocity_terms;
 use nekton_hydro::buoyancy::{buoyancy_wrench, weight_wrench};
 use nekton_hydro::drag::{implicit_drag_factor, stokes_wrench, strip_drag_wrench};
+use nekton_hydro::reactive::trailing_edge_force;
 use nekton_hydro::{BodyVelocity, Wrench};
 
 fn body_velocity(state: &LinkState, water: &Water) -> BodyVelocity {
@@ -89,16 +91,32 @@ fn implicit_factors(k: DVec3, v: DVec3, dt: f64, mass: DVec3) -> DVec3 {
 /// `-dM dv_b/dt - dM (omega x v)`; so the force added here is `-omega x (dM v) + dM (omega x v)`,
 /// which makes the sum Kirchhoff's. The isotropic part and the rotational added inertia are in
 /// rapier's mass properties, whose own gyroscopic term covers `omega x (M22 omega)`.
-pub fn compute_added_mass(water: Res<Water>, mut links: Query<(&AddedMass, &LinkState, &mut LinkWrench)>) {
-    for (added, state, mut wrench) in &mut links {
+pub fn compute_added_mass(
+    water: Res<Water>,
+    mut links: Query<(&AddedMass, &LinkState, &mut LinkWrench, Option<&PrescribedLink>)>,
+) {
+    for (added, state, mut wrench, prescribed) in &mut links {
+        let v = body_velocity(state, &water);
+        let rotation = state.rotation_f64();
+        if prescribed.is_some() {
+            // A link whose motion is prescribed is outside the dynamics: its whole Kirchhoff
+            // force, acceleration terms included, is computed from its known motion.
+            let m = added.matrices;
+            let acceleration = rotation.conjugate() * state.linear_acceleration.as_dvec3() - v.angular.cross(v.linear);
+            let angular_acceleration = rotation.conjugate() * state.angular_acceleration.as_dvec3();
+            let mut w = kirchhoff_velocity_terms(m.translational, m.rotational, v.linear, v.angular);
+            w.force -= m.translational * acceleration;
+            w.torque -= m.rotational * angular_acceleration;
+            wrench.add(ForceModel::AddedMass, w.rotated(rotation));
+            continue;
+        }
         let rest = added.matrices.anisotropic_rest();
         if rest == DVec3::ZERO {
             continue;
         }
-        let v = body_velocity(state, &water);
         let mut w = kirchhoff_velocity_terms(rest, DVec3::ZERO, v.linear, v.angular);
         w.force += rest * v.angular.cross(v.linear);
-        wrench.add(ForceModel::AddedMass, w.rotated(state.rotation_f64()));
+        wrench.add(ForceModel::AddedMass, w.rotated(rotation));
     }
 }
 
@@ -111,5 +129,18 @@ pub fn compute_applied_loads(clock: Res<SimClock>, mut links: Query<(&AppliedLoa
                 wrench.add(ForceModel::Applied, Wrench::new(force, torque));
             }
         }
+    }
+}
+
+/// Lighthill's trailing-edge force at the tip of the link that ends the body, from the tip's
+/// velocity relative to the water.
+pub fn compute_trailing_edge(water: Res<Water>, mut links: Query<(&TrailingEdge, &LinkState, &mut LinkWrench)>) {
+    for (edge, state, mut wrench) in &mut links {
+        let rotation = state.rotation_f64();
+        let offset = rotation * edge.tip;
+        let velocity =
+            state.linear_velocity.as_dvec3() + state.angular_velocity.as_dvec3().cross(offset) - water.current;
+        let force = trailing_edge_force(edge.added_mass_per_length, velocity, rotation * DVec3::X, rotation * DVec3::Y);
+        wrench.add(ForceModel::Reactive, Wrench::force_at(force, offset));
     }
 }

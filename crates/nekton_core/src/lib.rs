@@ -13,6 +13,7 @@ mod error;
 mod forces;
 mod hydro_systems;
 mod measure;
+mod prescribed;
 mod schedule;
 mod spawn;
 mod water;
@@ -22,8 +23,9 @@ pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link
 pub use control::{Gait, RobotGait};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};
 pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
-pub use forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench};
+pub use forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench, TrailingEdge};
 pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSummary};
+pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;
 pub use spawn::{JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
 pub use water::{SimClock, Water};

@@ -1,6 +1,6 @@
 //! The step schedule: seven chained sets (`DESIGN.md`, "The step").
 
-use crate::{bridge, control, hydro_systems as hydro, measure};
+use crate::{bridge, control, hydro_systems as hydro, measure, prescribed};
 use bevy_ecs::prelude::{IntoScheduleConfigs, Schedule, SystemSet};
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, ScheduleLabel};
 
@@ -57,15 +57,19 @@ pub fn build_schedule() -> Schedule {
             hydro::compute_drag,
             hydro::compute_added_mass,
             hydro::compute_applied_loads,
+            hydro::compute_trailing_edge,
         )
             .chain()
             .in_set(StepSet::Hydro),
     );
-    schedule.add_systems((bridge::push_wrenches, bridge::step_physics).chain().in_set(StepSet::Step));
+    schedule.add_systems(
+        (bridge::push_wrenches, bridge::drive_prescribed, bridge::step_physics).chain().in_set(StepSet::Step),
+    );
     schedule.add_systems(
         (
             bridge::record_added_mass,
             bridge::write_back_link_states,
+            prescribed::write_back_prescribed,
             bridge::write_back_joint_states,
             bridge::detect_divergence,
         )

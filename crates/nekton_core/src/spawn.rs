@@ -4,8 +4,9 @@ use crate::bridge::{BodySpec, LinkBody, PhysicsBridge};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 use crate::control::{Gait, RobotGait};
 use crate::error::SpawnError;
-use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, LinkWrench};
+use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, LinkWrench, TrailingEdge};
 use crate::measure::{JointMetrics, MetricSpec, RobotMetrics};
+use crate::prescribed::{PrescribedLink, PrescribedMotion};
 use bevy_ecs::prelude::{Entity, World};
 use glam::{DQuat, DVec3};
 use nekton_gait::PdGains;
@@ -26,6 +27,14 @@ pub enum Mount {
         axis: DVec3,
         /// Hinge point in the root link's frame, m.
         anchor: DVec3,
+    },
+    /// Every link's motion prescribed: towed at `speed` along the initial heading while `wave`
+    /// bends the body (see `prescribed.rs`); the joints only give the rest layout.
+    Prescribed {
+        /// Tow speed, m/s.
+        speed: f64,
+        /// The body wave.
+        wave: nekton_gait::BodyWave,
     },
 }
 
@@ -52,6 +61,9 @@ pub struct LinkSpec {
     pub drag: Vec<DragLaw>,
     /// Linearised implicit drag factor on (`PHYSICS.md` section 1).
     pub implicit_drag: bool,
+    /// Lateral added mass per unit length at the link's rear tip, kg/m, if the body ends there
+    /// (Lighthill's trailing-edge force).
+    pub trailing_edge: Option<f64>,
 }
 
 /// One joint of a robot spec, joining `child` to `parent` (indices into the links).
@@ -191,6 +203,17 @@ fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> (f64, (usize, DVec
     (hi - lo, tail)
 }
 
+/// The front-most point of the rest body along `axis`.
+fn front_along(spec: &RobotSpec, poses: &[(DVec3, DQuat)], axis: DVec3) -> f64 {
+    spec.links
+        .iter()
+        .zip(poses)
+        .map(|(link, (position, rotation))| {
+            (*position + *rotation * DVec3::new(link.shape.half_extents().x, 0.0, 0.0)).dot(axis)
+        })
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
 /// Mass of a two-axis joint's intermediate link relative to its child's (and at least 1 mg): small
 /// enough not to matter, large enough for rapier's f32 mass matrix.
 const STAGE_MASS_FRACTION: f64 = 1e-3;
@@ -217,6 +240,7 @@ fn expand_two_axis_joints(spec: &mut RobotSpec) {
             added_mass_basis: "none (a two-axis joint's intermediate link)".to_owned(),
             drag: Vec::new(),
             implicit_drag: false,
+            trailing_edge: None,
         });
         spec.joints.push(JointSpec {
             name: format!("{}.1", joint.name),
@@ -266,11 +290,28 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         poses[link] = (parent_position + rotation * joint.parent_anchor - rotation * joint.child_anchor, rotation);
     }
 
+    let axis = spec.rotation * DVec3::X;
+    let prescribed = match spec.mount {
+        Mount::Prescribed { speed, wave } => {
+            let front = front_along(&spec, &poses, axis);
+            let nose = spec.position + axis * (front - spec.position.dot(axis));
+            Some(PrescribedMotion { speed, wave, nose, rotation: spec.rotation })
+        }
+        _ => None,
+    };
     let robot = world.spawn_empty().id();
     let mut link_entities = Vec::with_capacity(spec.links.len());
     for (index, link) in spec.links.iter().enumerate() {
         let (position, rotation) = poses[index];
         let fixed = index == 0 && spec.mount == Mount::Fixed;
+        let xi = prescribed.map(|m| (m.nose - position).dot(axis));
+        let (position, rotation) = match (prescribed, xi) {
+            (Some(motion), Some(xi)) => {
+                let state = motion.state(xi, 0.0);
+                (state.position, state.rotation)
+            }
+            _ => (position, rotation),
+        };
         let handle = world.resource_mut::<PhysicsBridge>().insert_body(&BodySpec {
             position,
             rotation,
@@ -278,8 +319,12 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             inertia: link.inertia + link.added_mass.rotational,
             fixed,
             collider: contacts.then_some(link.shape),
+            kinematic: prescribed.is_some(),
         });
-        let state = LinkState { position: position.as_vec3(), rotation: rotation.as_quat(), ..LinkState::default() };
+        let state = match (prescribed, xi) {
+            (Some(motion), Some(xi)) => motion.state(xi, 0.0).into(),
+            _ => LinkState { position: position.as_vec3(), rotation: rotation.as_quat(), ..LinkState::default() },
+        };
         let mut entity = world.spawn((
             Link { robot, index, name: link.name.clone(), shape: link.shape, mass: link.mass, inertia: link.inertia },
             state,
@@ -303,6 +348,15 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             spec.loads.iter().filter(|l| l.link == index).map(|l| (l.force, l.torque, l.start, l.end)).collect();
         if !loads.is_empty() {
             entity.insert(AppliedLoad { loads });
+        }
+        if let Some(m) = link.trailing_edge {
+            entity.insert(TrailingEdge {
+                added_mass_per_length: m,
+                tip: DVec3::new(-link.shape.half_extents().x, 0.0, 0.0),
+            });
+        }
+        if let Some(xi) = xi {
+            entity.insert(PrescribedLink { xi });
         }
         link_entities.push(entity.id());
     }
@@ -338,7 +392,9 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         ));
         joint_entities.push(link_entities[0]);
     }
-    for joint in &spec.joints {
+    // A prescribed robot's links move on their own: its joints only gave the rest layout.
+    let joints: &[JointSpec] = if prescribed.is_some() { &[] } else { &spec.joints };
+    for joint in joints {
         let (parent, child) = (link_entities[joint.parent], link_entities[joint.child]);
         let parent_body = world.get::<LinkBody>(parent).expect("just spawned").0;
         let child_body = world.get::<LinkBody>(child).expect("just spawned").0;
@@ -375,15 +431,20 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         joint_entities.push(child);
     }
 
+    let handle_of_root = world.get::<LinkBody>(link_entities[0]).expect("just spawned").0;
     let link_bodies: Vec<_> = link_entities
         .iter()
         .zip(&spec.links)
         .map(|(&e, l)| (world.get::<LinkBody>(e).expect("just spawned").0, e, l.added_mass.anisotropic_rest()))
         .collect();
-    world.resource_mut::<PhysicsBridge>().finish_robot(link_bodies[0].0, link_bodies);
+    let link_bodies = if prescribed.is_some() { Vec::new() } else { link_bodies };
+    world.resource_mut::<PhysicsBridge>().finish_robot(handle_of_root, link_bodies);
 
     let (length, (tail_link, tail_point)) = body_length(&spec, &poses);
-    let period = spec.gait.as_ref().and_then(Gait::period);
+    let period = match spec.mount {
+        Mount::Prescribed { wave, .. } => Some(1.0 / wave.frequency),
+        _ => spec.gait.as_ref().and_then(Gait::period),
+    };
     let metric_spec = spec.metrics.unwrap_or(MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period });
     let tail = (link_entities[tail_link], tail_point);
     let dry_mass = spec.links.iter().map(|l| l.mass).sum();
@@ -403,6 +464,9 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     ));
     if let Some(gait) = spec.gait {
         robot_entity.insert(RobotGait(gait));
+    }
+    if let Some(motion) = prescribed {
+        robot_entity.insert(motion);
     }
     Ok(robot)
 }

@@ -13,6 +13,7 @@
 //!   implicit factor for stiff drag on light links.
 //! - [`added_mass`]: sphere, prolate spheroid (Lamb), general ellipsoid (quadrature), flat plate
 //!   and long cylinder by strip theory, and the Kirchhoff velocity terms with the Munk moment.
+//! - [`reactive`]: Lighthill's lateral added mass and trailing-edge force.
 //! - [`buoyancy`]: buoyancy at the centre of buoyancy and weight at the centre of mass.
 //! - [`shape`]: link geometry (volume, inertia, enclosing ellipsoid).
 
@@ -20,6 +21,7 @@ pub mod added_mass;
 pub mod buoyancy;
 pub mod drag;
 pub mod kinematics;
+pub mod reactive;
 pub mod shape;
 pub mod wrench;
 

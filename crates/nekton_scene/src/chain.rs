@@ -66,6 +66,18 @@ pub struct LinkEntry {
     /// Linearised implicit factor on the per-axis drag laws.
     #[serde(default)]
     pub implicit_drag: bool,
+    /// The body ends at this link's rear tip: Lighthill's trailing-edge force with the section
+    /// depth there, `(depth: s)`, m.
+    #[serde(default)]
+    pub trailing_edge: Option<TrailingEdgeSpec>,
+}
+
+/// The trailing edge of a body.
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TrailingEdgeSpec {
+    /// Full section depth at the tip, m.
+    pub depth: f64,
 }
 
 #[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
@@ -127,6 +139,12 @@ impl LinkEntry {
             added_mass_basis,
             drag,
             implicit_drag: self.implicit_drag,
+            trailing_edge: match self.trailing_edge {
+                Some(edge) => {
+                    Some(nekton_hydro::reactive::section_added_mass(rho, c.positive("trailing_edge", edge.depth)?))
+                }
+                None => None,
+            },
         })
     }
 }

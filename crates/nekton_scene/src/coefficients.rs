@@ -69,6 +69,22 @@ impl AddedMassSpec {
                 };
                 (added_mass::flat_plate(rho, chord, span, k), format!("flat-plate strip theory, k = {k:.4}"))
             }
+            AddedMassSpec::Lateral { depth, width } => {
+                for (i, v) in [depth.0, depth.1, width.0, width.1].into_iter().enumerate() {
+                    if !(v.is_finite() && v >= 0.0) {
+                        return Err(
+                            c.error("added_mass", format!("expected depths and widths >= 0, got {v} (entry {i})"))
+                        );
+                    }
+                }
+                (
+                    nekton_hydro::reactive::lateral_strip_added_mass(rho, shape.length(), depth, width),
+                    format!(
+                        "Lighthill's lateral added mass, depth {} -> {} m, width {} -> {} m",
+                        depth.0, depth.1, width.0, width.1
+                    ),
+                )
+            }
             AddedMassSpec::Explicit { translational, rotational } => {
                 let t = c.finite_vec("added_mass.translational", translational)?;
                 let r = c.finite_vec("added_mass.rotational", rotational)?;

@@ -325,6 +325,9 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
             MountSpec::Hinge { axis, anchor } => {
                 Mount::Hinge { axis: c.unit_vec("mount", axis)?, anchor: c.finite_vec("mount", anchor)? }
             }
+            MountSpec::Prescribed { speed, wave } => {
+                Mount::Prescribed { speed: c.finite("mount", speed)?, wave: wave.check(&c, "mount")? }
+            }
         };
         let gait = match &entry.gait {
             Some(g) => Some(g.check(&c)?),

@@ -210,6 +210,15 @@ pub enum AddedMassSpec {
         #[serde(default)]
         k: Option<f64>,
     },
+    /// Lighthill's lateral added mass (`pi/4 rho s^2` per unit length) by strips along the link:
+    /// section depth (across y motion) from front to back, and width (across z motion).
+    Lateral {
+        /// Depth at the front and at the back, m.
+        depth: (f64, f64),
+        /// Width at the front and at the back, m (default none).
+        #[serde(default)]
+        width: (f64, f64),
+    },
     /// Given diagonals (body frame): translational kg, rotational kg m^2.
     Explicit {
         /// Diagonal of M11, kg.
@@ -420,6 +429,46 @@ pub enum MountSpec {
         #[serde(default)]
         anchor: Vec3Spec,
     },
+    /// `Prescribed(speed: U, wave: (amplitude: H, wavelength: .., frequency: .., c1: .., c2: ..))`:
+    /// every link follows the wave while the body is towed at `U`.
+    Prescribed {
+        /// Tow speed, m/s.
+        speed: f64,
+        /// The body wave.
+        wave: WaveSpec,
+    },
+}
+
+/// A body wave `h = (H + c1 xi + c2 xi^2) sin(k xi - w t)`, xi from the nose.
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct WaveSpec {
+    /// Constant amplitude H, m.
+    #[serde(default)]
+    pub amplitude: f64,
+    /// Linear envelope coefficient.
+    #[serde(default)]
+    pub c1: f64,
+    /// Quadratic envelope coefficient, 1/m.
+    #[serde(default)]
+    pub c2: f64,
+    /// Wavelength, m.
+    pub wavelength: f64,
+    /// Frequency, Hz.
+    pub frequency: f64,
+}
+
+impl WaveSpec {
+    /// The checked wave.
+    pub fn check(&self, c: &Checker<'_>, key: &str) -> Result<nekton_gait::BodyWave, SceneError> {
+        Ok(nekton_gait::BodyWave {
+            amplitude: c.finite(key, self.amplitude)?,
+            c1: c.finite(key, self.c1)?,
+            c2: c.finite(key, self.c2)?,
+            wavelength: c.positive(key, self.wavelength)?,
+            frequency: c.positive(key, self.frequency)?,
+        })
+    }
 }
 
 /// A prescribed load, as written in a scene.

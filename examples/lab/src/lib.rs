@@ -88,6 +88,7 @@ impl Morphology for Eel {
             added_mass_basis: "general-ellipsoid integrals on the enclosing ellipsoid".to_owned(),
             drag: vec![DragLaw::Slender(SlenderDrag::for_link(rho, half, p.radius, p.radius, p.c_f, p.c_d))],
             implicit_drag: false,
+            trailing_edge: None,
         };
         let servo = nekton_core::gait::PdGains {
             stiffness: p.servo.stiffness,

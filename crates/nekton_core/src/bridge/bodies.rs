@@ -40,6 +40,8 @@ pub struct BodySpec {
     pub fixed: bool,
     /// Contact geometry, if contacts are on.
     pub collider: Option<nekton_hydro::Shape>,
+    /// Moved by a prescribed motion (a kinematic body).
+    pub kinematic: bool,
 }
 
 impl PhysicsBridge {
@@ -66,7 +68,13 @@ impl PhysicsBridge {
     /// massless collider when contacts are on.
     pub fn insert_body(&mut self, spec: &BodySpec) -> RigidBodyHandle {
         let pose = Pose::from_parts(spec.position.as_vec3(), spec.rotation.as_quat().normalize());
-        let builder = if spec.fixed { RigidBodyBuilder::fixed() } else { RigidBodyBuilder::dynamic() };
+        let builder = if spec.kinematic {
+            RigidBodyBuilder::kinematic_position_based()
+        } else if spec.fixed {
+            RigidBodyBuilder::fixed()
+        } else {
+            RigidBodyBuilder::dynamic()
+        };
         let props = MassProperties::new(Vec3::ZERO, spec.mass as f32, spec.inertia.as_vec3());
         let body = builder.pose(pose).additional_mass_properties(props).gravity_scale(0.0).can_sleep(false).build();
         let handle = self.world.insert_body(body);

@@ -117,3 +117,24 @@ pub(crate) fn detect_divergence(
         }
     }
 }
+
+/// Step, before rapier's: every prescribed link's pose at the end of the step, as rapier's next
+/// kinematic pose.
+pub(crate) fn drive_prescribed(
+    mut bridge: ResMut<PhysicsBridge>,
+    clock: Res<SimClock>,
+    robots: Query<&crate::prescribed::PrescribedMotion>,
+    links: Query<(&Link, &crate::prescribed::PrescribedLink, &LinkBody)>,
+) {
+    let t = clock.time() + clock.dt;
+    for (link, prescribed, body) in &links {
+        let Ok(motion) = robots.get(link.robot) else { continue };
+        let state = motion.state(prescribed.xi, t);
+        if let Some(rb) = bridge.world.bodies.get_mut(body.0) {
+            rb.set_next_kinematic_position(rapier3d::prelude::Pose::from_parts(
+                state.position.as_vec3(),
+                state.rotation.as_quat().normalize(),
+            ));
+        }
+    }
+}
