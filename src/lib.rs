@@ -5,10 +5,21 @@
 //! - [`gait`]: pure gait kinematics and control laws;
 //! - [`core`]: ECS components, the rapier bridge, the step schedule, the spawning API;
 //! - [`scene`]: RON scenes with located errors, the morphology registry, the `chain` morphology;
-//! - [`cli`]: the command line.
+//! - [`cli`]: the command line;
+//! - [`fish`]: the `fish` morphology plugin (plugins/nekton_fish).
 
 pub use nekton_cli as cli;
 pub use nekton_core as core;
 pub use nekton_gait as gait;
 pub use nekton_hydro as hydro;
 pub use nekton_scene as scene;
+
+pub use nekton_fish as fish;
+
+/// The shipped morphologies: the built-in `chain` and every plugin under plugins/.
+#[must_use]
+pub fn registry() -> nekton_scene::MorphologyRegistry {
+    let mut registry = nekton_scene::MorphologyRegistry::with_builtins();
+    registry.register(nekton_fish::Fish);
+    registry
+}

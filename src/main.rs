@@ -3,5 +3,5 @@
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    nekton::cli::main_with(nekton::scene::MorphologyRegistry::with_builtins())
+    nekton::cli::main_with(nekton::registry())
 }

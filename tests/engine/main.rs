@@ -10,6 +10,7 @@ mod bad_input;
 
 mod closed_form;
 mod metrics;
+mod paper000;
 mod reactive;
 mod scenery;
 mod swimmer;

@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests.
 
 use nekton::core::Engine;
-use nekton::scene::{LoadedScene, MorphologyRegistry, SceneError, SceneSource, load_scene, load_scene_str};
+use nekton::scene::{LoadedScene, SceneError, SceneSource, load_scene, load_scene_str};
 use std::path::PathBuf;
 
 /// The repository root.
@@ -12,13 +12,12 @@ pub fn root() -> PathBuf {
 /// Loads a scene file by its path relative to the repository root.
 pub fn scene(path: &str) -> LoadedScene {
     let full = root().join(path);
-    load_scene(&full.to_string_lossy(), &MorphologyRegistry::with_builtins())
-        .unwrap_or_else(|e| panic!("{path} should load: {e}"))
+    load_scene(&full.to_string_lossy(), &nekton::registry()).unwrap_or_else(|e| panic!("{path} should load: {e}"))
 }
 
 /// Loads scene text under a name; the error if it does not load.
 pub fn scene_text(name: &str, text: &str) -> Result<LoadedScene, SceneError> {
-    load_scene_str(SceneSource::new(name, text), &MorphologyRegistry::with_builtins())
+    load_scene_str(SceneSource::new(name, text), &nekton::registry())
 }
 
 /// An engine for a scene file.

@@ -5,7 +5,7 @@ use crate::components::{JointServo, JointTarget, Robot};
 use crate::forces::LinkWrench;
 use crate::water::SimClock;
 use bevy_ecs::prelude::{Component, Entity, Query, Res};
-use nekton_gait::{PhaseLagWave, Serpenoid};
+use nekton_gait::{BodyWave, Fitting, JointCommand, PhaseLagWave, Serpenoid, fit};
 
 /// A gait that drives a robot's servoed joints.
 #[derive(Clone, Debug, PartialEq)]
@@ -14,6 +14,19 @@ pub enum Gait {
     PhaseLag(PhaseLagWave),
     /// The serpenoid curve over the servoed joints, head to tail.
     Serpenoid(Serpenoid),
+    /// Lighthill's body wave fitted by rigid links at every instant, from the first joint
+    /// backward (the head is not driven).
+    BodyWave {
+        /// The wave, `xi` from the first joint.
+        wave: BodyWave,
+        /// Curve or rigid-body fitting.
+        fitting: Fitting,
+        /// Lengths of the links behind the first joint, from joint to joint and to the tail tip, m
+        /// (filled by the spawner from the rest layout when empty).
+        lengths: Vec<f64>,
+        /// Smooth start, s.
+        ramp: f64,
+    },
 }
 
 impl Gait {
@@ -23,6 +36,7 @@ impl Gait {
         match self {
             Gait::PhaseLag(wave) => Some(1.0 / wave.frequency),
             Gait::Serpenoid(curve) => Some(1.0 / curve.frequency),
+            Gait::BodyWave { wave, .. } => Some(1.0 / wave.frequency),
         }
     }
 }
@@ -43,16 +57,36 @@ pub fn drive_gaits(
     for (robot, gait) in &robots {
         let driven: Vec<Entity> = robot.joints.iter().copied().filter(|e| targets.contains(*e)).collect();
         let n = driven.len();
+        let fitted = match &gait.0 {
+            Gait::BodyWave { wave, fitting, lengths, ramp } => Some(fitted_commands(wave, *fitting, lengths, *ramp, t)),
+            _ => None,
+        };
         for (i, entity) in driven.into_iter().enumerate() {
             let Ok(mut target) = targets.get_mut(entity) else { continue };
-            let command = match &gait.0 {
-                Gait::PhaseLag(wave) => wave.command(i + 1, n, t),
-                Gait::Serpenoid(curve) => curve.command(i + 1, n, t),
+            let command = match (&gait.0, &fitted) {
+                (Gait::PhaseLag(wave), _) => wave.command(i + 1, n, t),
+                (Gait::Serpenoid(curve), _) => curve.command(i + 1, n, t),
+                (Gait::BodyWave { .. }, Some(commands)) => commands.get(i).copied().unwrap_or_default(),
+                (Gait::BodyWave { .. }, None) => JointCommand::default(),
             };
             target.angle = command.angle;
             target.rate = command.rate;
         }
     }
+}
+
+/// The fitted joint angles at `t` and their rates (a central difference over a thousandth of
+/// the period), times the smooth start.
+fn fitted_commands(wave: &BodyWave, fitting: Fitting, lengths: &[f64], ramp: f64, t: f64) -> Vec<JointCommand> {
+    let h = 1e-3 / wave.frequency;
+    let (now, before, after) =
+        (fit(wave, lengths, fitting, t), fit(wave, lengths, fitting, t - h), fit(wave, lengths, fitting, t + h));
+    let (s, ds) = nekton_gait::ramp::smoothstep(t, ramp);
+    now.angles
+        .iter()
+        .zip(before.angles.iter().zip(&after.angles))
+        .map(|(&a, (&b, &c))| JointCommand { angle: s * a, rate: s * (c - b) / (2.0 * h) + ds * a })
+        .collect()
 }
 
 /// Actuate, first: every link's wrench accumulator starts the step empty.

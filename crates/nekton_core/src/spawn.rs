@@ -122,7 +122,8 @@ pub struct RobotSpec {
     pub gait: Option<Gait>,
     /// Prescribed loads.
     pub loads: Vec<LoadSpec>,
-    /// How metrics are taken (`None`: settle three gait periods, cycles of the gait's period).
+    /// How metrics are taken (`None`: settle three gait periods; a `None` period in it: the
+    /// gait's).
     pub metrics: Option<MetricSpec>,
 }
 
@@ -201,6 +202,23 @@ fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> (f64, (usize, DVec
         }
     }
     (hi - lo, tail)
+}
+
+/// Distances between consecutive servoed joints at rest, and from the last to the tail tip: the
+/// link lengths a body-wave gait fits.
+fn servo_spacing(spec: &RobotSpec, poses: &[(DVec3, DQuat)], tail: (usize, DVec3)) -> Vec<f64> {
+    let mut points: Vec<DVec3> = spec
+        .joints
+        .iter()
+        .filter(|j| j.servo.is_some())
+        .map(|j| {
+            let (position, rotation) = poses[j.parent];
+            position + rotation * j.parent_anchor
+        })
+        .collect();
+    let (position, rotation) = poses[tail.0];
+    points.push(position + rotation * tail.1);
+    points.windows(2).map(|w| (w[1] - w[0]).length()).collect()
 }
 
 /// The front-most point of the rest body along `axis`.
@@ -441,11 +459,15 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     world.resource_mut::<PhysicsBridge>().finish_robot(handle_of_root, link_bodies);
 
     let (length, (tail_link, tail_point)) = body_length(&spec, &poses);
+    let servo_spacing = servo_spacing(&spec, &poses, (tail_link, tail_point));
     let period = match spec.mount {
         Mount::Prescribed { wave, .. } => Some(1.0 / wave.frequency),
         _ => spec.gait.as_ref().and_then(Gait::period),
     };
-    let metric_spec = spec.metrics.unwrap_or(MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period });
+    let metric_spec = match spec.metrics {
+        Some(m) => MetricSpec { settling: m.settling, period: m.period.or(period) },
+        None => MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period },
+    };
     let tail = (link_entities[tail_link], tail_point);
     let dry_mass = spec.links.iter().map(|l| l.mass).sum();
     let heading = spec.rotation * DVec3::X;
@@ -462,7 +484,12 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         },
         RobotMetrics::start(spec.position, heading, tail, metric_spec),
     ));
-    if let Some(gait) = spec.gait {
+    if let Some(mut gait) = spec.gait {
+        if let Gait::BodyWave { lengths, .. } = &mut gait
+            && lengths.is_empty()
+        {
+            *lengths = servo_spacing;
+        }
         robot_entity.insert(RobotGait(gait));
     }
     if let Some(motion) = prescribed {

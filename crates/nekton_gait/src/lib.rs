@@ -1,18 +1,21 @@
 //! Pure gait kinematics and control laws for Nekton: no ECS, no rapier.
 //!
 //! - [`body_wave`]: Lighthill's travelling body wave and its derivatives.
+//! - [`fitting`]: fitting rigid links to a body wave (curve and rigid-body fitting).
 //! - [`phase_lag`]: phase-lag undulation of a chain's joints (`PHYSICS.md` section 7).
 //! - [`serpenoid`]: Hirose's serpenoid curve as a joint gait.
 //! - [`servo`]: the PD joint servo law with a torque limit.
 //! - [`ramp`]: the smooth start that keeps targets from jumping at t = 0.
 
 pub mod body_wave;
+pub mod fitting;
 pub mod phase_lag;
 pub mod ramp;
 pub mod serpenoid;
 pub mod servo;
 
 pub use body_wave::{BodyWave, WaveState};
+pub use fitting::{FittedChain, Fitting, fit, mean_errors};
 pub use phase_lag::{Envelope, PhaseLagWave};
 pub use serpenoid::Serpenoid;
 pub use servo::PdGains;

@@ -333,7 +333,6 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
             Some(g) => Some(g.check(&c)?),
             None => None,
         };
-        let gait_period = gait.as_ref().and_then(nekton_core::Gait::period);
         if gait.is_some() && body.joints.iter().all(|j| j.servo.is_none()) {
             return Err(c.error("gait", "the gait has no joint to drive: no joint of this robot has a servo"));
         }
@@ -371,7 +370,7 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
                     settling: c.non_negative("metrics", m.settling)?,
                     period: match m.period {
                         Some(p) => Some(c.positive("metrics", p)?),
-                        None => gait_period,
+                        None => None,
                     },
                 }),
                 None => None,

@@ -329,6 +329,29 @@ pub enum GaitSpec {
         #[serde(default)]
         ramp: Option<f64>,
     },
+    /// Lighthill's body wave `(amplitude + c1 xi + c2 xi^2) sin(k xi - w t)`, xi from the first
+    /// joint, fitted by the servoed links at every instant.
+    BodyWave {
+        /// Constant amplitude H, m.
+        #[serde(default)]
+        amplitude: f64,
+        /// Linear envelope coefficient.
+        #[serde(default)]
+        c1: f64,
+        /// Quadratic envelope coefficient, 1/m.
+        #[serde(default)]
+        c2: f64,
+        /// Wavelength, m.
+        wavelength: f64,
+        /// Frequency, Hz.
+        frequency: f64,
+        /// Curve or rigid-body fitting.
+        #[serde(default)]
+        fitting: nekton_gait::Fitting,
+        /// Smooth start, s (default one period).
+        #[serde(default)]
+        ramp: Option<f64>,
+    },
     /// The serpenoid curve over the servoed joints, head to tail.
     Serpenoid {
         /// Winding angle alpha_0, degrees.
@@ -363,6 +386,18 @@ impl GaitSpec {
                         None => 1.0 / frequency,
                     },
                 }))
+            }
+            GaitSpec::BodyWave { amplitude, c1, c2, wavelength, frequency, fitting, ramp } => {
+                let wave = WaveSpec { amplitude, c1, c2, wavelength, frequency }.check(c, "gait")?;
+                Ok(Gait::BodyWave {
+                    wave,
+                    fitting,
+                    lengths: Vec::new(),
+                    ramp: match ramp {
+                        Some(r) => c.non_negative("gait.ramp", r)?,
+                        None => 1.0 / wave.frequency,
+                    },
+                })
             }
             GaitSpec::Serpenoid { winding_deg, waves, frequency, offset_deg, ramp } => {
                 let frequency = c.positive("gait.frequency", frequency)?;

@@ -1,0 +1,223 @@
+//! The `fish` morphology: an N-link body-caudal-fin swimmer (carangiform, anguilliform,
+//! thunniform) from its link lengths and masses, with a caudal fin at the end.
+//!
+//! ```ron
+//! (name: "fish", morphology: "fish", pose: (position: (0.0, 0.0, 0.5)),
+//!  gait: BodyWave(c1: 0.05, c2: 0.75, wavelength: 0.4, frequency: 1.0, fitting: RigidBody),
+//!  params: (
+//!      head: (length: 0.20, mass: 0.18, width: 0.04, depth: 0.08),
+//!      segments: [(length: 0.10, mass: 0.07, width: 0.03, depth: 0.06),
+//!                 (length: 0.07, mass: 0.03, width: 0.015, depth: 0.03)],
+//!      caudal_fin: (chord: 0.03, span: 0.08, thickness: 0.002, mass: 0.02),
+//!      drag: (axial: 0.2, normal: 1.0, fin_normal: 1.2, fin_in_plane: 0.02),
+//!      servo: (stiffness: 5.0, damping: 0.05, max_torque: 1.0),
+//!      buoyancy_offset: 0.01,
+//!  ))
+//! ```
+//!
+//! What it builds, head first, every link neutrally buoyant (volume = mass / rho: a robot fish is
+//! trimmed neutral) with the centroidal inertia of its shape, and its centre of buoyancy
+//! `buoyancy_offset` above its centre of mass (fins excepted; default 0), which is what keeps a
+//! body moving forward from pitching over under the Munk moment:
+//! - the head: an ellipsoid of the given length, width and depth, with its own added mass
+//!   (ellipsoid integrals) and quadratic drag: `axial` on its frontal area, `normal` on its side
+//!   areas;
+//! - each segment: an ellipsoid joined to the one ahead by a yaw joint with a servo, with
+//!   Lighthill's lateral added mass (`pi/4 rho depth^2` per unit length across, `pi/4 rho width^2`
+//!   for vertical motion) and the same drag;
+//! - the caudal fin: a vertical flat plate (chord along the body, span vertical) on a yaw joint
+//!   with a servo, with plate added mass (strip theory, Brennen's factor), quadratic drag
+//!   (`fin_normal` across it, `fin_in_plane` along it), and Lighthill's trailing-edge force at its
+//!   tip with `m = pi/4 rho span^2`.
+
+use glam::DVec3;
+use nekton_core::gait::PdGains;
+use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
+use nekton_hydro::drag::QuadraticDrag;
+use nekton_hydro::{Shape, added_mass, reactive};
+use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError};
+use ron::value::RawValue;
+use serde::Deserialize;
+
+/// The `fish` morphology.
+pub struct Fish;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FishParams {
+    head: Section,
+    segments: Vec<Section>,
+    caudal_fin: Fin,
+    drag: DragCoefficients,
+    servo: Servo,
+    #[serde(default)]
+    buoyancy_offset: f64,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct Section {
+    length: f64,
+    mass: f64,
+    width: f64,
+    depth: f64,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct Fin {
+    chord: f64,
+    span: f64,
+    #[serde(default = "thin")]
+    thickness: f64,
+    mass: f64,
+}
+
+fn thin() -> f64 {
+    0.002
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct DragCoefficients {
+    axial: f64,
+    normal: f64,
+    fin_normal: f64,
+    #[serde(default = "skin")]
+    fin_in_plane: f64,
+}
+
+fn skin() -> f64 {
+    0.02
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct Servo {
+    stiffness: f64,
+    damping: f64,
+    max_torque: f64,
+}
+
+fn positive(ctx: &MorphologyContext<'_>, raw: &RawValue, key: &str, path: &str, value: f64) -> Result<f64, SceneError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ctx.source.invalid(
+            raw,
+            key,
+            format!("{}.{path}", ctx.path),
+            format!("expected a positive finite number, got {value}"),
+        ))
+    }
+}
+
+impl Morphology for Fish {
+    fn name(&self) -> &str {
+        "fish"
+    }
+
+    fn description(&self) -> &str {
+        "N-link body-caudal-fin swimmer: head, segments on yaw servos, caudal fin with Lighthill's tail force"
+    }
+
+    fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
+        let p: FishParams = ctx.source.parse(params)?;
+        let rho = ctx.water.density;
+        let mut sections = vec![("head", "head".to_owned(), p.head)];
+        sections.extend(p.segments.iter().enumerate().map(|(i, s)| ("segments", format!("segments[{i}]"), *s)));
+        for (key, path, s) in &sections {
+            for (field, value) in [("length", s.length), ("mass", s.mass), ("width", s.width), ("depth", s.depth)] {
+                positive(ctx, params, key, &format!("{path}.{field}"), value)?;
+            }
+        }
+        let fin = p.caudal_fin;
+        for (field, value) in
+            [("chord", fin.chord), ("span", fin.span), ("thickness", fin.thickness), ("mass", fin.mass)]
+        {
+            positive(ctx, params, "caudal_fin", &format!("caudal_fin.{field}"), value)?;
+        }
+        let d = p.drag;
+        for (field, value) in
+            [("axial", d.axial), ("normal", d.normal), ("fin_normal", d.fin_normal), ("fin_in_plane", d.fin_in_plane)]
+        {
+            positive(ctx, params, "drag", &format!("drag.{field}"), value)?;
+        }
+        if !p.buoyancy_offset.is_finite() {
+            return Err(ctx.source.invalid(
+                params,
+                "buoyancy_offset",
+                format!("{}.buoyancy_offset", ctx.path),
+                "expected a finite number",
+            ));
+        }
+        let servo = PdGains { stiffness: p.servo.stiffness, damping: p.servo.damping, max_torque: p.servo.max_torque };
+        positive(ctx, params, "servo", "servo.max_torque", servo.max_torque)?;
+
+        let mut links = Vec::new();
+        for (i, (_, _, s)) in sections.iter().enumerate() {
+            let shape = Shape::Ellipsoid { semi_axes: DVec3::new(s.length, s.width, s.depth) * 0.5 };
+            let (added, basis) = if i == 0 {
+                (
+                    added_mass::for_shape(rho, &shape),
+                    "general-ellipsoid integrals on the displaced water (the head)".to_owned(),
+                )
+            } else {
+                (
+                    reactive::lateral_strip_added_mass(rho, s.length, (s.depth, s.depth), (s.width, s.width)),
+                    format!("Lighthill's lateral added mass, depth {} m, width {} m", s.depth, s.width),
+                )
+            };
+            let areas = shape.projected_areas();
+            links.push(LinkSpec {
+                name: if i == 0 { "head".to_owned() } else { format!("segment{i}") },
+                shape,
+                mass: s.mass,
+                inertia: shape.solid_inertia(s.mass),
+                volume: s.mass / rho,
+                buoyancy_offset: DVec3::new(0.0, 0.0, p.buoyancy_offset),
+                added_mass: added,
+                added_mass_basis: basis,
+                drag: vec![DragLaw::Quadratic(QuadraticDrag::from_coefficients(
+                    rho,
+                    DVec3::new(d.axial, d.normal, d.normal),
+                    areas,
+                ))],
+                implicit_drag: false,
+                trailing_edge: None,
+            });
+        }
+        let fin_shape = Shape::Plate { chord: fin.chord, span: fin.span, thickness: fin.thickness };
+        let k = added_mass::rectangular_plate_factor(fin.span / fin.chord);
+        links.push(LinkSpec {
+            name: "caudal_fin".to_owned(),
+            shape: fin_shape,
+            mass: fin.mass,
+            inertia: fin_shape.solid_inertia(fin.mass),
+            volume: fin.mass / rho,
+            buoyancy_offset: DVec3::ZERO,
+            added_mass: added_mass::flat_plate(rho, fin.chord, fin.span, k),
+            added_mass_basis: format!("flat-plate strip theory, k = {k:.4}"),
+            drag: vec![DragLaw::Quadratic(QuadraticDrag::from_coefficients(
+                rho,
+                DVec3::new(d.fin_in_plane, d.fin_normal, d.fin_in_plane),
+                fin_shape.projected_areas(),
+            ))],
+            implicit_drag: true,
+            trailing_edge: Some(reactive::section_added_mass(rho, fin.span)),
+        });
+        let half_lengths: Vec<f64> = links.iter().map(|l| l.shape.half_extents().x).collect();
+        let joints = (1..links.len())
+            .map(|i| JointSpec {
+                name: format!("j{i}"),
+                parent: i - 1,
+                child: i,
+                kind: JointKind::Revolute { axis: DVec3::Z },
+                parent_anchor: DVec3::new(-half_lengths[i - 1], 0.0, 0.0),
+                child_anchor: DVec3::new(half_lengths[i], 0.0, 0.0),
+                servo: Some(servo),
+            })
+            .collect();
+        Ok(RobotBody { links, joints })
+    }
+}
