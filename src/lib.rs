@@ -6,7 +6,8 @@
 //! - [`core`]: ECS components, the rapier bridge, the step schedule, the spawning API;
 //! - [`scene`]: RON scenes with located errors, the morphology registry, the `chain` morphology;
 //! - [`cli`]: the command line;
-//! - [`fish`]: the `fish` morphology plugin (plugins/nekton_fish).
+//! - [`fish`]: the `fish` morphology plugin (plugins/nekton_fish);
+//! - [`labriform`]: the `labriform` morphology plugin (plugins/nekton_labriform).
 
 pub use nekton_cli as cli;
 pub use nekton_core as core;
@@ -15,11 +16,13 @@ pub use nekton_hydro as hydro;
 pub use nekton_scene as scene;
 
 pub use nekton_fish as fish;
+pub use nekton_labriform as labriform;
 
 /// The shipped morphologies: the built-in `chain` and every plugin under plugins/.
 #[must_use]
 pub fn registry() -> nekton_scene::MorphologyRegistry {
     let mut registry = nekton_scene::MorphologyRegistry::with_builtins();
     registry.register(nekton_fish::Fish);
+    registry.register(nekton_labriform::Labriform);
     registry
 }

@@ -11,6 +11,7 @@ mod bad_input;
 mod closed_form;
 mod metrics;
 mod paper000;
+mod paper002;
 mod reactive;
 mod scenery;
 mod swimmer;

@@ -144,4 +144,6 @@ pub struct JointState {
     pub torque: f64,
     /// The servo was at its torque limit this step.
     pub saturated: bool,
+    /// Integral of the angle error, rad s (a PID servo's memory).
+    pub error_integral: f64,
 }

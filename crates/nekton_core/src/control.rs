@@ -5,7 +5,7 @@ use crate::components::{JointServo, JointTarget, Robot};
 use crate::forces::LinkWrench;
 use crate::water::SimClock;
 use bevy_ecs::prelude::{Component, Entity, Query, Res};
-use nekton_gait::{BodyWave, Fitting, JointCommand, PhaseLagWave, Serpenoid, fit};
+use nekton_gait::{BodyWave, Fitting, JointCommand, PhaseLagWave, RowingStroke, Serpenoid, fit};
 
 /// A gait that drives a robot's servoed joints.
 #[derive(Clone, Debug, PartialEq)]
@@ -14,6 +14,14 @@ pub enum Gait {
     PhaseLag(PhaseLagWave),
     /// The serpenoid curve over the servoed joints, head to tail.
     Serpenoid(Serpenoid),
+    /// A rowing stroke on every servoed joint; with `mirror`, every second joint (the right fin
+    /// of a pair) turns the other way.
+    Rowing {
+        /// The stroke.
+        stroke: RowingStroke,
+        /// Alternate the sign on every second joint.
+        mirror: bool,
+    },
     /// Lighthill's body wave fitted by rigid links at every instant, from the first joint
     /// backward (the head is not driven).
     BodyWave {
@@ -37,6 +45,7 @@ impl Gait {
             Gait::PhaseLag(wave) => Some(1.0 / wave.frequency),
             Gait::Serpenoid(curve) => Some(1.0 / curve.frequency),
             Gait::BodyWave { wave, .. } => Some(1.0 / wave.frequency),
+            Gait::Rowing { stroke, .. } => Some(1.0 / stroke.frequency),
         }
     }
 }
@@ -68,6 +77,10 @@ pub fn drive_gaits(
                 (Gait::Serpenoid(curve), _) => curve.command(i + 1, n, t),
                 (Gait::BodyWave { .. }, Some(commands)) => commands.get(i).copied().unwrap_or_default(),
                 (Gait::BodyWave { .. }, None) => JointCommand::default(),
+                (Gait::Rowing { stroke, mirror }, _) => {
+                    let c = stroke.command(t);
+                    if *mirror && i % 2 == 1 { JointCommand { angle: -c.angle, rate: -c.rate } } else { c }
+                }
             };
             target.angle = command.angle;
             target.rate = command.rate;

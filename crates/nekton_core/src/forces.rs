@@ -22,11 +22,13 @@ pub enum ForceModel {
     Applied,
     /// Lighthill's trailing-edge force.
     Reactive,
+    /// Blade-element fins (lift and drag of every strip).
+    Fin,
 }
 
 impl ForceModel {
     /// Every model, in accumulation order.
-    pub const ALL: [ForceModel; 7] = [
+    pub const ALL: [ForceModel; 8] = [
         ForceModel::Weight,
         ForceModel::Buoyancy,
         ForceModel::Drag,
@@ -34,6 +36,7 @@ impl ForceModel {
         ForceModel::Actuator,
         ForceModel::Applied,
         ForceModel::Reactive,
+        ForceModel::Fin,
     ];
 
     /// A short lower-case name, used in entity paths and CSV headers.
@@ -47,6 +50,7 @@ impl ForceModel {
             ForceModel::Actuator => "actuator",
             ForceModel::Applied => "applied",
             ForceModel::Reactive => "reactive",
+            ForceModel::Fin => "fin",
         }
     }
 }
@@ -59,7 +63,7 @@ pub struct LinkWrench {
     /// Sum of every model's wrench.
     pub total: Wrench,
     /// Per-model entries, indexed as [`ForceModel::ALL`].
-    pub by_model: [Wrench; 7],
+    pub by_model: [Wrench; 8],
 }
 
 impl LinkWrench {
@@ -130,6 +134,10 @@ pub struct TrailingEdge {
     /// The tip in the link's frame, m.
     pub tip: DVec3,
 }
+
+/// A blade-element fin on a link (`PHYSICS.md` section 3).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct Fin(pub nekton_hydro::fin::BladeFin);
 
 /// A prescribed external load (world frame, at the centre of mass) acting on a link between two
 /// times: for experiments and closed-form checks.

@@ -5,7 +5,7 @@
 //! adds it. They run chained in a fixed order so that sums are deterministic.
 
 use crate::components::{Link, LinkState};
-use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, ForceModel, LinkWrench, TrailingEdge};
+use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, ForceModel, LinkWrench, TrailingEdge};
 use crate::prescribed::PrescribedLink;
 use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Query, Res};
@@ -142,5 +142,14 @@ pub fn compute_trailing_edge(water: Res<Water>, mut links: Query<(&TrailingEdge,
             state.linear_velocity.as_dvec3() + state.angular_velocity.as_dvec3().cross(offset) - water.current;
         let force = trailing_edge_force(edge.added_mass_per_length, velocity, rotation * DVec3::X, rotation * DVec3::Y);
         wrench.add(ForceModel::Reactive, Wrench::force_at(force, offset));
+    }
+}
+
+/// Every blade-element fin's lift and drag, strip by strip, from the link's velocity relative to
+/// the water (its own rotation included).
+pub fn compute_fins(water: Res<Water>, mut links: Query<(&Fin, &LinkState, &mut LinkWrench)>) {
+    for (fin, state, mut wrench) in &mut links {
+        let v = body_velocity(state, &water);
+        wrench.add(ForceModel::Fin, fin.0.wrench(water.density, &v).rotated(state.rotation_f64()));
     }
 }

@@ -58,6 +58,7 @@ pub fn build_schedule() -> Schedule {
             hydro::compute_added_mass,
             hydro::compute_applied_loads,
             hydro::compute_trailing_edge,
+            hydro::compute_fins,
         )
             .chain()
             .in_set(StepSet::Hydro),

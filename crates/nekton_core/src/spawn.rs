@@ -4,7 +4,7 @@ use crate::bridge::{BodySpec, LinkBody, PhysicsBridge};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 use crate::control::{Gait, RobotGait};
 use crate::error::SpawnError;
-use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, LinkWrench, TrailingEdge};
+use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, LinkWrench, TrailingEdge};
 use crate::measure::{JointMetrics, MetricSpec, RobotMetrics};
 use crate::prescribed::{PrescribedLink, PrescribedMotion};
 use bevy_ecs::prelude::{Entity, World};
@@ -64,6 +64,8 @@ pub struct LinkSpec {
     /// Lateral added mass per unit length at the link's rear tip, kg/m, if the body ends there
     /// (Lighthill's trailing-edge force).
     pub trailing_edge: Option<f64>,
+    /// A blade-element fin on the link.
+    pub fin: Option<nekton_hydro::fin::BladeFin>,
 }
 
 /// One joint of a robot spec, joining `child` to `parent` (indices into the links).
@@ -259,6 +261,7 @@ fn expand_two_axis_joints(spec: &mut RobotSpec) {
             drag: Vec::new(),
             implicit_drag: false,
             trailing_edge: None,
+            fin: None,
         });
         spec.joints.push(JointSpec {
             name: format!("{}.1", joint.name),
@@ -375,6 +378,9 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         }
         if let Some(xi) = xi {
             entity.insert(PrescribedLink { xi });
+        }
+        if let Some(fin) = &link.fin {
+            entity.insert(Fin(fin.clone()));
         }
         link_entities.push(entity.id());
     }

@@ -5,18 +5,21 @@
 //! - [`phase_lag`]: phase-lag undulation of a chain's joints (`PHYSICS.md` section 7).
 //! - [`serpenoid`]: Hirose's serpenoid curve as a joint gait.
 //! - [`servo`]: the PD joint servo law with a torque limit.
+//! - [`rowing`]: the rowing stroke of a pectoral fin with power/recovery ratio.
 //! - [`ramp`]: the smooth start that keeps targets from jumping at t = 0.
 
 pub mod body_wave;
 pub mod fitting;
 pub mod phase_lag;
 pub mod ramp;
+pub mod rowing;
 pub mod serpenoid;
 pub mod servo;
 
 pub use body_wave::{BodyWave, WaveState};
 pub use fitting::{FittedChain, Fitting, fit, mean_errors};
 pub use phase_lag::{Envelope, PhaseLagWave};
+pub use rowing::RowingStroke;
 pub use serpenoid::Serpenoid;
 pub use servo::PdGains;
 

@@ -1,6 +1,6 @@
 //! The PD joint servo law.
 
-/// PD gains with a torque limit.
+/// PD (or PID) gains with a torque limit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PdGains {
     /// Proportional gain, N m/rad.
@@ -9,6 +9,9 @@ pub struct PdGains {
     pub damping: f64,
     /// Torque limit, N m (applied symmetrically).
     pub max_torque: f64,
+    /// Integral gain, N m/(rad s) (0: a PD servo). Its term `K_i integral (q* - q) dt` is held
+    /// within the torque limit (no wind-up).
+    pub integral: f64,
 }
 
 impl PdGains {
@@ -26,7 +29,7 @@ mod tests {
 
     #[test]
     fn pd_pulls_toward_the_target_and_saturates() {
-        let g = PdGains { stiffness: 2.0, damping: 0.1, max_torque: 0.5 };
+        let g = PdGains { stiffness: 2.0, damping: 0.1, max_torque: 0.5, integral: 0.0 };
         assert!((g.torque(0.0, 0.0, 0.1, 1.0) - 0.3).abs() < 1e-15);
         assert_eq!(g.torque(0.0, 0.0, 10.0, 0.0), 0.5);
         assert_eq!(g.torque(0.0, 0.0, -10.0, 0.0), -0.5);

@@ -14,12 +14,14 @@
 //! - [`added_mass`]: sphere, prolate spheroid (Lamb), general ellipsoid (quadrature), flat plate
 //!   and long cylinder by strip theory, and the Kirchhoff velocity terms with the Munk moment.
 //! - [`reactive`]: Lighthill's lateral added mass and trailing-edge force.
+//! - [`fin`]: blade-element fins with their coefficient laws and planforms.
 //! - [`buoyancy`]: buoyancy at the centre of buoyancy and weight at the centre of mass.
 //! - [`shape`]: link geometry (volume, inertia, enclosing ellipsoid).
 
 pub mod added_mass;
 pub mod buoyancy;
 pub mod drag;
+pub mod fin;
 pub mod kinematics;
 pub mod reactive;
 pub mod shape;

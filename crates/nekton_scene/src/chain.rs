@@ -18,10 +18,10 @@
 //! volume of the shape (0 for no buoyancy), buoyancy at the centre of mass, the shape's added
 //! mass, no drag.
 
-use crate::coefficients::drag_laws;
+use crate::coefficients::{build_fin, drag_laws};
 use crate::error::SceneError;
 use crate::morphology::{Morphology, MorphologyContext, RobotBody};
-use crate::values::{AddedMassSpec, Checker, DragSpec, ServoSpec, ShapeSpec, Vec3Spec};
+use crate::values::{AddedMassSpec, Checker, DragSpec, FinSpec, ServoSpec, ShapeSpec, Vec3Spec};
 use nekton_core::{JointKind, JointSpec, LinkSpec};
 use ron::value::RawValue;
 use serde::Deserialize;
@@ -70,6 +70,9 @@ pub struct LinkEntry {
     /// depth there, `(depth: s)`, m.
     #[serde(default)]
     pub trailing_edge: Option<TrailingEdgeSpec>,
+    /// A blade-element fin on the link.
+    #[serde(default)]
+    pub fin: Option<FinSpec>,
 }
 
 /// The trailing edge of a body.
@@ -143,6 +146,10 @@ impl LinkEntry {
                 Some(edge) => {
                     Some(nekton_hydro::reactive::section_added_mass(rho, c.positive("trailing_edge", edge.depth)?))
                 }
+                None => None,
+            },
+            fin: match &self.fin {
+                Some(fin) => Some(build_fin(fin, c)?),
                 None => None,
             },
         })

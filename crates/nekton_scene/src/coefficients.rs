@@ -150,3 +150,62 @@ fn drag_law(spec: &DragSpec, c: &Checker<'_>, i: usize, shape: &Shape, rho: f64)
         DragSpec::Stokes { radius } => DragLaw::Stokes(c.positive(&key, *radius)?),
     })
 }
+
+/// The blade-element fin of a link, checked: a positive finite outline with an area, unit span
+/// and normal axes at right angles, at least one strip, a table increasing in angle.
+pub fn build_fin(spec: &crate::values::FinSpec, c: &Checker<'_>) -> Result<nekton_hydro::fin::BladeFin, SceneError> {
+    use crate::values::{LawSpec, PlanformSpec};
+    use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
+    let planform = match &spec.planform {
+        PlanformSpec::Rectangle { span, chord } => {
+            Planform::Rectangle { span: c.positive("fin", *span)?, chord: c.positive("fin", *chord)? }
+        }
+        PlanformSpec::Trapezoid { span, root_chord, tip_chord } => Planform::Trapezoid {
+            span: c.positive("fin", *span)?,
+            root_chord: c.non_negative("fin", *root_chord)?,
+            tip_chord: c.non_negative("fin", *tip_chord)?,
+        },
+        PlanformSpec::Polygon { points } => {
+            if points.len() < 3 || points.iter().any(|p| !(p.0.is_finite() && p.1.is_finite())) {
+                return Err(c.error("fin", "expected a polygon of at least three finite points"));
+            }
+            Planform::Polygon(points.clone())
+        }
+    };
+    if spec.strips == 0 {
+        return Err(c.error("fin", "expected at least one strip"));
+    }
+    let area = planform.area(spec.strips.max(100));
+    if area.is_nan() || area <= 1e-12 {
+        return Err(c.error("fin", format!("the fin has zero area ({area} m^2): expected a positive span and chord")));
+    }
+    let span_axis = c.unit_vec("fin", spec.span_axis)?;
+    let normal = c.unit_vec("fin", spec.normal)?;
+    if span_axis.dot(normal).abs() > 1e-6 {
+        return Err(c.error("fin", "expected the fin's normal at right angles to its span axis"));
+    }
+    let law = match &spec.law {
+        LawSpec::FlatPlate { cn_max, cd0 } => {
+            CoefficientLaw::FlatPlate { cn_max: c.positive("fin", *cn_max)?, cd0: c.non_negative("fin", *cd0)? }
+        }
+        LawSpec::ThinAirfoil { aspect_ratio, cd0, oswald, stall_deg, cn_max } => CoefficientLaw::ThinAirfoil {
+            aspect_ratio: c.positive("fin", *aspect_ratio)?,
+            cd0: c.non_negative("fin", *cd0)?,
+            oswald: c.positive("fin", *oswald)?,
+            stall: c.positive("fin", *stall_deg)?.to_radians(),
+            cn_max: c.positive("fin", *cn_max)?,
+        },
+        LawSpec::Labriform => CoefficientLaw::Labriform,
+        LawSpec::LabriformAsPrinted => CoefficientLaw::LabriformAsPrinted,
+        LawSpec::Table { rows } => {
+            if rows.is_empty()
+                || rows.windows(2).any(|w| w[1].0 <= w[0].0)
+                || rows.iter().any(|r| !r.1.is_finite() || !r.2.is_finite())
+            {
+                return Err(c.error("fin", "expected a table of finite rows strictly increasing in angle"));
+            }
+            CoefficientLaw::Table(rows.iter().map(|r| (r.0.to_radians(), r.1, r.2)).collect())
+        }
+    };
+    Ok(BladeFin::new(&planform, c.finite_vec("fin", spec.root)?, span_axis, normal, law, spec.strips))
+}

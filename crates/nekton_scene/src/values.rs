@@ -294,6 +294,9 @@ pub struct ServoSpec {
     pub damping: f64,
     /// Torque limit, N m.
     pub max_torque: f64,
+    /// Integral gain, N m/(rad s) (default 0: a PD servo).
+    #[serde(default)]
+    pub integral: f64,
 }
 
 impl ServoSpec {
@@ -303,6 +306,7 @@ impl ServoSpec {
             stiffness: c.non_negative("servo.stiffness", self.stiffness)?,
             damping: c.non_negative("servo.damping", self.damping)?,
             max_torque: c.positive("servo.max_torque", self.max_torque)?,
+            integral: c.non_negative("servo.integral", self.integral)?,
         })
     }
 }
@@ -352,6 +356,22 @@ pub enum GaitSpec {
         #[serde(default)]
         ramp: Option<f64>,
     },
+    /// `Rowing(amplitude_deg: .., frequency: .., ratio: R_F, start_deg: .., mirror: true)`: a
+    /// rowing stroke on every servoed joint; `mirror` turns every second one the other way.
+    Rowing {
+        /// Amplitude, degrees.
+        amplitude_deg: f64,
+        /// Stroke frequency, Hz.
+        frequency: f64,
+        /// Power/recovery speed ratio R_F.
+        ratio: f64,
+        /// Start angle ahead of the joint's zero, degrees.
+        #[serde(default)]
+        start_deg: f64,
+        /// Mirror every second joint.
+        #[serde(default)]
+        mirror: bool,
+    },
     /// The serpenoid curve over the servoed joints, head to tail.
     Serpenoid {
         /// Winding angle alpha_0, degrees.
@@ -397,6 +417,20 @@ impl GaitSpec {
                         Some(r) => c.non_negative("gait.ramp", r)?,
                         None => 1.0 / wave.frequency,
                     },
+                })
+            }
+            GaitSpec::Rowing { amplitude_deg, frequency, ratio, start_deg, mirror } => {
+                let ratio = c.positive("gait.ratio", ratio).map_err(|_| {
+                    c.error("gait.ratio", format!("expected a power/recovery ratio R_F > 0, got {ratio}"))
+                })?;
+                Ok(Gait::Rowing {
+                    stroke: nekton_gait::RowingStroke {
+                        amplitude: c.finite("gait.amplitude_deg", amplitude_deg)?.to_radians(),
+                        frequency: c.positive("gait.frequency", frequency)?,
+                        ratio,
+                        start: c.finite("gait.start_deg", start_deg)?.to_radians(),
+                    },
+                    mirror,
                 })
             }
             GaitSpec::Serpenoid { winding_deg, waves, frequency, offset_deg, ramp } => {
@@ -524,4 +558,96 @@ pub struct LoadEntry {
     /// Off from, s (default: never).
     #[serde(default)]
     pub end: Option<f64>,
+}
+
+/// A blade-element fin on a link, as written in a scene.
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct FinSpec {
+    /// Outline.
+    pub planform: PlanformSpec,
+    /// Root point in the link's frame, relative to its centre of mass, m.
+    #[serde(default)]
+    pub root: Vec3Spec,
+    /// Span direction, link frame.
+    pub span_axis: Vec3Spec,
+    /// Normal of the fin's plane, link frame (perpendicular to the span).
+    pub normal: Vec3Spec,
+    /// Coefficient law.
+    pub law: LawSpec,
+    /// Strips along the span (default 10).
+    #[serde(default = "ten")]
+    pub strips: usize,
+}
+
+fn ten() -> usize {
+    10
+}
+
+/// A fin's outline.
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum PlanformSpec {
+    /// `Rectangle(span: .., chord: ..)`, m.
+    Rectangle {
+        /// Span, m.
+        span: f64,
+        /// Chord, m.
+        chord: f64,
+    },
+    /// `Trapezoid(span: .., root_chord: .., tip_chord: ..)`, m.
+    Trapezoid {
+        /// Span, m.
+        span: f64,
+        /// Root chord, m.
+        root_chord: f64,
+        /// Tip chord, m.
+        tip_chord: f64,
+    },
+    /// `Polygon(points: [(s, c), ...])`: along the span from the root, along the chord, m.
+    Polygon {
+        /// Vertices.
+        points: Vec<(f64, f64)>,
+    },
+}
+
+/// A fin's coefficient law.
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum LawSpec {
+    /// `FlatPlate(cn_max: .., cd0: ..)`.
+    FlatPlate {
+        /// Peak normal-force coefficient.
+        cn_max: f64,
+        /// Drag at zero incidence.
+        #[serde(default)]
+        cd0: f64,
+    },
+    /// `ThinAirfoil(aspect_ratio: .., cd0: .., oswald: .., stall_deg: .., cn_max: ..)`.
+    ThinAirfoil {
+        /// Aspect ratio.
+        aspect_ratio: f64,
+        /// Drag at zero lift.
+        cd0: f64,
+        /// Oswald efficiency (default 0.9).
+        #[serde(default = "oswald")]
+        oswald: f64,
+        /// Stall angle, degrees.
+        stall_deg: f64,
+        /// Past stall: the plate law's peak normal-force coefficient.
+        cn_max: f64,
+    },
+    /// Paper 002's law read as Deng's normal/tangential fit.
+    Labriform,
+    /// Paper 002's eq. 21 as printed (for comparison only).
+    LabriformAsPrinted,
+    /// `Table(rows: [(alpha_deg, C_L, C_D), ...])`, alpha increasing.
+    Table {
+        /// Rows.
+        rows: Vec<(f64, f64, f64)>,
+    },
+}
+
+fn oswald() -> f64 {
+    0.9
 }

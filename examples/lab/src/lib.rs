@@ -89,11 +89,13 @@ impl Morphology for Eel {
             drag: vec![DragLaw::Slender(SlenderDrag::for_link(rho, half, p.radius, p.radius, p.c_f, p.c_d))],
             implicit_drag: false,
             trailing_edge: None,
+            fin: None,
         };
         let servo = nekton_core::gait::PdGains {
             stiffness: p.servo.stiffness,
             damping: p.servo.damping,
             max_torque: p.servo.max_torque,
+            integral: 0.0,
         };
         let links: Vec<LinkSpec> = (0..p.segments).map(link).collect();
         let joints = (1..p.segments)

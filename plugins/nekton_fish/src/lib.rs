@@ -151,7 +151,12 @@ impl Morphology for Fish {
                 "expected a finite number",
             ));
         }
-        let servo = PdGains { stiffness: p.servo.stiffness, damping: p.servo.damping, max_torque: p.servo.max_torque };
+        let servo = PdGains {
+            stiffness: p.servo.stiffness,
+            damping: p.servo.damping,
+            max_torque: p.servo.max_torque,
+            integral: 0.0,
+        };
         positive(ctx, params, "servo", "servo.max_torque", servo.max_torque)?;
 
         let mut links = Vec::new();
@@ -185,6 +190,7 @@ impl Morphology for Fish {
                 ))],
                 implicit_drag: false,
                 trailing_edge: None,
+                fin: None,
             });
         }
         let fin_shape = Shape::Plate { chord: fin.chord, span: fin.span, thickness: fin.thickness };
@@ -205,6 +211,7 @@ impl Morphology for Fish {
             ))],
             implicit_drag: true,
             trailing_edge: Some(reactive::section_added_mass(rho, fin.span)),
+            fin: None,
         });
         let half_lengths: Vec<f64> = links.iter().map(|l| l.shape.half_extents().x).collect();
         let joints = (1..links.len())

@@ -9,7 +9,7 @@
 //! predicted from the state at the start of the step exceeds it, the servo applies the clamped
 //! torque explicitly for that step, which is exact for a saturated servo (its torque is constant).
 //! The torque reported is the one rapier applied: `K_p (q* - q_1) + K_d (qd* - qd_1) + tau_ff` at
-//! the end-of-step state, or the clamped value.
+//! the end-of-step state, or the clamped value. A PID servo's integral term is explicit.
 
 use super::bodies::{LinkBody, PhysicsBridge};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, LinkState};
@@ -46,23 +46,33 @@ fn world_axis(joint: &Joint, states: &Query<&LinkState>) -> Option<DVec3> {
 /// Actuate: every servo's spring, damping and explicit torque for this step.
 pub(crate) fn push_servos(
     mut bridge: ResMut<PhysicsBridge>,
+    clock: bevy_ecs::prelude::Res<crate::water::SimClock>,
     mut joints: Query<(Entity, &Joint, &LinkBody, &JointServo, &JointTarget, &mut JointState)>,
     states: Query<&LinkState>,
     mut wrenches: Query<&mut LinkWrench>,
 ) {
     let world = &mut bridge.world;
+    let dt = clock.dt;
     for (child, joint, body, servo, target, mut state) in &mut joints {
         let Some(axis) = world_axis(joint, &states) else { continue };
         let Some(link) = world.multibody_joints.rigid_body_link(body.0).copied() else { continue };
         let Some(multibody) = world.multibody_joints.get_multibody_mut(link.multibody) else { continue };
         let gains = servo.0;
-        let predicted =
-            gains.stiffness * (target.angle - state.angle) + gains.damping * (target.rate - state.rate) + target.torque;
+        // The integral term is explicit (it changes slowly) and held within the torque limit.
+        if gains.integral > 0.0 {
+            let limit = gains.max_torque / gains.integral;
+            state.error_integral = (state.error_integral + (target.angle - state.angle) * dt).clamp(-limit, limit);
+        }
+        let integral = gains.integral * state.error_integral;
+        let predicted = gains.stiffness * (target.angle - state.angle)
+            + gains.damping * (target.rate - state.rate)
+            + integral
+            + target.torque;
         let saturated = predicted.abs() > gains.max_torque;
         let explicit = if saturated {
             predicted.clamp(-gains.max_torque, gains.max_torque)
         } else {
-            gains.damping * target.rate + target.torque
+            gains.damping * target.rate + integral + target.torque
         };
         let Some(mb_link) = multibody.link(link.id) else { continue };
         let dof = mb_link.assembly_id();

@@ -1,0 +1,238 @@
+//! The `labriform` morphology: a body propelled by two rowing pectoral fins (paper 002's robot).
+//!
+//! ```ron
+//! (name: "rower", morphology: "labriform",
+//!  gait: Rowing(amplitude_deg: 100.0, frequency: 1.515, ratio: 3.0, start_deg: 50.0, mirror: true),
+//!  params: (
+//!      body: (length: 0.185, width: 0.06, mass: 0.65, axial_cd: 0.2, normal_cd: 1.0,
+//!             yaw_damping: 1.52e-3, buoyancy_offset: 0.005),
+//!      fin: (span: 0.05, area: 8.31e-4, mass: 0.00282, thickness: 0.002,
+//!            mount: (0.04, 0.03, 0.0), law: Labriform, strips: 10),
+//!      servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.3, integral: 2.0),
+//!  ))
+//! ```
+//!
+//! What it builds:
+//! - the body, a prolate spheroid of the given length and width, neutrally buoyant (volume =
+//!   mass / rho; paper 002's 0.65 kg robot displaces only 0.349 kg as its spheroid, and its model
+//!   is planar and neutral), with the added mass paper 002 uses (Lamb's factors on the body's own
+//!   mass and I_z, its eqs. 27-29), quadratic drag (`axial_cd` on the frontal area, `normal_cd`
+//!   on the side areas), the paper's yaw moment `M_D = -C_M r |r|` (`yaw_damping` = C_M), and its
+//!   centre of buoyancy `buoyancy_offset` above its centre of mass;
+//! - two fins, `fin_left` and `fin_right` (in that joint order: a mirrored gait turns the right
+//!   one the other way), each a thin vertical plate whose span points out of the body's side from
+//!   its root at `mount` (y mirrored for the right fin), on a servoed joint about the body's
+//!   vertical axis at the root; each with rectangular blade elements of the given span and area
+//!   and coefficient law, and flat-plate added mass normal to it (strip theory, Brennen's
+//!   factor). The fin's concavity lives in its law (paper 002's is Deng's fit to a revolving
+//!   wing).
+
+use glam::DVec3;
+use nekton_core::gait::PdGains;
+use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
+use nekton_hydro::added_mass::{LambFactors, rectangular_plate_factor};
+use nekton_hydro::drag::QuadraticDrag;
+use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
+use nekton_hydro::{AddedMassMatrices, Shape};
+use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError};
+use ron::value::RawValue;
+use serde::Deserialize;
+use std::f64::consts::PI;
+
+/// The `labriform` morphology.
+pub struct Labriform;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Params {
+    body: Body,
+    fin: FinParams,
+    servo: Servo,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Body {
+    length: f64,
+    width: f64,
+    mass: f64,
+    axial_cd: f64,
+    normal_cd: f64,
+    #[serde(default)]
+    yaw_damping: f64,
+    #[serde(default)]
+    buoyancy_offset: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FinParams {
+    span: f64,
+    area: f64,
+    mass: f64,
+    #[serde(default = "thin")]
+    thickness: f64,
+    mount: (f64, f64, f64),
+    law: Law,
+    #[serde(default = "ten")]
+    strips: usize,
+}
+
+fn thin() -> f64 {
+    0.002
+}
+fn ten() -> usize {
+    10
+}
+
+#[derive(Deserialize, Clone, Copy)]
+enum Law {
+    Labriform,
+    LabriformAsPrinted,
+    FlatPlate,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Servo {
+    stiffness: f64,
+    damping: f64,
+    max_torque: f64,
+    #[serde(default)]
+    integral: f64,
+}
+
+impl Morphology for Labriform {
+    fn name(&self) -> &str {
+        "labriform"
+    }
+
+    fn description(&self) -> &str {
+        "a spheroidal body rowed by two pectoral fins on servos (paper 002)"
+    }
+
+    fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
+        let p: Params = ctx.source.parse(params)?;
+        let check = |key: &str, field: &str, value: f64| -> Result<f64, SceneError> {
+            if value.is_finite() && value > 0.0 {
+                Ok(value)
+            } else {
+                Err(ctx.source.invalid(
+                    params,
+                    key,
+                    format!("{}.{key}.{field}", ctx.path),
+                    format!("expected a positive finite number, got {value}"),
+                ))
+            }
+        };
+        let b = &p.body;
+        for (field, value) in [
+            ("length", b.length),
+            ("width", b.width),
+            ("mass", b.mass),
+            ("axial_cd", b.axial_cd),
+            ("normal_cd", b.normal_cd),
+        ] {
+            check("body", field, value)?;
+        }
+        let f = &p.fin;
+        for (field, value) in [("span", f.span), ("area", f.area), ("mass", f.mass), ("thickness", f.thickness)] {
+            check("fin", field, value)?;
+        }
+        if f.strips == 0 {
+            return Err(ctx.source.invalid(
+                params,
+                "fin",
+                format!("{}.fin.strips", ctx.path),
+                "expected at least one strip",
+            ));
+        }
+        check("servo", "max_torque", p.servo.max_torque)?;
+        let rho = ctx.water.density;
+
+        let (a, r) = (0.5 * b.length, 0.5 * b.width);
+        let body_shape = Shape::Ellipsoid { semi_axes: DVec3::new(a, r, r) };
+        let inertia = body_shape.solid_inertia(b.mass);
+        let mut drag = QuadraticDrag::from_coefficients(
+            rho,
+            DVec3::new(b.axial_cd, b.normal_cd, b.normal_cd),
+            body_shape.projected_areas(),
+        );
+        drag.angular = DVec3::new(0.0, 0.0, b.yaw_damping.max(0.0));
+        let body = LinkSpec {
+            name: "body".to_owned(),
+            shape: body_shape,
+            mass: b.mass,
+            inertia,
+            volume: b.mass / rho,
+            buoyancy_offset: DVec3::new(0.0, 0.0, b.buoyancy_offset),
+            added_mass: LambFactors::prolate_spheroid(a, r).on_basis(b.mass, inertia.z),
+            added_mass_basis: "Lamb's prolate-spheroid factors on the body's own mass and I_z (paper 002)".to_owned(),
+            drag: vec![DragLaw::Quadratic(drag)],
+            implicit_drag: false,
+            trailing_edge: None,
+            fin: None,
+        };
+
+        let chord = f.area / f.span;
+        let k = rectangular_plate_factor(f.span / chord);
+        // A vertical plate: thin along x (its normal), span along y, chord along z.
+        let fin_shape = Shape::Box { half_extents: DVec3::new(0.5 * f.thickness, 0.5 * f.span, 0.5 * chord) };
+        let fin_added_mass = AddedMassMatrices {
+            translational: DVec3::new(k * PI * rho * chord * chord * f.span / 4.0, 0.0, 0.0),
+            rotational: DVec3::new(
+                0.0,
+                k * PI * rho * chord.powi(4) * f.span / 128.0,
+                k * PI * rho * chord * chord * f.span.powi(3) / 48.0,
+            ),
+        };
+        let law = match f.law {
+            Law::Labriform => CoefficientLaw::Labriform,
+            Law::LabriformAsPrinted => CoefficientLaw::LabriformAsPrinted,
+            Law::FlatPlate => CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 },
+        };
+        let servo = PdGains {
+            stiffness: p.servo.stiffness,
+            damping: p.servo.damping,
+            max_torque: p.servo.max_torque,
+            integral: p.servo.integral.max(0.0),
+        };
+        let mut links = vec![body];
+        let mut joints = Vec::new();
+        for (side, sign) in [("left", 1.0), ("right", -1.0)] {
+            let span_axis = DVec3::new(0.0, sign, 0.0);
+            let root = -span_axis * 0.5 * f.span;
+            links.push(LinkSpec {
+                name: format!("fin_{side}"),
+                shape: fin_shape,
+                mass: f.mass,
+                inertia: fin_shape.solid_inertia(f.mass),
+                volume: f.mass / rho,
+                buoyancy_offset: DVec3::ZERO,
+                added_mass: fin_added_mass,
+                added_mass_basis: format!("flat-plate strip theory normal to the fin, k = {k:.4}"),
+                drag: Vec::new(),
+                implicit_drag: false,
+                trailing_edge: None,
+                fin: Some(BladeFin::new(
+                    &Planform::Rectangle { span: f.span, chord },
+                    root,
+                    span_axis,
+                    DVec3::X,
+                    law.clone(),
+                    f.strips,
+                )),
+            });
+            joints.push(JointSpec {
+                name: format!("shoulder_{side}"),
+                parent: 0,
+                child: links.len() - 1,
+                kind: JointKind::Revolute { axis: DVec3::Z },
+                parent_anchor: DVec3::new(f.mount.0, sign * f.mount.1.abs(), f.mount.2),
+                child_anchor: root,
+                servo: Some(servo),
+            });
+        }
+        Ok(RobotBody { links, joints })
+    }
+}
