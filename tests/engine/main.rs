@@ -12,6 +12,7 @@ mod closed_form;
 mod metrics;
 mod paper000;
 mod paper002;
+mod paper003;
 mod reactive;
 mod scenery;
 mod swimmer;

@@ -84,6 +84,9 @@ pub enum JointKind {
     Spherical,
     /// No relative motion.
     Fixed,
+    /// Free to move in the parent's x-y plane and turn about its z axis (a robot held at constant
+    /// depth: the mount of a planar model).
+    Planar,
     /// Two rotational degrees of freedom, as two revolutes: about `first` (parent frame), then
     /// about `second` (the intermediate frame, equal to the parent's at zero angle). The spawner
     /// expands it into joints `<name>.1` and `<name>.2` with a small intermediate link

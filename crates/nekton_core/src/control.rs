@@ -1,21 +1,22 @@
-//! Systems of the Control set (gaits set joint targets) and the start of Actuate (wrenches are
-//! cleared); the servos themselves are the bridge's (`bridge/servo.rs`).
+//! Systems of the Control set (gaits set joint targets, fins deploy) and the start of Actuate
+//! (wrenches are cleared); the servos themselves are the bridge's (`bridge/servo.rs`).
 
 use crate::components::{JointServo, JointTarget, Robot};
 use crate::forces::LinkWrench;
 use crate::water::SimClock;
 use bevy_ecs::prelude::{Component, Entity, Query, Res};
-use nekton_gait::{BodyWave, Fitting, JointCommand, PhaseLagWave, RowingStroke, Serpenoid, fit};
+use nekton_gait::ramp::smoothstep;
+use nekton_gait::{BodyWave, Cpg, CpgParams, Fitting, JointCommand, PhaseLagWave, RowingStroke, Serpenoid, fit};
 
-/// A gait that drives a robot's servoed joints.
+/// A gait that drives a robot's servoed joints, numbered from the head in the robot's joint order.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Gait {
-    /// Phase-lag undulation over the servoed joints, head to tail.
+    /// Phase-lag undulation.
     PhaseLag(PhaseLagWave),
-    /// The serpenoid curve over the servoed joints, head to tail.
+    /// The serpenoid curve.
     Serpenoid(Serpenoid),
-    /// A rowing stroke on every servoed joint; with `mirror`, every second joint (the right fin
-    /// of a pair) turns the other way.
+    /// A rowing stroke on every joint; with `mirror`, every second joint (the right fin of a
+    /// pair) turns the other way.
     Rowing {
         /// The stroke.
         stroke: RowingStroke,
@@ -35,10 +36,35 @@ pub enum Gait {
         /// Smooth start, s.
         ramp: f64,
     },
+    /// A central pattern generator, with parameter changes at given times (each applied at the
+    /// first step at or after its time; the oscillators make the change smooth).
+    Cpg {
+        /// Parameters from the start.
+        params: CpgParams,
+        /// `(time, parameters)` changes, in time order.
+        changes: Vec<(f64, CpgParams)>,
+        /// The oscillators (built at the first step for the robot's joint count).
+        state: Option<Cpg>,
+    },
+    /// Another gait with each joint's command scaled (a weight of 0 holds the joint straight;
+    /// joints past the list keep weight 1).
+    Weighted(Box<Gait>, Vec<f64>),
+    /// A switch from one gait to another at time `at`, blended over `blend` seconds by the smooth
+    /// step `s`: `q* = (1 - s) q*_from + s q*_to`, so that targets do not jump.
+    Switch {
+        /// The gait before.
+        from: Box<Gait>,
+        /// The gait after.
+        to: Box<Gait>,
+        /// Start of the blend, s.
+        at: f64,
+        /// Duration of the blend, s.
+        blend: f64,
+    },
 }
 
 impl Gait {
-    /// The gait's period, s, if it is periodic.
+    /// The gait's period, s, if it is periodic (a switch: the period of the gait it switches to).
     #[must_use]
     pub fn period(&self) -> Option<f64> {
         match self {
@@ -46,6 +72,57 @@ impl Gait {
             Gait::Serpenoid(curve) => Some(1.0 / curve.frequency),
             Gait::BodyWave { wave, .. } => Some(1.0 / wave.frequency),
             Gait::Rowing { stroke, .. } => Some(1.0 / stroke.frequency),
+            Gait::Cpg { params, .. } => Some(1.0 / params.frequency),
+            Gait::Weighted(gait, _) => gait.period(),
+            Gait::Switch { to, .. } => to.period(),
+        }
+    }
+
+    /// The commands of `n` joints at time `t`; called once per step of `dt` (stateful gaits
+    /// advance here).
+    pub fn commands(&mut self, n: usize, t: f64, dt: f64) -> Vec<JointCommand> {
+        match self {
+            Gait::PhaseLag(wave) => (0..n).map(|i| wave.command(i + 1, n, t)).collect(),
+            Gait::Serpenoid(curve) => (0..n).map(|i| curve.command(i + 1, n, t)).collect(),
+            Gait::Rowing { stroke, mirror } => (0..n)
+                .map(|i| {
+                    let c = stroke.command(t);
+                    if *mirror && i % 2 == 1 { JointCommand { angle: -c.angle, rate: -c.rate } } else { c }
+                })
+                .collect(),
+            Gait::BodyWave { wave, fitting, lengths, ramp } => {
+                let mut commands = fitted_commands(wave, *fitting, lengths, *ramp, t);
+                commands.resize(n, JointCommand::default());
+                commands
+            }
+            Gait::Cpg { params, changes, state } => {
+                let cpg = state.get_or_insert_with(|| Cpg::new(n, *params));
+                if let Some(&(_, next)) = changes.iter().rev().find(|(at, _)| *at <= t + 1e-12) {
+                    cpg.params = next;
+                }
+                cpg.step(dt);
+                cpg.commands()
+            }
+            Gait::Weighted(gait, weights) => gait
+                .commands(n, t, dt)
+                .into_iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    let w = weights.get(i).copied().unwrap_or(1.0);
+                    JointCommand { angle: w * c.angle, rate: w * c.rate }
+                })
+                .collect(),
+            Gait::Switch { from, to, at, blend } => {
+                let (a, b) = (from.commands(n, t, dt), to.commands(n, t, dt));
+                let (s, ds) = if t < *at { (0.0, 0.0) } else { smoothstep(t - *at, *blend) };
+                a.iter()
+                    .zip(&b)
+                    .map(|(a, b)| JointCommand {
+                        angle: (1.0 - s) * a.angle + s * b.angle,
+                        rate: (1.0 - s) * a.rate + s * b.rate + ds * (b.angle - a.angle),
+                    })
+                    .collect()
+            }
         }
     }
 }
@@ -59,29 +136,15 @@ pub struct RobotGait(pub Gait);
 /// evaluates its spring and damping.
 pub fn drive_gaits(
     clock: Res<SimClock>,
-    robots: Query<(&Robot, &RobotGait)>,
+    mut robots: Query<(&Robot, &mut RobotGait)>,
     mut targets: Query<&mut JointTarget, bevy_ecs::query::With<JointServo>>,
 ) {
     let t = clock.time() + clock.dt;
-    for (robot, gait) in &robots {
+    for (robot, mut gait) in &mut robots {
         let driven: Vec<Entity> = robot.joints.iter().copied().filter(|e| targets.contains(*e)).collect();
-        let n = driven.len();
-        let fitted = match &gait.0 {
-            Gait::BodyWave { wave, fitting, lengths, ramp } => Some(fitted_commands(wave, *fitting, lengths, *ramp, t)),
-            _ => None,
-        };
-        for (i, entity) in driven.into_iter().enumerate() {
+        let commands = gait.0.commands(driven.len(), t, clock.dt);
+        for (entity, command) in driven.into_iter().zip(commands) {
             let Ok(mut target) = targets.get_mut(entity) else { continue };
-            let command = match (&gait.0, &fitted) {
-                (Gait::PhaseLag(wave), _) => wave.command(i + 1, n, t),
-                (Gait::Serpenoid(curve), _) => curve.command(i + 1, n, t),
-                (Gait::BodyWave { .. }, Some(commands)) => commands.get(i).copied().unwrap_or_default(),
-                (Gait::BodyWave { .. }, None) => JointCommand::default(),
-                (Gait::Rowing { stroke, mirror }, _) => {
-                    let c = stroke.command(t);
-                    if *mirror && i % 2 == 1 { JointCommand { angle: -c.angle, rate: -c.rate } } else { c }
-                }
-            };
             target.angle = command.angle;
             target.rate = command.rate;
         }
@@ -94,12 +157,52 @@ fn fitted_commands(wave: &BodyWave, fitting: Fitting, lengths: &[f64], ramp: f64
     let h = 1e-3 / wave.frequency;
     let (now, before, after) =
         (fit(wave, lengths, fitting, t), fit(wave, lengths, fitting, t - h), fit(wave, lengths, fitting, t + h));
-    let (s, ds) = nekton_gait::ramp::smoothstep(t, ramp);
+    let (s, ds) = smoothstep(t, ramp);
     now.angles
         .iter()
         .zip(before.angles.iter().zip(&after.angles))
         .map(|(&a, (&b, &c))| JointCommand { angle: s * a, rate: s * (c - b) / (2.0 * h) + ds * a })
         .collect()
+}
+
+/// How far a deployable link's force models act (0 retracted, 1 deployed): it scales the link's
+/// fin, trailing-edge and drag forces. Its mass properties stay as they are.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct Deployable {
+    /// Current factor in [0, 1].
+    pub factor: f64,
+}
+
+/// A timed deployment (or retraction) of links' force models, on the robot's entity: the factor
+/// follows the smooth step from `at` over `blend` seconds.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct Deployment {
+    /// Links deployed (factor 0 -> 1).
+    pub deploy: Vec<Entity>,
+    /// Links retracted (factor 1 -> 0).
+    pub retract: Vec<Entity>,
+    /// Start, s.
+    pub at: f64,
+    /// Duration, s.
+    pub blend: f64,
+}
+
+/// Control: deployable links follow their robot's deployment.
+pub fn deploy_links(clock: Res<SimClock>, robots: Query<&Deployment>, mut links: Query<&mut Deployable>) {
+    let t = clock.time();
+    for deployment in &robots {
+        let (s, _) = if t < deployment.at { (0.0, 0.0) } else { smoothstep(t - deployment.at, deployment.blend) };
+        for &e in &deployment.deploy {
+            if let Ok(mut d) = links.get_mut(e) {
+                d.factor = s;
+            }
+        }
+        for &e in &deployment.retract {
+            if let Ok(mut d) = links.get_mut(e) {
+                d.factor = 1.0 - s;
+            }
+        }
+    }
 }
 
 /// Actuate, first: every link's wrench accumulator starts the step empty.

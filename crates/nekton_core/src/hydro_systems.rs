@@ -5,6 +5,7 @@
 //! adds it. They run chained in a fixed order so that sums are deterministic.
 
 use crate::components::{Link, LinkState};
+use crate::control::Deployable;
 use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, ForceModel, LinkWrench, TrailingEdge};
 use crate::prescribed::PrescribedLink;
 use crate::water::{SimClock, Water};
@@ -15,6 +16,11 @@ use nekton_hydro::buoyancy::{buoyancy_wrench, weight_wrench};
 use nekton_hydro::drag::{implicit_drag_factor, stokes_wrench, strip_drag_wrench};
 use nekton_hydro::reactive::trailing_edge_force;
 use nekton_hydro::{BodyVelocity, Wrench};
+
+/// The deployment factor of a link (1 when it is not deployable).
+fn deployed(deployable: Option<&Deployable>) -> f64 {
+    deployable.map_or(1.0, |d| d.factor)
+}
 
 fn body_velocity(state: &LinkState, water: &Water) -> BodyVelocity {
     BodyVelocity::relative_to_water(
@@ -47,8 +53,12 @@ pub fn compute_buoyancy(water: Res<Water>, mut links: Query<(&Buoyancy, &LinkSta
 }
 
 /// Every drag law of the link, with the implicit factor on the per-axis laws where asked.
-pub fn compute_drag(water: Res<Water>, clock: Res<SimClock>, mut links: Query<(&Drag, &LinkState, &mut LinkWrench)>) {
-    for (drag, state, mut wrench) in &mut links {
+pub fn compute_drag(
+    water: Res<Water>,
+    clock: Res<SimClock>,
+    mut links: Query<(&Drag, &LinkState, &mut LinkWrench, Option<&Deployable>)>,
+) {
+    for (drag, state, mut wrench, deployable) in &mut links {
         let v = body_velocity(state, &water);
         let mut body = Wrench::ZERO;
         for law in &drag.laws {
@@ -72,7 +82,7 @@ pub fn compute_drag(water: Res<Water>, clock: Res<SimClock>, mut links: Query<(&
                 DragLaw::Stokes(radius) => stokes_wrench(water.viscosity, *radius, &v),
             };
         }
-        wrench.add(ForceModel::Drag, body.rotated(state.rotation_f64()));
+        wrench.add(ForceModel::Drag, body.rotated(state.rotation_f64()).scaled(deployed(deployable)));
     }
 }
 
@@ -134,22 +144,26 @@ pub fn compute_applied_loads(clock: Res<SimClock>, mut links: Query<(&AppliedLoa
 
 /// Lighthill's trailing-edge force at the tip of the link that ends the body, from the tip's
 /// velocity relative to the water.
-pub fn compute_trailing_edge(water: Res<Water>, mut links: Query<(&TrailingEdge, &LinkState, &mut LinkWrench)>) {
-    for (edge, state, mut wrench) in &mut links {
+pub fn compute_trailing_edge(
+    water: Res<Water>,
+    mut links: Query<(&TrailingEdge, &LinkState, &mut LinkWrench, Option<&Deployable>)>,
+) {
+    for (edge, state, mut wrench, deployable) in &mut links {
         let rotation = state.rotation_f64();
         let offset = rotation * edge.tip;
         let velocity =
             state.linear_velocity.as_dvec3() + state.angular_velocity.as_dvec3().cross(offset) - water.current;
         let force = trailing_edge_force(edge.added_mass_per_length, velocity, rotation * DVec3::X, rotation * DVec3::Y);
-        wrench.add(ForceModel::Reactive, Wrench::force_at(force, offset));
+        wrench.add(ForceModel::Reactive, Wrench::force_at(force, offset).scaled(deployed(deployable)));
     }
 }
 
 /// Every blade-element fin's lift and drag, strip by strip, from the link's velocity relative to
 /// the water (its own rotation included).
-pub fn compute_fins(water: Res<Water>, mut links: Query<(&Fin, &LinkState, &mut LinkWrench)>) {
-    for (fin, state, mut wrench) in &mut links {
+pub fn compute_fins(water: Res<Water>, mut links: Query<(&Fin, &LinkState, &mut LinkWrench, Option<&Deployable>)>) {
+    for (fin, state, mut wrench, deployable) in &mut links {
         let v = body_velocity(state, &water);
-        wrench.add(ForceModel::Fin, fin.0.wrench(water.density, &v).rotated(state.rotation_f64()));
+        let w = fin.0.wrench(water.density, &v).rotated(state.rotation_f64());
+        wrench.add(ForceModel::Fin, w.scaled(deployed(deployable)));
     }
 }

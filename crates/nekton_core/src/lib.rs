@@ -20,14 +20,14 @@ mod water;
 
 pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec};
 pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
-pub use control::{Gait, RobotGait};
+pub use control::{Deployable, Deployment, Gait, RobotGait};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};
 pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
 pub use forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, ForceModel, LinkWrench, TrailingEdge};
 pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSummary};
 pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;
-pub use spawn::{JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use spawn::{DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
 pub use water::{SimClock, Water};
 
 pub use nekton_gait as gait;

@@ -48,7 +48,7 @@ pub fn build_schedule() -> Schedule {
         )
             .chain(),
     );
-    schedule.add_systems(control::drive_gaits.in_set(StepSet::Control));
+    schedule.add_systems((control::drive_gaits, control::deploy_links).chain().in_set(StepSet::Control));
     schedule.add_systems((control::clear_wrenches, bridge::push_servos).chain().in_set(StepSet::Actuate));
     schedule.add_systems(
         (

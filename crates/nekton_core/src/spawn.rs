@@ -2,7 +2,7 @@
 
 use crate::bridge::{BodySpec, LinkBody, PhysicsBridge};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
-use crate::control::{Gait, RobotGait};
+use crate::control::{Deployable, Deployment, Gait, RobotGait};
 use crate::error::SpawnError;
 use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, LinkWrench, TrailingEdge};
 use crate::measure::{JointMetrics, MetricSpec, RobotMetrics};
@@ -28,6 +28,9 @@ pub enum Mount {
         /// Hinge point in the root link's frame, m.
         anchor: DVec3,
     },
+    /// Held at constant depth: the root moves in the horizontal plane of its initial pose and
+    /// turns about its vertical axis only (a planar model, as papers 002 and 003 assume).
+    Planar,
     /// Every link's motion prescribed: towed at `speed` along the initial heading while `wave`
     /// bends the body (see `prescribed.rs`); the joints only give the rest layout.
     Prescribed {
@@ -127,6 +130,34 @@ pub struct RobotSpec {
     /// How metrics are taken (`None`: settle three gait periods; a `None` period in it: the
     /// gait's).
     pub metrics: Option<MetricSpec>,
+    /// A timed deployment or retraction of links' force models (a retractable fin).
+    pub deployment: Option<DeploymentSpec>,
+}
+
+/// Links whose force models deploy or retract at a time (indices into the links).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeploymentSpec {
+    /// Links deployed.
+    pub deploy: Vec<usize>,
+    /// Links retracted.
+    pub retract: Vec<usize>,
+    /// Start, s.
+    pub at: f64,
+    /// Duration of the smooth step, s.
+    pub blend: f64,
+}
+
+/// Gives every body-wave gait in `gait` (switches and weights included) the rest link spacing.
+fn fill_body_wave_lengths(gait: &mut Gait, spacing: &[f64]) {
+    match gait {
+        Gait::BodyWave { lengths, .. } if lengths.is_empty() => *lengths = spacing.to_vec(),
+        Gait::Weighted(inner, _) => fill_body_wave_lengths(inner, spacing),
+        Gait::Switch { from, to, .. } => {
+            fill_body_wave_lengths(from, spacing);
+            fill_body_wave_lengths(to, spacing);
+        }
+        _ => {}
+    }
 }
 
 fn check_positive(link: &str, what: &'static str, value: f64) -> Result<(), SpawnError> {
@@ -386,6 +417,34 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     }
 
     let mut joint_entities = Vec::new();
+    if spec.mount == Mount::Planar {
+        let mut bridge = world.resource_mut::<PhysicsBridge>();
+        let anchor_body = bridge.insert_anchor(spec.position, spec.rotation);
+        let root_body = world.get::<LinkBody>(link_entities[0]).expect("just spawned").0;
+        world.resource_mut::<PhysicsBridge>().insert_joint(
+            anchor_body,
+            root_body,
+            JointKind::Planar,
+            DVec3::ZERO,
+            DVec3::ZERO,
+            "mount",
+        )?;
+        world.entity_mut(link_entities[0]).insert((
+            Joint {
+                robot,
+                name: "mount".to_owned(),
+                parent: None,
+                kind: JointKind::Planar,
+                parent_anchor: DVec3::ZERO,
+                child_anchor: DVec3::ZERO,
+                world_frame: spec.rotation,
+            },
+            JointState::default(),
+            JointTarget::default(),
+            JointMetrics::default(),
+        ));
+        joint_entities.push(link_entities[0]);
+    }
     if let Mount::Hinge { axis, anchor } = spec.mount {
         let world_anchor = spec.position + spec.rotation * anchor;
         let mut bridge = world.resource_mut::<PhysicsBridge>();
@@ -475,6 +534,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         None => MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period },
     };
     let tail = (link_entities[tail_link], tail_point);
+    let link_entities_copy = link_entities.clone();
     let dry_mass = spec.links.iter().map(|l| l.mass).sum();
     let heading = spec.rotation * DVec3::X;
     let mut robot_entity = world.entity_mut(robot);
@@ -491,15 +551,22 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         RobotMetrics::start(spec.position, heading, tail, metric_spec),
     ));
     if let Some(mut gait) = spec.gait {
-        if let Gait::BodyWave { lengths, .. } = &mut gait
-            && lengths.is_empty()
-        {
-            *lengths = servo_spacing;
-        }
+        fill_body_wave_lengths(&mut gait, &servo_spacing);
         robot_entity.insert(RobotGait(gait));
     }
     if let Some(motion) = prescribed {
         robot_entity.insert(motion);
+    }
+    if let Some(d) = spec.deployment {
+        let deploy: Vec<Entity> = d.deploy.iter().map(|&i| link_entities_copy[i]).collect();
+        let retract: Vec<Entity> = d.retract.iter().map(|&i| link_entities_copy[i]).collect();
+        for &e in &deploy {
+            world.entity_mut(e).insert(Deployable { factor: 0.0 });
+        }
+        for &e in &retract {
+            world.entity_mut(e).insert(Deployable { factor: 1.0 });
+        }
+        world.entity_mut(robot).insert(Deployment { deploy, retract, at: d.at, blend: d.blend });
     }
     Ok(robot)
 }

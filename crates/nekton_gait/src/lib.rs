@@ -1,6 +1,7 @@
 //! Pure gait kinematics and control laws for Nekton: no ECS, no rapier.
 //!
 //! - [`body_wave`]: Lighthill's travelling body wave and its derivatives.
+//! - [`cpg`]: a central pattern generator of coupled phase oscillators.
 //! - [`fitting`]: fitting rigid links to a body wave (curve and rigid-body fitting).
 //! - [`phase_lag`]: phase-lag undulation of a chain's joints (`PHYSICS.md` section 7).
 //! - [`serpenoid`]: Hirose's serpenoid curve as a joint gait.
@@ -9,6 +10,7 @@
 //! - [`ramp`]: the smooth start that keeps targets from jumping at t = 0.
 
 pub mod body_wave;
+pub mod cpg;
 pub mod fitting;
 pub mod phase_lag;
 pub mod ramp;
@@ -17,6 +19,7 @@ pub mod serpenoid;
 pub mod servo;
 
 pub use body_wave::{BodyWave, WaveState};
+pub use cpg::{Cpg, CpgParams};
 pub use fitting::{FittedChain, Fitting, fit, mean_errors};
 pub use phase_lag::{Envelope, PhaseLagWave};
 pub use rowing::RowingStroke;

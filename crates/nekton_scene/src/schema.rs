@@ -322,6 +322,7 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
         let mount = match entry.mount {
             MountSpec::Free => Mount::Free,
             MountSpec::Fixed => Mount::Fixed,
+            MountSpec::Planar => Mount::Planar,
             MountSpec::Hinge { axis, anchor } => {
                 Mount::Hinge { axis: c.unit_vec("mount", axis)?, anchor: c.finite_vec("mount", anchor)? }
             }
@@ -333,9 +334,36 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
             Some(g) => Some(g.check(&c)?),
             None => None,
         };
-        if gait.is_some() && body.joints.iter().all(|j| j.servo.is_none()) {
+        let servos = body.joints.iter().filter(|j| j.servo.is_some()).count();
+        if gait.is_some() && servos == 0 {
             return Err(c.error("gait", "the gait has no joint to drive: no joint of this robot has a servo"));
         }
+        if let Some(named) = entry.gait.as_ref().and_then(GaitSpec::named_joints)
+            && named > servos
+        {
+            return Err(
+                c.error("gait", format!("the gait names {named} joints, but the robot has {servos} servoed joints"))
+            );
+        }
+        let deployment = match &entry.gait {
+            Some(GaitSpec::Switch { deploy, retract, at, blend, .. }) if !deploy.is_empty() || !retract.is_empty() => {
+                let index = |name: &String| {
+                    body.link_index(name).ok_or_else(|| {
+                        c.error(
+                            "gait",
+                            format!("the gait deploys or retracts `{name}`, which is no link of this robot"),
+                        )
+                    })
+                };
+                Some(nekton_core::DeploymentSpec {
+                    deploy: deploy.iter().map(index).collect::<Result<_, _>>()?,
+                    retract: retract.iter().map(index).collect::<Result<_, _>>()?,
+                    at: *at,
+                    blend: *blend,
+                })
+            }
+            _ => None,
+        };
         let mut loads = Vec::new();
         for (i, load) in entry.loads.iter().enumerate() {
             let key = format!("loads[{i}]");
@@ -375,6 +403,7 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
                 }),
                 None => None,
             },
+            deployment,
         });
     }
     Ok(LoadedScene { source: source.clone(), settings, duration, record_hz, robots, robot_locations })

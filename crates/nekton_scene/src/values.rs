@@ -312,7 +312,7 @@ impl ServoSpec {
 }
 
 /// A gait as written in a scene.
-#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub enum GaitSpec {
     /// Phase-lag undulation of the servoed joints, head to tail.
@@ -332,6 +332,48 @@ pub enum GaitSpec {
         /// Smooth start, s (default one period).
         #[serde(default)]
         ramp: Option<f64>,
+        /// Per-joint amplitude weights (0 holds a joint straight; joints past the list keep 1).
+        #[serde(default)]
+        weights: Option<Vec<f64>>,
+    },
+    /// `Cpg(frequency: .., amplitude_deg: .., phase_lag_deg: .., coupling: 10, convergence: 20,
+    /// changes: [(at: .., frequency: .., amplitude_deg: ..)])`: coupled phase oscillators;
+    /// `amplitude_deg` is the joint amplitude (twice the oscillators').
+    Cpg {
+        /// Frequency, Hz.
+        frequency: f64,
+        /// Joint amplitude, degrees.
+        amplitude_deg: f64,
+        /// Phase lag between neighbouring joints, degrees (positive: tail-ward).
+        phase_lag_deg: f64,
+        /// Coupling weight, 1/s.
+        #[serde(default = "cpg_coupling")]
+        coupling: f64,
+        /// Amplitude convergence rate, 1/s.
+        #[serde(default = "cpg_convergence")]
+        convergence: f64,
+        /// Run-time changes of frequency and amplitude.
+        #[serde(default)]
+        changes: Vec<CpgChange>,
+    },
+    /// `Switch(from: .., to: .., at: .., blend: .., deploy: ["fin"], retract: [])`: one gait to
+    /// another at `at` seconds, blended over `blend`; the named links' fin, trailing-edge and
+    /// drag forces deploy (or retract) with the same blend.
+    Switch {
+        /// Before.
+        from: Box<GaitSpec>,
+        /// After.
+        to: Box<GaitSpec>,
+        /// Start of the blend, s.
+        at: f64,
+        /// Duration of the blend, s.
+        blend: f64,
+        /// Links deployed.
+        #[serde(default)]
+        deploy: Vec<String>,
+        /// Links retracted.
+        #[serde(default)]
+        retract: Vec<String>,
     },
     /// Lighthill's body wave `(amplitude + c1 xi + c2 xi^2) sin(k xi - w t)`, xi from the first
     /// joint, fitted by the servoed links at every instant.
@@ -389,11 +431,103 @@ pub enum GaitSpec {
     },
 }
 
+/// A run-time change of a CPG.
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CpgChange {
+    /// When, s.
+    pub at: f64,
+    /// New frequency, Hz.
+    pub frequency: f64,
+    /// New joint amplitude, degrees.
+    pub amplitude_deg: f64,
+}
+
+fn cpg_coupling() -> f64 {
+    10.0
+}
+fn cpg_convergence() -> f64 {
+    20.0
+}
+
 impl GaitSpec {
+    /// The most joints the gait names (its weights), if it names any.
+    #[must_use]
+    pub fn named_joints(&self) -> Option<usize> {
+        match self {
+            GaitSpec::PhaseLag { weights: Some(w), .. } => Some(w.len()),
+            GaitSpec::Switch { from, to, .. } => match (from.named_joints(), to.named_joints()) {
+                (Some(a), Some(b)) => Some(a.max(b)),
+                (a, b) => a.or(b),
+            },
+            _ => None,
+        }
+    }
+
     /// The checked gait.
     pub fn check(&self, c: &Checker<'_>) -> Result<Gait, SceneError> {
-        match *self {
-            GaitSpec::PhaseLag { amplitude_deg, frequency, phase_lag_deg, offset_deg, envelope, ramp } => {
+        match self.clone() {
+            GaitSpec::PhaseLag {
+                amplitude_deg,
+                frequency,
+                phase_lag_deg,
+                offset_deg,
+                envelope,
+                ramp,
+                weights: Some(weights),
+            } => {
+                let unweighted = GaitSpec::PhaseLag {
+                    amplitude_deg,
+                    frequency,
+                    phase_lag_deg,
+                    offset_deg,
+                    envelope,
+                    ramp,
+                    weights: None,
+                };
+                let inner = unweighted.check(c)?;
+                for w in &weights {
+                    c.finite("gait.weights", *w)?;
+                }
+                Ok(Gait::Weighted(Box::new(inner), weights))
+            }
+            GaitSpec::Cpg { frequency, amplitude_deg, phase_lag_deg, coupling, convergence, changes } => {
+                let params = |frequency: f64, amplitude_deg: f64| -> Result<nekton_gait::CpgParams, SceneError> {
+                    Ok(nekton_gait::CpgParams {
+                        frequency: c.positive("gait.frequency", frequency)?,
+                        amplitude: 0.5 * c.finite("gait.amplitude_deg", amplitude_deg)?.to_radians(),
+                        lag: c.finite("gait.phase_lag_deg", phase_lag_deg)?.to_radians(),
+                        coupling: c.positive("gait.coupling", coupling)?,
+                        convergence: c.positive("gait.convergence", convergence)?,
+                    })
+                };
+                let mut timed = Vec::new();
+                for change in &changes {
+                    timed.push((
+                        c.non_negative("gait.changes", change.at)?,
+                        params(change.frequency, change.amplitude_deg)?,
+                    ));
+                }
+                if timed.windows(2).any(|w| w[1].0 < w[0].0) {
+                    return Err(c.error("gait.changes", "expected changes in time order"));
+                }
+                Ok(Gait::Cpg { params: params(frequency, amplitude_deg)?, changes: timed, state: None })
+            }
+            GaitSpec::Switch { from, to, at, blend, .. } => Ok(Gait::Switch {
+                from: Box::new(from.check(c)?),
+                to: Box::new(to.check(c)?),
+                at: c.non_negative("gait.at", at)?,
+                blend: c.non_negative("gait.blend", blend)?,
+            }),
+            GaitSpec::PhaseLag {
+                amplitude_deg,
+                frequency,
+                phase_lag_deg,
+                offset_deg,
+                envelope,
+                ramp,
+                weights: None,
+            } => {
                 let frequency = c.positive("gait.frequency", frequency)?;
                 Ok(Gait::PhaseLag(PhaseLagWave {
                     amplitude: c.finite("gait.amplitude_deg", amplitude_deg)?.to_radians(),
@@ -498,6 +632,9 @@ pub enum MountSpec {
         #[serde(default)]
         anchor: Vec3Spec,
     },
+    /// Held at constant depth: the root moves in its initial horizontal plane and turns about the
+    /// vertical only.
+    Planar,
     /// `Prescribed(speed: U, wave: (amplitude: H, wavelength: .., frequency: .., c1: .., c2: ..))`:
     /// every link follows the wave while the body is towed at `U`.
     Prescribed {

@@ -6,8 +6,8 @@ use crate::error::SpawnError;
 use bevy_ecs::prelude::{Component, Entity, Resource};
 use glam::{DQuat, DVec3, Vec3};
 use rapier3d::prelude::{
-    FixedJointBuilder, GenericJoint, IntegrationParameters, MassProperties, PhysicsWorld, Pose, RevoluteJointBuilder,
-    RigidBodyBuilder, RigidBodyHandle, SphericalJointBuilder,
+    FixedJointBuilder, GenericJoint, GenericJointBuilder, IntegrationParameters, JointAxesMask, MassProperties,
+    PhysicsWorld, Pose, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SphericalJointBuilder,
 };
 
 /// The rapier handle of a link's body: on each link entity.
@@ -136,6 +136,13 @@ impl PhysicsBridge {
             }
             JointKind::Fixed => {
                 FixedJointBuilder::new().local_anchor1(a1).local_anchor2(a2).contacts_enabled(false).into()
+            }
+            JointKind::Planar => {
+                GenericJointBuilder::new(JointAxesMask::LIN_Z | JointAxesMask::ANG_X | JointAxesMask::ANG_Y)
+                    .local_anchor1(a1)
+                    .local_anchor2(a2)
+                    .contacts_enabled(false)
+                    .build()
             }
             // Expanded into two revolutes by the spawner before it reaches rapier.
             JointKind::TwoAxis { .. } => return Err(SpawnError::JointRejected { joint: name.to_owned() }),

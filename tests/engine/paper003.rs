@@ -1,0 +1,148 @@
+//! Paper 003's anguilliform and carangiform robots and their combined, gait-switching robot
+//! (scenes/p003_*.ron): CASES.md B4 and B5, and the CPG.
+
+use crate::support::{scene, scene_text};
+use nekton::core::{Engine, Gait, RobotSummary};
+
+fn run(engine: &mut Engine, seconds: f64) {
+    for _ in 0..(seconds / engine.dt()).round() as u64 {
+        engine.step().expect("no divergence");
+    }
+}
+
+/// Cost of transport `P+ / (m g U)` with the dry mass.
+fn cost_of_transport(s: &RobotSummary, dry_mass: f64) -> f64 {
+    s.mean_positive_power / (dry_mass * 9.81 * s.forward_speed)
+}
+
+/// `(U, COT)` of a scene's robot at gait frequency `f`.
+fn sweep_point(path: &str, f: f64) -> (f64, f64) {
+    let mut loaded = scene(path);
+    let dry_mass: f64 = loaded.robots[0].links.iter().map(|l| l.mass).sum();
+    match &mut loaded.robots[0].gait {
+        Some(Gait::PhaseLag(wave)) => wave.frequency = f,
+        Some(Gait::Weighted(inner, _)) => match inner.as_mut() {
+            Gait::PhaseLag(wave) => wave.frequency = f,
+            other => panic!("unexpected gait {other:?}"),
+        },
+        other => panic!("unexpected gait {other:?}"),
+    }
+    let mut engine = loaded.build_engine().expect("builds");
+    run(&mut engine, loaded.duration);
+    let s = engine.summaries().remove(0);
+    (s.forward_speed, cost_of_transport(&s, dry_mass))
+}
+
+/// Linear interpolation of `(U, COT)` points at speed `u`.
+fn cot_at(points: &[(f64, f64)], u: f64) -> Option<f64> {
+    points
+        .windows(2)
+        .find(|w| (w[0].0 - u) * (w[1].0 - u) <= 0.0)
+        .map(|w| w[0].1 + (u - w[0].0) / (w[1].0 - w[0].0) * (w[1].1 - w[0].1))
+}
+
+#[test]
+fn b4_carangiform_is_the_cheaper_at_one_speed() {
+    // CASES.md B4: each robot swept in frequency, compared at one speed by interpolating along the
+    // sweeps: carangiform has the lower cost of transport.
+    let frequencies = [0.75, 1.0, 1.25, 1.5];
+    let ang: Vec<_> = frequencies.iter().map(|&f| sweep_point("scenes/p003_anguilliform.ron", f)).collect();
+    let car: Vec<_> = frequencies.iter().map(|&f| sweep_point("scenes/p003_carangiform.ron", f)).collect();
+    println!("B4 anguilliform (U m/s, COT): {ang:.4?}");
+    println!("B4 carangiform  (U m/s, COT): {car:.4?}");
+    assert!(
+        ang.windows(2).all(|w| w[1].0 > w[0].0) && car.windows(2).all(|w| w[1].0 > w[0].0),
+        "speed rises with frequency"
+    );
+    let lo = ang[0].0.max(car[0].0);
+    let hi = ang[ang.len() - 1].0.min(car[car.len() - 1].0);
+    assert!(lo < hi, "the sweeps share a speed range: anguilliform {ang:?}, carangiform {car:?}");
+    let u = 0.5 * (lo + hi);
+    let (a, c) = (cot_at(&ang, u).expect("in range"), cot_at(&car, u).expect("in range"));
+    println!("B4 at U = {u:.4} m/s: COT anguilliform {a:.4}, carangiform {c:.4}");
+    assert!(c < a, "B4: carangiform COT {c} not below anguilliform {a} at {u} m/s");
+}
+
+#[test]
+fn b5_the_switch_does_not_jump_and_lowers_the_cost_of_transport() {
+    // CASES.md B5: a switch from anguilliform to carangiform mid-run (at 30 s, over 2 s, with the
+    // tail fin deploying): no jump in joint targets; the cost of transport falls as B4 says.
+    let loaded = scene("scenes/p003_combined.ron");
+    let dry_mass: f64 = loaded.robots[0].links.iter().map(|l| l.mass).sum();
+    let mut engine = loaded.build_engine().expect("builds");
+    let mut previous: Option<Vec<f64>> = None;
+    let mut largest_step: f64 = 0.0;
+    for _ in 0..(loaded.duration / engine.dt()).round() as u64 {
+        engine.step().expect("no divergence");
+        let targets: Vec<f64> = engine.robot_reports()[0].joints.iter().skip(1).map(|j| j.target.angle).collect();
+        if let Some(p) = &previous {
+            largest_step = p.iter().zip(&targets).map(|(a, b)| (a - b).abs()).fold(largest_step, f64::max);
+        }
+        previous = Some(targets);
+    }
+    // The fastest target moves 2 pi f A = 6.28 * 0.7 rad = 4.4 rad/s: 4.4e-3 rad a step. A jump
+    // of the switch would be tenths of a radian.
+    println!("B5: largest change of a joint target in one step {largest_step:.5} rad");
+    assert!(largest_step < 0.01, "B5: a target jumped by {largest_step} rad in one step");
+    let (_, cycles) = engine.cycles().remove(0);
+    let before: Vec<_> = cycles.iter().filter(|c| c.end <= 30.0).collect();
+    let after: Vec<_> = cycles.iter().filter(|c| c.start >= 40.0).collect();
+    let cot = |cs: &[&nekton::core::CycleRecord]| {
+        let (work, surge, time) =
+            cs.iter().fold((0.0, 0.0, 0.0), |(w, s, t), c| (w + c.positive_work, s + c.surge, t + c.end - c.start));
+        (surge / time, work / (dry_mass * 9.81 * surge))
+    };
+    let ((u_before, cot_before), (u_after, cot_after)) = (cot(&before), cot(&after));
+    println!(
+        "B5: anguilliform mode U = {u_before:.4} m/s, COT {cot_before:.4}; carangiform mode U = {u_after:.4} m/s, COT {cot_after:.4}"
+    );
+    assert!(!before.is_empty() && !after.is_empty(), "cycles on both sides of the switch");
+    assert!(cot_after < cot_before, "B5: the carangiform mode costs {cot_after}, the anguilliform {cot_before}");
+}
+
+#[test]
+fn a_cpg_locks_its_joints_into_a_tail_ward_wave_and_swims() {
+    // The anguilliform robot driven by a CPG (90 deg lag, 30 deg joint amplitude, 1 Hz): the
+    // joints lock 90 deg apart, the wave runs tail-ward (joint 3 follows joint 2) and the robot
+    // swims head first.
+    let text = std::fs::read_to_string(crate::support::root().join("scenes/p003_anguilliform.ron")).expect("shipped");
+    let text = text.replace(
+        "gait: PhaseLag(amplitude_deg: 50.0, frequency: 1.0, phase_lag_deg: 90.0, envelope: EelLike)",
+        "gait: Cpg(frequency: 1.0, amplitude_deg: 30.0, phase_lag_deg: 90.0)",
+    );
+    assert!(text.contains("Cpg("));
+    let mut engine = scene_text("cpg.ron", &text).expect("valid").build_engine().expect("builds");
+    run(&mut engine, 20.0);
+    // Upward zero crossings of the targets of joints 2 and 3 over the next second.
+    let (mut previous, mut crossings) = (None, [None, None]);
+    for _ in 0..1000 {
+        engine.step().expect("steps");
+        let targets: Vec<f64> = engine.robot_reports()[0].joints.iter().skip(1).map(|j| j.target.angle).collect();
+        if let Some(p) = &previous {
+            let p: &Vec<f64> = p;
+            for (k, j) in [1usize, 2].into_iter().enumerate() {
+                if p[j] < 0.0 && targets[j] >= 0.0 && crossings[k].is_none() {
+                    crossings[k] = Some(engine.time());
+                }
+            }
+        }
+        previous = Some(targets);
+    }
+    let (t2, t3) = (crossings[0].expect("joint 2 crosses"), crossings[1].expect("joint 3 crosses"));
+    let lag = ((t3 - t2) * 360.0).rem_euclid(360.0);
+    println!("CPG: joint 3 crosses {lag:.1} deg after joint 2");
+    assert!((lag - 90.0).abs() < 5.0, "locked lag {lag} deg, expected 90");
+    let s = engine.summaries().remove(0);
+    assert!(s.forward_speed > 0.0, "swims head first: {}", s.forward_speed);
+}
+
+#[test]
+fn a_gait_naming_more_joints_than_the_robot_has_is_located() {
+    let text = std::fs::read_to_string(crate::support::root().join("scenes/p003_carangiform.ron")).expect("shipped");
+    let text = text.replace("weights: [0.3, 1.0]", "weights: [0.3, 1.0, 1.0]");
+    let error = scene_text("car.ron", &text).map(|_| ()).expect_err("rejected").to_string();
+    assert!(
+        error.contains("robots[carangiform].gait: the gait names 3 joints, but the robot has 2 servoed joints"),
+        "{error}"
+    );
+}
