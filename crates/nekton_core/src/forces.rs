@@ -24,11 +24,13 @@ pub enum ForceModel {
     Reactive,
     /// Blade-element fins (lift and drag of every strip).
     Fin,
+    /// MuJoCo's ellipsoid fluid model.
+    Fluid,
 }
 
 impl ForceModel {
     /// Every model, in accumulation order.
-    pub const ALL: [ForceModel; 8] = [
+    pub const ALL: [ForceModel; 9] = [
         ForceModel::Weight,
         ForceModel::Buoyancy,
         ForceModel::Drag,
@@ -37,6 +39,7 @@ impl ForceModel {
         ForceModel::Applied,
         ForceModel::Reactive,
         ForceModel::Fin,
+        ForceModel::Fluid,
     ];
 
     /// A short lower-case name, used in entity paths and CSV headers.
@@ -51,6 +54,7 @@ impl ForceModel {
             ForceModel::Applied => "applied",
             ForceModel::Reactive => "reactive",
             ForceModel::Fin => "fin",
+            ForceModel::Fluid => "fluid",
         }
     }
 }
@@ -63,7 +67,7 @@ pub struct LinkWrench {
     /// Sum of every model's wrench.
     pub total: Wrench,
     /// Per-model entries, indexed as [`ForceModel::ALL`].
-    pub by_model: [Wrench; 8],
+    pub by_model: [Wrench; 9],
 }
 
 impl LinkWrench {
@@ -138,6 +142,10 @@ pub struct TrailingEdge {
 /// A blade-element fin on a link (`PHYSICS.md` section 3).
 #[derive(Component, Clone, Debug, PartialEq)]
 pub struct Fin(pub nekton_hydro::fin::BladeFin);
+
+/// MuJoCo's ellipsoid fluid model on a link (`PHYSICS.md` section 6).
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct EllipsoidFluidModel(pub nekton_hydro::mujoco_fluid::EllipsoidFluid);
 
 /// A prescribed external load (world frame, at the centre of mass) acting on a link between two
 /// times: for experiments and closed-form checks.

@@ -6,7 +6,9 @@
 
 use crate::components::{Link, LinkState};
 use crate::control::Deployable;
-use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, ForceModel, LinkWrench, TrailingEdge};
+use crate::forces::{
+    AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, Fin, ForceModel, LinkWrench, TrailingEdge,
+};
 use crate::prescribed::PrescribedLink;
 use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Query, Res};
@@ -165,5 +167,16 @@ pub fn compute_fins(water: Res<Water>, mut links: Query<(&Fin, &LinkState, &mut 
         let v = body_velocity(state, &water);
         let w = fin.0.wrench(water.density, &v).rotated(state.rotation_f64());
         wrench.add(ForceModel::Fin, w.scaled(deployed(deployable)));
+    }
+}
+
+/// MuJoCo's ellipsoid fluid model (its drag, lifts, viscous terms and added-mass velocity terms).
+pub fn compute_ellipsoid_fluid(
+    water: Res<Water>,
+    mut links: Query<(&EllipsoidFluidModel, &LinkState, &mut LinkWrench)>,
+) {
+    for (fluid, state, mut wrench) in &mut links {
+        let v = body_velocity(state, &water);
+        wrench.add(ForceModel::Fluid, fluid.0.wrench(water.density, water.viscosity, &v).rotated(state.rotation_f64()));
     }
 }

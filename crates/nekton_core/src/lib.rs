@@ -23,7 +23,9 @@ pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link
 pub use control::{Deployable, Deployment, Gait, RobotGait};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};
 pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
-pub use forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, ForceModel, LinkWrench, TrailingEdge};
+pub use forces::{
+    AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, Fin, ForceModel, LinkWrench, TrailingEdge,
+};
 pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSummary};
 pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;

@@ -59,6 +59,7 @@ pub fn build_schedule() -> Schedule {
             hydro::compute_applied_loads,
             hydro::compute_trailing_edge,
             hydro::compute_fins,
+            hydro::compute_ellipsoid_fluid,
         )
             .chain()
             .in_set(StepSet::Hydro),

@@ -4,7 +4,9 @@ use crate::bridge::{BodySpec, LinkBody, PhysicsBridge};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 use crate::control::{Deployable, Deployment, Gait, RobotGait};
 use crate::error::SpawnError;
-use crate::forces::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, Fin, LinkWrench, TrailingEdge};
+use crate::forces::{
+    AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, Fin, LinkWrench, TrailingEdge,
+};
 use crate::measure::{JointMetrics, MetricSpec, RobotMetrics};
 use crate::prescribed::{PrescribedLink, PrescribedMotion};
 use bevy_ecs::prelude::{Entity, World};
@@ -69,6 +71,8 @@ pub struct LinkSpec {
     pub trailing_edge: Option<f64>,
     /// A blade-element fin on the link.
     pub fin: Option<nekton_hydro::fin::BladeFin>,
+    /// MuJoCo's ellipsoid fluid model on the link.
+    pub fluid: Option<nekton_hydro::mujoco_fluid::EllipsoidFluid>,
 }
 
 /// One joint of a robot spec, joining `child` to `parent` (indices into the links).
@@ -293,6 +297,7 @@ fn expand_two_axis_joints(spec: &mut RobotSpec) {
             implicit_drag: false,
             trailing_edge: None,
             fin: None,
+            fluid: None,
         });
         spec.joints.push(JointSpec {
             name: format!("{}.1", joint.name),
@@ -412,6 +417,9 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         }
         if let Some(fin) = &link.fin {
             entity.insert(Fin(fin.clone()));
+        }
+        if let Some(fluid) = link.fluid {
+            entity.insert(EllipsoidFluidModel(fluid));
         }
         link_entities.push(entity.id());
     }

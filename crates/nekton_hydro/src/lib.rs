@@ -15,6 +15,7 @@
 //!   and long cylinder by strip theory, and the Kirchhoff velocity terms with the Munk moment.
 //! - [`reactive`]: Lighthill's lateral added mass and trailing-edge force.
 //! - [`fin`]: blade-element fins with their coefficient laws and planforms.
+//! - [`mujoco_fluid`]: MuJoCo's ellipsoid fluid model, for users bringing `fluidcoef` values.
 //! - [`buoyancy`]: buoyancy at the centre of buoyancy and weight at the centre of mass.
 //! - [`shape`]: link geometry (volume, inertia, enclosing ellipsoid).
 
@@ -23,6 +24,7 @@ pub mod buoyancy;
 pub mod drag;
 pub mod fin;
 pub mod kinematics;
+pub mod mujoco_fluid;
 pub mod reactive;
 pub mod shape;
 pub mod wrench;

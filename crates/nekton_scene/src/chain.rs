@@ -73,6 +73,51 @@ pub struct LinkEntry {
     /// A blade-element fin on the link.
     #[serde(default)]
     pub fin: Option<FinSpec>,
+    /// MuJoCo's ellipsoid fluid model on the link.
+    #[serde(default)]
+    pub fluid: Option<FluidSpec>,
+}
+
+/// MuJoCo's ellipsoid fluid model: `MujocoEllipsoid(blunt, slender, angular, kutta, magnus,
+/// semi_axes)`, each with MuJoCo's default (0.5, 0.25, 1.5, 1.0, 1.0; semi-axes: the shape's
+/// enclosing ellipsoid).
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum FluidSpec {
+    /// The model with its five coefficients.
+    MujocoEllipsoid {
+        /// Blunt drag.
+        #[serde(default = "blunt")]
+        blunt: f64,
+        /// Slender drag.
+        #[serde(default = "slender")]
+        slender: f64,
+        /// Angular drag.
+        #[serde(default = "angular")]
+        angular: f64,
+        /// Kutta lift.
+        #[serde(default = "one")]
+        kutta: f64,
+        /// Magnus lift.
+        #[serde(default = "one")]
+        magnus: f64,
+        /// Semi-axes, m.
+        #[serde(default)]
+        semi_axes: Option<Vec3Spec>,
+    },
+}
+
+fn blunt() -> f64 {
+    0.5
+}
+fn slender() -> f64 {
+    0.25
+}
+fn angular() -> f64 {
+    1.5
+}
+fn one() -> f64 {
+    1.0
 }
 
 /// The trailing edge of a body.
@@ -150,6 +195,31 @@ impl LinkEntry {
             },
             fin: match &self.fin {
                 Some(fin) => Some(build_fin(fin, c)?),
+                None => None,
+            },
+            fluid: match self.fluid {
+                Some(FluidSpec::MujocoEllipsoid { blunt, slender, angular, kutta, magnus, semi_axes }) => {
+                    if self.added_mass != AddedMassSpec::Off {
+                        return Err(c.error(
+                            "fluid",
+                            "MuJoCo's model carries its own added-mass velocity terms (and no acceleration terms): give this link `added_mass: Off`",
+                        ));
+                    }
+                    let semi_axes = match semi_axes {
+                        Some(r) => c.finite_vec("fluid", r)?,
+                        None => shape.enclosing_ellipsoid(),
+                    };
+                    if semi_axes.min_element() <= 0.0 {
+                        return Err(c.error("fluid", "expected three positive semi-axes"));
+                    }
+                    let mut model = nekton_hydro::mujoco_fluid::EllipsoidFluid::with_defaults(semi_axes);
+                    model.blunt = c.non_negative("fluid", blunt)?;
+                    model.slender = c.non_negative("fluid", slender)?;
+                    model.angular = c.non_negative("fluid", angular)?;
+                    model.kutta = c.finite("fluid", kutta)?;
+                    model.magnus = c.finite("fluid", magnus)?;
+                    Some(model)
+                }
                 None => None,
             },
         })

@@ -90,6 +90,7 @@ impl Morphology for Eel {
             implicit_drag: false,
             trailing_edge: None,
             fin: None,
+            fluid: None,
         };
         let servo = nekton_core::gait::PdGains {
             stiffness: p.servo.stiffness,

@@ -191,6 +191,7 @@ impl Morphology for Fish {
                 implicit_drag: false,
                 trailing_edge: None,
                 fin: None,
+                fluid: None,
             });
         }
         let fin_shape = Shape::Plate { chord: fin.chord, span: fin.span, thickness: fin.thickness };
@@ -212,6 +213,7 @@ impl Morphology for Fish {
             implicit_drag: true,
             trailing_edge: Some(reactive::section_added_mass(rho, fin.span)),
             fin: None,
+            fluid: None,
         });
         let half_lengths: Vec<f64> = links.iter().map(|l| l.shape.half_extents().x).collect();
         let joints = (1..links.len())

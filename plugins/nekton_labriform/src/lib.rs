@@ -172,6 +172,7 @@ impl Morphology for Labriform {
             implicit_drag: false,
             trailing_edge: None,
             fin: None,
+            fluid: None,
         };
 
         let chord = f.area / f.span;
@@ -214,6 +215,7 @@ impl Morphology for Labriform {
                 drag: Vec::new(),
                 implicit_drag: false,
                 trailing_edge: None,
+                fluid: None,
                 fin: Some(BladeFin::new(
                     &Planform::Rectangle { span: f.span, chord },
                     root,
