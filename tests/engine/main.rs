@@ -12,6 +12,7 @@ mod closed_form;
 mod metrics;
 mod mujoco_fluid;
 mod paper000;
+mod paper001;
 mod paper002;
 mod paper003;
 mod reactive;

@@ -241,13 +241,21 @@ fn body_length(spec: &RobotSpec, poses: &[(DVec3, DQuat)]) -> (f64, (usize, DVec
     (hi - lo, tail)
 }
 
-/// Distances between consecutive servoed joints at rest, and from the last to the tail tip: the
-/// link lengths a body-wave gait fits.
+/// Distances between consecutive servoed joints at rest on the path from the root to the tail
+/// link, and from the last to the tail tip: the link lengths a body-wave gait fits (joints off
+/// that path, such as pectoral fins', are not part of the body wave).
 fn servo_spacing(spec: &RobotSpec, poses: &[(DVec3, DQuat)], tail: (usize, DVec3)) -> Vec<f64> {
-    let mut points: Vec<DVec3> = spec
-        .joints
+    let mut path = Vec::new();
+    let mut link = tail.0;
+    while let Some(joint) = spec.joints.iter().find(|j| j.child == link) {
+        if joint.servo.is_some() {
+            path.push(joint);
+        }
+        link = joint.parent;
+    }
+    path.reverse();
+    let mut points: Vec<DVec3> = path
         .iter()
-        .filter(|j| j.servo.is_some())
         .map(|j| {
             let (position, rotation) = poses[j.parent];
             position + rotation * j.parent_anchor

@@ -12,6 +12,7 @@
 //!      drag: (axial: 0.2, normal: 1.0, fin_normal: 1.2, fin_in_plane: 0.02),
 //!      servo: (stiffness: 5.0, damping: 0.05, max_torque: 1.0),
 //!      buoyancy_offset: 0.01,
+//!      pectoral_fins: (span: 0.06, chord: 0.04, mass: 0.01, mount: (0.03, 0.02, 0.0)),  // optional
 //!  ))
 //! ```
 //!
@@ -28,7 +29,11 @@
 //! - the caudal fin: a vertical flat plate (chord along the body, span vertical) on a yaw joint
 //!   with a servo, with plate added mass (strip theory, Brennen's factor), quadratic drag
 //!   (`fin_normal` across it, `fin_in_plane` along it), and Lighthill's trailing-edge force at its
-//!   tip with `m = pi/4 rho span^2`.
+//!   tip with `m = pi/4 rho span^2`;
+//! - optionally a pair of pectoral fins on the head (`pectoral_fins`): horizontal plates on
+//!   servoed pitch joints (after the body's joints in the joint order, so that a body-wave gait
+//!   holds them at zero), with flat-plate blade elements (`cn_max`, default 1.2) and plate added
+//!   mass.
 
 use glam::DVec3;
 use nekton_core::gait::PdGains;
@@ -52,6 +57,26 @@ struct FishParams {
     servo: Servo,
     #[serde(default)]
     buoyancy_offset: f64,
+    #[serde(default)]
+    pectoral_fins: Option<Pectorals>,
+}
+
+/// A pair of pectoral fins on the head: horizontal plates whose span points out of the body's
+/// sides from roots at `mount` (y mirrored for the right fin), on servoed joints about the
+/// body's lateral axis (pitch), with blade elements of the flat-plate law.
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct Pectorals {
+    span: f64,
+    chord: f64,
+    mass: f64,
+    mount: (f64, f64, f64),
+    #[serde(default = "plate_cn")]
+    cn_max: f64,
+}
+
+fn plate_cn() -> f64 {
+    1.2
 }
 
 #[derive(Deserialize, Clone, Copy)]
@@ -216,7 +241,7 @@ impl Morphology for Fish {
             fluid: None,
         });
         let half_lengths: Vec<f64> = links.iter().map(|l| l.shape.half_extents().x).collect();
-        let joints = (1..links.len())
+        let mut joints: Vec<JointSpec> = (1..links.len())
             .map(|i| JointSpec {
                 name: format!("j{i}"),
                 parent: i - 1,
@@ -227,6 +252,59 @@ impl Morphology for Fish {
                 servo: Some(servo),
             })
             .collect();
+        if let Some(pec) = p.pectoral_fins {
+            for (field, value) in [("span", pec.span), ("chord", pec.chord), ("mass", pec.mass), ("cn_max", pec.cn_max)]
+            {
+                positive(ctx, params, "pectoral_fins", &format!("pectoral_fins.{field}"), value)?;
+            }
+            // A horizontal plate: chord along x, span along y, thin along z (its normal).
+            let shape = Shape::Box { half_extents: DVec3::new(0.5 * pec.chord, 0.5 * pec.span, 0.5 * fin.thickness) };
+            let k = added_mass::rectangular_plate_factor(pec.span / pec.chord);
+            let c = pec.chord;
+            let added = nekton_hydro::AddedMassMatrices {
+                translational: DVec3::new(0.0, 0.0, k * std::f64::consts::PI * rho * c * c * pec.span / 4.0),
+                rotational: DVec3::new(
+                    k * std::f64::consts::PI * rho * c * c * pec.span.powi(3) / 48.0,
+                    k * std::f64::consts::PI * rho * c.powi(4) * pec.span / 128.0,
+                    0.0,
+                ),
+            };
+            for (side, sign) in [("left", 1.0), ("right", -1.0)] {
+                let span_axis = DVec3::new(0.0, sign, 0.0);
+                let root = -span_axis * 0.5 * pec.span;
+                links.push(LinkSpec {
+                    name: format!("pectoral_{side}"),
+                    shape,
+                    mass: pec.mass,
+                    inertia: shape.solid_inertia(pec.mass),
+                    volume: pec.mass / rho,
+                    buoyancy_offset: DVec3::ZERO,
+                    added_mass: added,
+                    added_mass_basis: format!("flat-plate strip theory normal to the fin, k = {k:.4}"),
+                    drag: Vec::new(),
+                    implicit_drag: false,
+                    trailing_edge: None,
+                    fin: Some(nekton_hydro::fin::BladeFin::new(
+                        &nekton_hydro::fin::Planform::Rectangle { span: pec.span, chord: pec.chord },
+                        root,
+                        span_axis,
+                        DVec3::Z,
+                        nekton_hydro::fin::CoefficientLaw::FlatPlate { cn_max: pec.cn_max, cd0: d.fin_in_plane },
+                        8,
+                    )),
+                    fluid: None,
+                });
+                joints.push(JointSpec {
+                    name: format!("pectoral_{side}"),
+                    parent: 0,
+                    child: links.len() - 1,
+                    kind: JointKind::Revolute { axis: DVec3::Y },
+                    parent_anchor: DVec3::new(pec.mount.0, sign * pec.mount.1.abs(), pec.mount.2),
+                    child_anchor: root,
+                    servo: Some(servo),
+                });
+            }
+        }
         Ok(RobotBody { links, joints })
     }
 }
