@@ -17,6 +17,7 @@ pub use nekton_scene as scene;
 
 pub use nekton_fish as fish;
 pub use nekton_labriform as labriform;
+pub use nekton_sealion as sealion;
 
 /// The shipped morphologies: the built-in `chain` and every plugin under plugins/.
 #[must_use]
@@ -24,5 +25,6 @@ pub fn registry() -> nekton_scene::MorphologyRegistry {
     let mut registry = nekton_scene::MorphologyRegistry::with_builtins();
     registry.register(nekton_fish::Fish);
     registry.register(nekton_labriform::Labriform);
+    registry.register(nekton_sealion::Sealion);
     registry
 }

@@ -15,6 +15,7 @@ mod paper000;
 mod paper001;
 mod paper002;
 mod paper003;
+mod paper004;
 mod reactive;
 mod scenery;
 mod swimmer;

@@ -46,6 +46,9 @@ pub enum Gait {
         /// The oscillators (built at the first step for the robot's joint count).
         state: Option<Cpg>,
     },
+    /// Trajectory tables on named joints (by their index among the driven joints); joints without
+    /// a track are held at zero.
+    Tables(Vec<Track>),
     /// Another gait with each joint's command scaled (a weight of 0 holds the joint straight;
     /// joints past the list keep weight 1).
     Weighted(Box<Gait>, Vec<f64>),
@@ -74,6 +77,7 @@ impl Gait {
             Gait::Rowing { stroke, .. } => Some(1.0 / stroke.frequency),
             Gait::Cpg { params, .. } => Some(1.0 / params.frequency),
             Gait::Weighted(gait, _) => gait.period(),
+            Gait::Tables(tracks) => tracks.iter().find_map(|t| t.period),
             Gait::Switch { to, .. } => to.period(),
         }
     }
@@ -103,6 +107,17 @@ impl Gait {
                 cpg.step(dt);
                 cpg.commands()
             }
+            Gait::Tables(tracks) => {
+                let mut commands = vec![JointCommand::default(); n];
+                for track in tracks.iter() {
+                    if let Some(c) = commands.get_mut(track.joint) {
+                        let command = track.at(t);
+                        c.angle += command.angle;
+                        c.rate += command.rate;
+                    }
+                }
+                commands
+            }
             Gait::Weighted(gait, weights) => gait
                 .commands(n, t, dt)
                 .into_iter()
@@ -124,6 +139,40 @@ impl Gait {
                     .collect()
             }
         }
+    }
+}
+
+/// One joint's trajectory table in a [`Gait::Tables`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Track {
+    /// Index of the joint among the robot's driven (servoed) joints.
+    pub joint: usize,
+    /// The table.
+    pub trajectory: nekton_gait::Trajectory,
+    /// When the table starts, s (before it, its first angle is held).
+    pub start: f64,
+    /// Repeat with this period, s (`None`: play once and hold the last angle).
+    pub period: Option<f64>,
+    /// Repeat this many times at most, then hold (`None`: forever).
+    pub cycles: Option<u32>,
+    /// Factor on angle and rate (-1 mirrors a left-right pair).
+    pub scale: f64,
+}
+
+impl Track {
+    /// The command at time `t`.
+    #[must_use]
+    pub fn at(&self, t: f64) -> JointCommand {
+        let local = (t - self.start).max(0.0);
+        let local = match self.period {
+            Some(p) => {
+                let k = (local / p).floor();
+                if self.cycles.is_some_and(|c| k >= c as f64) { p } else { local - k * p }
+            }
+            None => local,
+        };
+        let c = self.trajectory.at(local);
+        JointCommand { angle: self.scale * c.angle, rate: if t < self.start { 0.0 } else { self.scale * c.rate } }
     }
 }
 

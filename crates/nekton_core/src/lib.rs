@@ -20,7 +20,7 @@ mod water;
 
 pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec};
 pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
-pub use control::{Deployable, Deployment, Gait, RobotGait};
+pub use control::{Deployable, Deployment, Gait, RobotGait, Track};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};
 pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
 pub use forces::{

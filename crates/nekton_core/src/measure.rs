@@ -136,9 +136,13 @@ impl RobotMetrics {
             return;
         }
         let lateral = (tail - self.start).dot(self.across);
+        // Cycles run between the nominal times settling + k period; the first opens at the
+        // settling time (at the start position when there is no settling).
+        let (first_start, first_position) =
+            if self.spec.settling < 0.5 * dt { (0.0, self.start) } else { (t, position) };
         let open = self.open.get_or_insert(OpenCycle {
-            start: t,
-            position,
+            start: first_start,
+            position: first_position,
             tail_min: lateral,
             tail_max: lateral,
             max_speed: speed,
@@ -155,12 +159,13 @@ impl RobotMetrics {
             open.samples += 1;
         }
         if t + 0.5 * dt >= open.start + period {
+            let end = open.start + period;
             let x_axis = root.rotation_f64() * DVec3::X;
             let displacement = position - open.position;
             self.cycles.push(CycleRecord {
                 index: self.cycles.len(),
                 start: open.start,
-                end: t,
+                end,
                 surge: displacement.dot(self.heading),
                 heave: displacement.z,
                 max_speed: open.max_speed,
@@ -172,7 +177,7 @@ impl RobotMetrics {
                 net_work: self.net_work - open.net_work,
             });
             self.open = Some(OpenCycle {
-                start: t,
+                start: end,
                 position,
                 tail_min: lateral,
                 tail_max: lateral,

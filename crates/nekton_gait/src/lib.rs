@@ -5,6 +5,7 @@
 //! - [`fitting`]: fitting rigid links to a body wave (curve and rigid-body fitting).
 //! - [`phase_lag`]: phase-lag undulation of a chain's joints (`PHYSICS.md` section 7).
 //! - [`serpenoid`]: Hirose's serpenoid curve as a joint gait.
+//! - [`table`]: trajectory tables (time, angle) through a shape-preserving cubic.
 //! - [`servo`]: the PD joint servo law with a torque limit.
 //! - [`rowing`]: the rowing stroke of a pectoral fin with power/recovery ratio.
 //! - [`ramp`]: the smooth start that keeps targets from jumping at t = 0.
@@ -17,6 +18,7 @@ pub mod ramp;
 pub mod rowing;
 pub mod serpenoid;
 pub mod servo;
+pub mod table;
 
 pub use body_wave::{BodyWave, WaveState};
 pub use cpg::{Cpg, CpgParams};
@@ -25,6 +27,7 @@ pub use phase_lag::{Envelope, PhaseLagWave};
 pub use rowing::RowingStroke;
 pub use serpenoid::Serpenoid;
 pub use servo::PdGains;
+pub use table::{TableError, Trajectory};
 
 /// A joint command: target angle (rad) and target rate (rad/s).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

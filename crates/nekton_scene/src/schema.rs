@@ -330,8 +330,19 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
                 Mount::Prescribed { speed: c.finite("mount", speed)?, wave: wave.check(&c, "mount")? }
             }
         };
+        // The driven joints, in order, as the spawner will name them (a two-axis joint `j` becomes
+        // `j.1` and `j.2`).
+        let driven: Vec<String> = body
+            .joints
+            .iter()
+            .filter(|j| j.servo.is_some())
+            .flat_map(|j| match j.kind {
+                nekton_core::JointKind::TwoAxis { .. } => vec![format!("{}.1", j.name), format!("{}.2", j.name)],
+                _ => vec![j.name.clone()],
+            })
+            .collect();
         let gait = match &entry.gait {
-            Some(g) => Some(g.check(&c)?),
+            Some(g) => Some(g.check_with(&c, &driven)?),
             None => None,
         };
         let servos = body.joints.iter().filter(|j| j.servo.is_some()).count();

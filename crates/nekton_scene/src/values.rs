@@ -336,6 +336,13 @@ pub enum GaitSpec {
         #[serde(default)]
         weights: Option<Vec<f64>>,
     },
+    /// `Tables(tracks: [(joint: "name", rows: [(t, deg), ...], start: 0, period: 3.0, cycles: 3,
+    /// scale: 1)])`: trajectory tables (time, angle in degrees) on named servoed joints,
+    /// interpolated by a shape-preserving cubic.
+    Tables {
+        /// The tracks.
+        tracks: Vec<TrackSpec>,
+    },
     /// `Cpg(frequency: .., amplitude_deg: .., phase_lag_deg: .., coupling: 10, convergence: 20,
     /// changes: [(at: .., frequency: .., amplitude_deg: ..)])`: coupled phase oscillators;
     /// `amplitude_deg` is the joint amplitude (twice the oscillators').
@@ -431,6 +438,32 @@ pub enum GaitSpec {
     },
 }
 
+/// One joint's trajectory table.
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TrackSpec {
+    /// The joint's name.
+    pub joint: String,
+    /// `(time s, angle deg)` rows, times strictly increasing.
+    pub rows: Vec<(f64, f64)>,
+    /// Start, s.
+    #[serde(default)]
+    pub start: f64,
+    /// Repeat period, s.
+    #[serde(default)]
+    pub period: Option<f64>,
+    /// Number of repeats.
+    #[serde(default)]
+    pub cycles: Option<u32>,
+    /// Factor on the angles (-1 mirrors).
+    #[serde(default = "unit")]
+    pub scale: f64,
+}
+
+fn unit() -> f64 {
+    1.0
+}
+
 /// A run-time change of a CPG.
 #[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -466,7 +499,52 @@ impl GaitSpec {
 
     /// The checked gait.
     pub fn check(&self, c: &Checker<'_>) -> Result<Gait, SceneError> {
+        self.check_with(c, &[])
+    }
+
+    /// The checked gait, with the names of the robot's driven (servoed) joints in order, which
+    /// trajectory tables refer to.
+    pub fn check_with(&self, c: &Checker<'_>, driven: &[String]) -> Result<Gait, SceneError> {
         match self.clone() {
+            GaitSpec::Tables { tracks } => {
+                let mut out = Vec::new();
+                for (i, t) in tracks.iter().enumerate() {
+                    let key = format!("gait.tracks[{i}]");
+                    let joint = driven.iter().position(|n| *n == t.joint).ok_or_else(|| {
+                        c.error(&key, format!("no servoed joint named `{}`; they are {}", t.joint, driven.join(", ")))
+                    })?;
+                    let rows: Vec<(f64, f64)> = t.rows.iter().map(|r| (r.0, r.1.to_radians())).collect();
+                    let trajectory = nekton_gait::Trajectory::new(&rows).map_err(|e| {
+                        c.error(
+                            &key,
+                            match e {
+                                nekton_gait::TableError::TooShort => "expected at least two rows".to_owned(),
+                                nekton_gait::TableError::NotIncreasing(r) => {
+                                    format!(
+                                        "the table is not increasing in time at row {r} ({} s after {} s)",
+                                        t.rows[r].0,
+                                        t.rows[r - 1].0
+                                    )
+                                }
+                                nekton_gait::TableError::NotFinite(r) => format!("row {r} is not finite"),
+                            },
+                        )
+                    })?;
+                    let period = match t.period {
+                        Some(p) => Some(c.positive(&key, p)?),
+                        None => None,
+                    };
+                    out.push(nekton_core::Track {
+                        joint,
+                        trajectory,
+                        start: c.non_negative(&key, t.start)?,
+                        period,
+                        cycles: t.cycles,
+                        scale: c.finite(&key, t.scale)?,
+                    });
+                }
+                Ok(Gait::Tables(out))
+            }
             GaitSpec::PhaseLag {
                 amplitude_deg,
                 frequency,
@@ -485,7 +563,7 @@ impl GaitSpec {
                     ramp,
                     weights: None,
                 };
-                let inner = unweighted.check(c)?;
+                let inner = unweighted.check_with(c, driven)?;
                 for w in &weights {
                     c.finite("gait.weights", *w)?;
                 }
@@ -514,8 +592,8 @@ impl GaitSpec {
                 Ok(Gait::Cpg { params: params(frequency, amplitude_deg)?, changes: timed, state: None })
             }
             GaitSpec::Switch { from, to, at, blend, .. } => Ok(Gait::Switch {
-                from: Box::new(from.check(c)?),
-                to: Box::new(to.check(c)?),
+                from: Box::new(from.check_with(c, driven)?),
+                to: Box::new(to.check_with(c, driven)?),
                 at: c.non_negative("gait.at", at)?,
                 blend: c.non_negative("gait.blend", blend)?,
             }),
