@@ -110,17 +110,17 @@ mod tests {
 
     #[test]
     fn passes_through_its_corners_without_overshoot() {
-        let t = Trajectory::new(&[(0.0, 0.0), (0.36, 1.5708), (0.65, 1.5708), (1.01, 0.7854), (1.4, 0.0), (3.0, 0.0)])
+        let t = Trajectory::new(&[(0.0, 0.0), (0.36, 1.5), (0.65, 1.5), (1.01, 0.75), (1.4, 0.0), (3.0, 0.0)])
             .expect("valid");
-        for (time, angle) in [(0.0, 0.0), (0.36, 1.5708), (0.65, 1.5708), (1.01, 0.7854), (3.0, 0.0)] {
+        for (time, angle) in [(0.0, 0.0), (0.36, 1.5), (0.65, 1.5), (1.01, 0.75), (3.0, 0.0)] {
             assert!((t.at(time).angle - angle).abs() < 1e-12, "at {time}");
         }
         // Flat between two equal corners (monotone: no bump), and within [0, 90 deg] throughout.
         for i in 0..3000 {
             let a = t.at(i as f64 * 1e-3).angle;
-            assert!((-1e-12..=1.5708 + 1e-12).contains(&a), "{a} at {i} ms");
+            assert!((-1e-12..=1.5 + 1e-12).contains(&a), "{a} at {i} ms");
         }
-        assert!((t.at(0.5).angle - 1.5708).abs() < 1e-12);
+        assert!((t.at(0.5).angle - 1.5).abs() < 1e-12);
     }
 
     #[test]

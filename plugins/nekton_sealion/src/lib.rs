@@ -99,16 +99,16 @@ struct Builder {
 }
 
 impl Builder {
+    /// A link with its added mass (matrices, basis) and force models (drag laws, fin).
     fn link(
         &mut self,
         name: &str,
         shape: Shape,
         mass: f64,
-        added: AddedMassMatrices,
-        basis: &str,
-        drag: Vec<DragLaw>,
-        fin: Option<BladeFin>,
+        added: (AddedMassMatrices, &str),
+        forces: (Vec<DragLaw>, Option<BladeFin>),
     ) -> usize {
+        let (drag, fin) = forces;
         self.links.push(LinkSpec {
             name: name.to_owned(),
             shape,
@@ -116,8 +116,8 @@ impl Builder {
             inertia: shape.solid_inertia(mass),
             volume: mass / self.rho,
             buoyancy_offset: DVec3::new(0.0, 0.0, self.offset),
-            added_mass: added,
-            added_mass_basis: basis.to_owned(),
+            added_mass: added.0,
+            added_mass_basis: added.1.to_owned(),
             drag,
             implicit_drag: fin.is_some(),
             trailing_edge: None,
@@ -133,10 +133,8 @@ impl Builder {
             name,
             Shape::Sphere { radius: 0.005 },
             mass,
-            AddedMassMatrices::ZERO,
-            "none (an intermediate link)",
-            Vec::new(),
-            None,
+            (AddedMassMatrices::ZERO, "none (an intermediate link)"),
+            (Vec::new(), None),
         )
     }
 
@@ -190,7 +188,7 @@ impl Builder {
             None => (added_mass::ellipsoid(self.rho, shape.enclosing_ellipsoid()), basis_when_auto),
         };
         let drag = QuadraticDrag::from_coefficients(self.rho, v(s.cd), shape.projected_areas());
-        self.link(name, shape, s.mass, added, basis, vec![DragLaw::Quadratic(drag)], None)
+        self.link(name, shape, s.mass, (added, basis), (vec![DragLaw::Quadratic(drag)], None))
     }
 
     /// A flat flipper plate extending from its root along `span_axis`, normal `normal`.
@@ -223,10 +221,8 @@ impl Builder {
             name,
             shape,
             mass,
-            added,
-            "flat plate (paper 004, Table 1), in proportion to length",
-            Vec::new(),
-            Some(fin),
+            (added, "flat plate (paper 004, Table 1), in proportion to length"),
+            (Vec::new(), Some(fin)),
         );
         (index, root)
     }
@@ -258,7 +254,8 @@ impl Morphology for Sealion {
         }
         for (key, f) in [("foreflipper", &p.foreflipper), ("hind_flipper", &p.hind_flipper)] {
             if ![f.length, f.chord, f.thickness, f.mass].iter().all(|x| x.is_finite() && *x > 0.0)
-                || !(f.added_mass >= 0.0)
+                || f.added_mass.is_nan()
+                || f.added_mass < 0.0
             {
                 return Err(bad(key, "a positive length, chord, thickness and mass, and an added mass >= 0"));
             }
