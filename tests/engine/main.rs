@@ -10,6 +10,7 @@ mod bad_input;
 
 mod closed_form;
 mod metrics;
+mod mixed_pool;
 mod mujoco_fluid;
 mod paper000;
 mod paper001;

@@ -14,6 +14,8 @@ fn bodies_dropped_on_the_floor_come_to_rest_on_it() {
     assert!(ball.linear_velocity.length() < 1e-2, "sphere at rest: {}", ball.linear_velocity);
     assert!((fin.position.z as f64 - 0.0005).abs() < 2e-3, "plate at {}", fin.position.z);
     assert!(fin.linear_velocity.length() < 1e-2, "plate at rest: {}", fin.linear_velocity);
+    let contacts = e.contacts("sphere").expect("logged");
+    assert!(contacts.floor > 2000 && contacts.wall == 0 && contacts.robot == 0, "{contacts:?}");
 }
 
 #[test]

@@ -22,6 +22,8 @@ pub struct Robot {
     pub body_length: f64,
     /// Dry mass (sum of link masses, no added mass), kg.
     pub dry_mass: f64,
+    /// Spawn order (0 for the first robot of the world).
+    pub order: usize,
 }
 
 /// A rigid link: on each link entity. Its reference point is its centre of mass.

@@ -199,7 +199,7 @@ impl Engine {
     fn robots_in_order(&mut self) -> Vec<(Entity, Robot)> {
         let mut robots: Vec<(Entity, Robot)> =
             self.world.query::<(Entity, &Robot)>().iter(&self.world).map(|(e, r)| (e, r.clone())).collect();
-        robots.sort_by_key(|(e, _)| *e);
+        robots.sort_by_key(|(_, r)| r.order);
         robots
     }
 
@@ -271,6 +271,13 @@ impl Engine {
             let l = self.world.get::<Link>(e)?;
             (l.name == link).then(|| self.world.get::<LinkWrench>(e).copied().unwrap_or_default())
         })
+    }
+
+    /// What a robot has touched so far.
+    #[must_use]
+    pub fn contacts(&self, robot: &str) -> Option<crate::bridge::RobotContacts> {
+        let mut robots = self.world.try_query::<(&Robot, &crate::bridge::RobotContacts)>()?;
+        robots.iter(&self.world).find(|(r, _)| r.name == robot).map(|(_, c)| *c)
     }
 
     /// The state of one joint of one robot (`mount` for the hinge of a mounted robot).

@@ -18,7 +18,7 @@ mod schedule;
 mod spawn;
 mod water;
 
-pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec};
+pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec, RobotContacts};
 pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 pub use control::{Deployable, Deployment, Gait, RobotGait, Track};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, RobotReport};

@@ -73,6 +73,7 @@ pub fn build_schedule() -> Schedule {
             bridge::write_back_link_states,
             prescribed::write_back_prescribed,
             bridge::write_back_joint_states,
+            bridge::log_contacts,
             bridge::detect_divergence,
         )
             .chain()

@@ -337,6 +337,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     if world.query::<&Robot>().iter(world).any(|r| r.name == spec.name) {
         return Err(SpawnError::DuplicateRobot(spec.name));
     }
+    let spawn_order = world.query::<&Robot>().iter(world).count();
     if spec.links.is_empty() {
         return Err(SpawnError::NoLinks(spec.name));
     }
@@ -429,7 +430,11 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         if let Some(fluid) = link.fluid {
             entity.insert(EllipsoidFluidModel(fluid));
         }
-        link_entities.push(entity.id());
+        let id = entity.id();
+        if contacts {
+            world.resource_mut::<PhysicsBridge>().tag_colliders(handle, id);
+        }
+        link_entities.push(id);
     }
 
     let mut joint_entities = Vec::new();
@@ -563,8 +568,10 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             joints: joint_entities,
             body_length: length,
             dry_mass,
+            order: spawn_order,
         },
         RobotMetrics::start(spec.position, heading, tail, metric_spec),
+        crate::bridge::RobotContacts::default(),
     ));
     if let Some(mut gait) = spec.gait {
         fill_body_wave_lengths(&mut gait, &servo_spacing);

@@ -118,6 +118,8 @@ struct PoolEntry {
     size: Vec3Spec,
     #[serde(default = "yes")]
     walls: bool,
+    #[serde(default)]
+    lid: bool,
 }
 
 fn yes() -> bool {
@@ -240,7 +242,7 @@ pub fn load_scene_str(source: SceneSource, registry: &MorphologyRegistry) -> Res
             if size.min_element() <= 0.0 {
                 return Err(top.error("pool", format!("expected a positive pool size, got {:?}", p.size)).unprefixed());
             }
-            Some(PoolSpec { size, walls: p.walls })
+            Some(PoolSpec { size, walls: p.walls, lid: p.lid })
         }
         None => None,
     };

@@ -103,6 +103,18 @@ impl PhysicsBridge {
         self.implicit_added_mass.register(root, links);
     }
 
+    /// Marks a link body's colliders with its entity, so that contacts name their robot.
+    pub fn tag_colliders(&mut self, handle: RigidBodyHandle, entity: Entity) {
+        let PhysicsWorld { bodies, colliders, .. } = &mut self.world;
+        if let Some(rb) = bodies.get(handle) {
+            for &c in rb.colliders() {
+                if let Some(collider) = colliders.get_mut(c) {
+                    collider.user_data = entity.to_bits() as u128;
+                }
+            }
+        }
+    }
+
     /// Builds the pool's floor and walls.
     pub fn insert_pool(&mut self, pool: &super::PoolSpec) {
         super::colliders::insert_pool(&mut self.world, pool);

@@ -12,6 +12,11 @@ use rapier3d::prelude::{ColliderBuilder, PhysicsWorld, Pose, RigidBodyHandle};
 /// Friction of every contact: wet plastic and painted surfaces (0.2-0.4).
 pub const FRICTION: f32 = 0.3;
 
+/// `user_data` of the floor's collider.
+pub(crate) const FLOOR: u128 = u128::MAX;
+/// `user_data` of a wall's collider.
+pub(crate) const WALL: u128 = u128::MAX - 1;
+
 /// Thickness of the pool's floor and walls, m.
 const WALL_THICKNESS: f64 = 0.1;
 
@@ -23,6 +28,9 @@ pub struct PoolSpec {
     pub size: DVec3,
     /// Whether to build the four walls (the floor is always built).
     pub walls: bool,
+    /// Whether to close the pool with a rigid lid at the water's surface: the free surface is out
+    /// of scope, and a lid keeps a climbing robot in the water (the rigid-lid approximation).
+    pub lid: bool,
 }
 
 impl PoolSpec {
@@ -87,10 +95,14 @@ pub(crate) fn insert_pool(world: &mut PhysicsWorld, pool: &PoolSpec) {
         boxes.push((y_wall, DVec3::new(0.0, w / 2.0 + t / 2.0, d / 2.0)));
         boxes.push((y_wall, DVec3::new(0.0, -w / 2.0 - t / 2.0, d / 2.0)));
     }
-    for (half, centre) in boxes {
+    if pool.lid {
+        boxes.push((DVec3::new(l / 2.0 + t, w / 2.0 + t, t / 2.0), DVec3::new(0.0, 0.0, d + t / 2.0)));
+    }
+    for (k, (half, centre)) in boxes.into_iter().enumerate() {
         let collider = ColliderBuilder::cuboid(half.x as f32, half.y as f32, half.z as f32)
             .position(Pose::from_translation(centre.as_vec3()))
-            .friction(FRICTION);
+            .friction(FRICTION)
+            .user_data(if k == 0 { FLOOR } else { WALL });
         world.insert_collider(collider, None);
     }
 }
@@ -110,7 +122,7 @@ mod tests {
 
     #[test]
     fn the_pool_contains_its_middle_and_not_beyond_its_walls() {
-        let pool = PoolSpec { size: DVec3::new(6.0, 3.0, 1.5), walls: true };
+        let pool = PoolSpec { size: DVec3::new(6.0, 3.0, 1.5), walls: true, lid: false };
         assert!(pool.contains(DVec3::new(0.0, 0.0, 0.7)));
         assert!(!pool.contains(DVec3::new(3.1, 0.0, 0.7)));
         assert!(!pool.contains(DVec3::new(0.0, 0.0, -0.01)));

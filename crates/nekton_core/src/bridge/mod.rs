@@ -21,7 +21,8 @@ mod systems;
 pub use bodies::{BodySpec, LinkBody, PhysicsBridge};
 pub use colliders::{FRICTION, PoolSpec};
 pub(crate) use servo::{push_servos, write_back_joint_states};
+pub use systems::RobotContacts;
 pub(crate) use systems::{
-    DivergenceReport, detect_divergence, drive_prescribed, push_wrenches, record_added_mass, step_physics,
-    write_back_link_states,
+    DivergenceReport, detect_divergence, drive_prescribed, log_contacts, push_wrenches, record_added_mass,
+    step_physics, write_back_link_states,
 };

@@ -138,3 +138,71 @@ pub(crate) fn drive_prescribed(
         }
     }
 }
+
+/// What a robot touched: the number of steps it was in contact with the floor, a wall and another
+/// robot, and the deepest penetration into another robot seen, m. On the robot's entity.
+#[derive(bevy_ecs::prelude::Component, Clone, Copy, Debug, Default, PartialEq)]
+pub struct RobotContacts {
+    /// Steps in contact with the floor.
+    pub floor: u64,
+    /// Steps in contact with a wall.
+    pub wall: u64,
+    /// Steps in contact with another robot.
+    pub robot: u64,
+    /// Deepest penetration into another robot, m (0: none).
+    pub deepest_robot_penetration: f64,
+}
+
+/// Sync: every active contact pair is logged on the robots it involves.
+pub(crate) fn log_contacts(bridge: Res<PhysicsBridge>, links: Query<&Link>, mut robots: Query<&mut RobotContacts>) {
+    use super::colliders::{FLOOR, WALL};
+    use bevy_ecs::prelude::Entity;
+    let world = &bridge.world;
+    let robot_of = |data: u128| -> Option<Entity> {
+        if data == FLOOR || data == WALL {
+            return None;
+        }
+        Entity::try_from_bits(data as u64).and_then(|e| links.get(e).ok()).map(|l| l.robot)
+    };
+    let mut touched: Vec<(Entity, u8, f64)> = Vec::new();
+    for pair in world.contact_pairs() {
+        if !pair.has_any_active_contact() {
+            continue;
+        }
+        let (Some(c1), Some(c2)) = (world.colliders.get(pair.collider1), world.colliders.get(pair.collider2)) else {
+            continue;
+        };
+        let (d1, d2) = (c1.user_data, c2.user_data);
+        let depth = pair.find_deepest_contact().map_or(0.0, |(_, c)| (-c.dist).max(0.0) as f64);
+        for (mine, other) in [(d1, d2), (d2, d1)] {
+            let Some(robot) = robot_of(mine) else { continue };
+            let kind = match other {
+                FLOOR => 0,
+                WALL => 1,
+                _ if robot_of(other).is_some_and(|o| o != robot) => 2,
+                _ => continue,
+            };
+            touched.push((robot, kind, depth));
+        }
+    }
+    touched.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.cmp(&b.1)));
+    touched.dedup_by(|a, b| {
+        let same = a.0 == b.0 && a.1 == b.1;
+        if same {
+            b.2 = b.2.max(a.2);
+        }
+        same
+    });
+    for (robot, kind, depth) in touched {
+        if let Ok(mut c) = robots.get_mut(robot) {
+            match kind {
+                0 => c.floor += 1,
+                1 => c.wall += 1,
+                _ => {
+                    c.robot += 1;
+                    c.deepest_robot_penetration = c.deepest_robot_penetration.max(depth);
+                }
+            }
+        }
+    }
+}
