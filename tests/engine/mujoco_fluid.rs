@@ -61,14 +61,8 @@ fn mujoco_crosscheck() {
         text.lines().map(|l| l.split_whitespace().map(|x| x.parse().expect("a float")).collect()).collect();
     assert_eq!(rows.len(), cases.len());
     for (c, row) in cases.iter().zip(&rows) {
-        let model = EllipsoidFluid {
-            semi_axes: glam::DVec3::new(c[0], c[1], c[2]),
-            blunt: c[9],
-            slender: c[10],
-            angular: c[11],
-            kutta: c[12],
-            magnus: c[13],
-        };
+        let mut model = EllipsoidFluid::with_defaults(glam::DVec3::new(c[0], c[1], c[2]));
+        (model.blunt, model.slender, model.angular, model.kutta, model.magnus) = (c[9], c[10], c[11], c[12], c[13]);
         let v =
             BodyVelocity { linear: glam::DVec3::new(c[3], c[4], c[5]), angular: glam::DVec3::new(c[6], c[7], c[8]) };
         let w = model.wrench(1000.0, 1e-3, &v);

@@ -62,6 +62,24 @@ struct OpenCycle {
     net_work: f64,
 }
 
+impl OpenCycle {
+    /// A cycle opening at `start` with the root at `position`, the tail at `lateral` across the
+    /// heading, the root's `speed`, and the robot's work so far.
+    fn new(start: f64, position: DVec3, lateral: f64, speed: f64, work: (f64, f64)) -> Self {
+        Self {
+            start,
+            position,
+            tail_min: lateral,
+            tail_max: lateral,
+            max_speed: speed,
+            speed_sum: 0.0,
+            samples: 0,
+            positive_work: work.0,
+            net_work: work.1,
+        }
+    }
+}
+
 /// Running metrics of a robot: on the robot's entity, updated every step.
 #[derive(Component, Clone, Debug, PartialEq)]
 pub struct RobotMetrics {
@@ -140,17 +158,8 @@ impl RobotMetrics {
         // settling time (at the start position when there is no settling).
         let (first_start, first_position) =
             if self.spec.settling < 0.5 * dt { (0.0, self.start) } else { (t, position) };
-        let open = self.open.get_or_insert(OpenCycle {
-            start: first_start,
-            position: first_position,
-            tail_min: lateral,
-            tail_max: lateral,
-            max_speed: speed,
-            speed_sum: 0.0,
-            samples: 0,
-            positive_work: self.positive_work,
-            net_work: self.net_work,
-        });
+        let work = (self.positive_work, self.net_work);
+        let open = self.open.get_or_insert(OpenCycle::new(first_start, first_position, lateral, speed, work));
         open.tail_min = open.tail_min.min(lateral);
         open.tail_max = open.tail_max.max(lateral);
         open.max_speed = open.max_speed.max(speed);
@@ -176,17 +185,7 @@ impl RobotMetrics {
                 positive_work: self.positive_work - open.positive_work,
                 net_work: self.net_work - open.net_work,
             });
-            self.open = Some(OpenCycle {
-                start: end,
-                position,
-                tail_min: lateral,
-                tail_max: lateral,
-                max_speed: speed,
-                speed_sum: 0.0,
-                samples: 0,
-                positive_work: self.positive_work,
-                net_work: self.net_work,
-            });
+            self.open = Some(OpenCycle::new(end, position, lateral, speed, (self.positive_work, self.net_work)));
         }
     }
 }

@@ -438,40 +438,17 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     }
 
     let mut joint_entities = Vec::new();
-    if spec.mount == Mount::Planar {
-        let mut bridge = world.resource_mut::<PhysicsBridge>();
-        let anchor_body = bridge.insert_anchor(spec.position, spec.rotation);
-        let root_body = world.get::<LinkBody>(link_entities[0]).expect("just spawned").0;
-        world.resource_mut::<PhysicsBridge>().insert_joint(
-            anchor_body,
-            root_body,
-            JointKind::Planar,
-            DVec3::ZERO,
-            DVec3::ZERO,
-            "mount",
-        )?;
-        world.entity_mut(link_entities[0]).insert((
-            Joint {
-                robot,
-                name: "mount".to_owned(),
-                parent: None,
-                kind: JointKind::Planar,
-                parent_anchor: DVec3::ZERO,
-                child_anchor: DVec3::ZERO,
-                world_frame: spec.rotation,
-            },
-            JointState::default(),
-            JointTarget::default(),
-            JointMetrics::default(),
-        ));
-        joint_entities.push(link_entities[0]);
-    }
-    if let Mount::Hinge { axis, anchor } = spec.mount {
+    let mount = match spec.mount {
+        Mount::Planar => Some((JointKind::Planar, DVec3::ZERO)),
+        Mount::Hinge { axis, anchor } => Some((JointKind::Revolute { axis: axis.normalize() }, anchor)),
+        _ => None,
+    };
+    if let Some((kind, anchor)) = mount {
+        // The world side of the mount: a fixed anchor body at the joint point, in the robot's
+        // initial orientation, from which the mount's angle is measured.
         let world_anchor = spec.position + spec.rotation * anchor;
-        let mut bridge = world.resource_mut::<PhysicsBridge>();
-        let anchor_body = bridge.insert_anchor(world_anchor, spec.rotation);
+        let anchor_body = world.resource_mut::<PhysicsBridge>().insert_anchor(world_anchor, spec.rotation);
         let root_body = world.get::<LinkBody>(link_entities[0]).expect("just spawned").0;
-        let kind = JointKind::Revolute { axis: axis.normalize() };
         world.resource_mut::<PhysicsBridge>().insert_joint(
             anchor_body,
             root_body,

@@ -37,8 +37,11 @@ use std::f64::consts::PI;
 /// The five coefficients and the ellipsoid of a geom.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EllipsoidFluid {
-    /// Semi-axes, body frame, m.
-    pub semi_axes: DVec3,
+    /// Semi-axes, body frame, m (set with [`EllipsoidFluid::with_defaults`], which also works out
+    /// the virtual mass: change them through it).
+    semi_axes: DVec3,
+    /// Virtual mass and inertia per unit density (the kappa integrals, once).
+    virtual_mass: added_mass::AddedMassMatrices,
     /// Blunt drag coefficient.
     pub blunt: f64,
     /// Slender drag coefficient.
@@ -55,7 +58,21 @@ impl EllipsoidFluid {
     /// MuJoCo's default coefficients `(0.5, 0.25, 1.5, 1.0, 1.0)` on these semi-axes.
     #[must_use]
     pub fn with_defaults(semi_axes: DVec3) -> Self {
-        Self { semi_axes, blunt: 0.5, slender: 0.25, angular: 1.5, kutta: 1.0, magnus: 1.0 }
+        Self {
+            semi_axes,
+            virtual_mass: added_mass::ellipsoid(1.0, semi_axes),
+            blunt: 0.5,
+            slender: 0.25,
+            angular: 1.5,
+            kutta: 1.0,
+            magnus: 1.0,
+        }
+    }
+
+    /// The semi-axes, m.
+    #[must_use]
+    pub fn semi_axes(&self) -> DVec3 {
+        self.semi_axes
     }
 
     fn sorted(&self) -> (f64, f64, f64) {
@@ -148,9 +165,8 @@ impl EllipsoidFluid {
     /// The added-mass velocity terms: force `p x w`, torque `p x v + L x w`.
     #[must_use]
     pub fn added_mass_terms(&self, density: f64, v: &BodyVelocity) -> Wrench {
-        let virtual_mass = added_mass::ellipsoid(1.0, self.semi_axes);
-        let p = density * virtual_mass.translational * v.linear;
-        let l = density * virtual_mass.rotational * v.angular;
+        let p = density * self.virtual_mass.translational * v.linear;
+        let l = density * self.virtual_mass.rotational * v.angular;
         Wrench::new(p.cross(v.angular), p.cross(v.linear) + l.cross(v.angular))
     }
 
