@@ -146,3 +146,30 @@ fn a_gait_naming_more_joints_than_the_robot_has_is_located() {
         "{error}"
     );
 }
+
+#[test]
+fn a_retracted_fin_stops_pushing() {
+    // The combined robot with its fin deployed from the start and retracted by the switch: the
+    // tail's trailing-edge force acts before the switch (t < 30 s) and is gone once the blend is
+    // over (t > 32 s).
+    let text = std::fs::read_to_string(crate::support::root().join("scenes/p003_combined.ron")).expect("shipped");
+    let text = text.replace(r#"deploy: ["l4"]"#, r#"retract: ["l4"]"#);
+    assert!(text.contains("retract"));
+    let mut engine = scene_text("retract.ron", &text).expect("valid").build_engine().expect("builds");
+    let reactive =
+        |e: &Engine| e.link_wrench("combined", "l4").expect("l4").of(nekton::core::ForceModel::Reactive).force.length();
+    let mut before: f64 = 0.0;
+    for _ in 0..29_000 {
+        engine.step().expect("steps");
+        before = before.max(reactive(&engine));
+    }
+    run(&mut engine, 3.5);
+    let mut after: f64 = 0.0;
+    for _ in 0..2_000 {
+        engine.step().expect("steps");
+        after = after.max(reactive(&engine));
+    }
+    println!("retraction: trailing-edge force up to {before:.4} N before, {after:.2e} N after");
+    assert!(before > 1e-3, "the deployed fin pushes: {before} N");
+    assert_eq!(after, 0.0, "the retracted fin does not");
+}
