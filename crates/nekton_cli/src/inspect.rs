@@ -22,7 +22,7 @@ fn load_and_build(args: &SceneArg, registry: &MorphologyRegistry) -> Result<(Loa
 pub(crate) fn check(args: &SceneArg, registry: &MorphologyRegistry) -> ExitCode {
     match load_and_build(args, registry) {
         Ok((scene, links)) => {
-            println!(
+            out!(
                 "{}: valid (scene version {}, {} robots, {} links, dt {} s, duration {} s)",
                 args.scene.display(),
                 nekton_scene::SCHEMA_VERSION,
@@ -60,37 +60,35 @@ pub(crate) fn inspect(args: &SceneArg, registry: &MorphologyRegistry) -> ExitCod
         Ok(ok) => ok,
         Err(code) => return code,
     };
-    println!(
+    out!(
         "scene {} : water density {} kg/m^3, viscosity {} Pa s",
         args.scene.display(),
         scene.settings.water.density,
         scene.settings.water.viscosity
     );
-    println!(
-        "all vectors in the link's body frame (x along the link, head-ward; y left; z up), about its centre of mass"
-    );
+    out!("all vectors in the link's body frame (x along the link, head-ward; y left; z up), about its centre of mass");
     for l in &links {
-        println!("\n{} / {}", l.robot, l.link);
-        println!("  shape                {}", shape_text(&l.shape));
-        println!("  mass                 {:.6} kg", l.mass);
-        println!("  inertia              {} kg m^2", triple(l.inertia));
-        println!("  added mass basis     {}", l.added_mass_basis);
-        println!("  added mass M11 diag  {} kg", triple(l.added_mass.translational));
-        println!("  added mass M22 diag  {} kg m^2", triple(l.added_mass.rotational));
-        println!(
+        out!("\n{} / {}", l.robot, l.link);
+        out!("  shape                {}", shape_text(&l.shape));
+        out!("  mass                 {:.6} kg", l.mass);
+        out!("  inertia              {} kg m^2", triple(l.inertia));
+        out!("  added mass basis     {}", l.added_mass_basis);
+        out!("  added mass M11 diag  {} kg", triple(l.added_mass.translational));
+        out!("  added mass M22 diag  {} kg m^2", triple(l.added_mass.rotational));
+        out!(
             "  isotropic part       {:.6e} kg in rapier's mass; anisotropic rest {} kg implicit in joint space",
             l.added_mass.isotropic_mass(),
             triple(l.added_mass.anisotropic_rest())
         );
-        println!("  rapier mass          {:.6} kg (true + isotropic added)", l.rapier_mass);
-        println!("  rapier inertia       {} kg m^2 (own + added)", triple(l.rapier_inertia));
-        println!(
+        out!("  rapier mass          {:.6} kg (true + isotropic added)", l.rapier_mass);
+        out!("  rapier inertia       {} kg m^2 (own + added)", triple(l.rapier_inertia));
+        out!(
             "  volume               {:.6e} m^3 (buoyancy {:.6} N)",
             l.volume,
             l.volume * scene.settings.water.density * scene.settings.water.gravity
         );
-        println!("  centre of buoyancy   {} m from the centre of mass", triple(l.buoyancy_offset));
-        println!("  force models         {}", l.force_models.join("; "));
+        out!("  centre of buoyancy   {} m from the centre of mass", triple(l.buoyancy_offset));
+        out!("  force models         {}", l.force_models.join("; "));
     }
     ExitCode::SUCCESS
 }

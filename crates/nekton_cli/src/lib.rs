@@ -6,6 +6,14 @@
 
 #![allow(clippy::print_stdout)]
 
+/// Prints a line on stdout; when stdout is closed (`nekton inspect ... | head`), ends the process
+/// quietly with success, as command-line tools do, instead of panicking.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::write_line(format_args!($($arg)*))
+    };
+}
+
 mod args;
 mod csv;
 mod inspect;
@@ -40,10 +48,19 @@ pub fn main_with(registry: MorphologyRegistry) -> ExitCode {
         Command::Inspect(args) => inspect::inspect(&args, &registry),
         Command::Morphologies => {
             for (name, description) in registry.describe() {
-                println!("{name:<16} {description}");
+                out!("{name:<16} {description}");
             }
             ExitCode::SUCCESS
         }
+    }
+}
+
+/// Writes one line on stdout (the `out!` macro's body).
+fn write_line(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    if writeln!(stdout, "{args}").is_err() {
+        std::process::exit(0);
     }
 }
 

@@ -71,13 +71,23 @@ fn optional(value: Option<f64>, precision: usize) -> String {
 }
 
 fn print_summary(summaries: &[RobotSummary], time: f64) {
-    println!("simulated {time:.3} s");
-    println!(
+    out!("simulated {time:.3} s");
+    out!(
         "{:<16} {:<12} {:>11} {:>9} {:>6} {:>7} {:>6} {:>6} {:>9} {:>9} {:>9}",
-        "robot", "morphology", "distance m", "U m/s", "cycles", "BL/s", "St", "A/L", "P+ W", "E+ J/m", "length m"
+        "robot",
+        "morphology",
+        "distance m",
+        "U m/s",
+        "cycles",
+        "BL/s",
+        "St",
+        "A/L",
+        "P+ W",
+        "E+ J/m",
+        "length m"
     );
     for s in summaries {
-        println!(
+        out!(
             "{:<16} {:<12} {:>11.4} {:>9.4} {:>6} {:>7.3} {:>6} {:>6} {:>9.3e} {:>9} {:>9.3}",
             s.name,
             s.morphology,
@@ -92,7 +102,7 @@ fn print_summary(summaries: &[RobotSummary], time: f64) {
             s.body_length
         );
     }
-    println!(
+    out!(
         "U: mean forward speed over whole gait cycles after settling (or distance / time without a gait); \
          St = f A_pp / U; A/L: tail peak-to-peak over body length; P+: mean positive servo power; E+: positive work per metre"
     );
