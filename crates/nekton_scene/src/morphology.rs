@@ -35,6 +35,23 @@ pub struct MorphologyContext<'s> {
     pub water: Water,
 }
 
+impl MorphologyContext<'_> {
+    /// `value`, if it is finite and positive; otherwise an error at field `key` of the parameter
+    /// block `params`, with the field path `<robot path>.<path>` (for a plugin's own checks).
+    pub fn positive(&self, params: &RawValue, key: &str, path: &str, value: f64) -> Result<f64, SceneError> {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(self.source.invalid(
+                params,
+                key,
+                format!("{}.{path}", self.path),
+                format!("expected a positive finite number, got {value}"),
+            ))
+        }
+    }
+}
+
 /// A robot morphology: parses its own parameter block (which reaches it as raw RON text that
 /// still knows its place in the file) and builds the robot's body.
 ///

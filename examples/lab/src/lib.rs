@@ -66,9 +66,7 @@ impl Morphology for Eel {
             return Err(invalid("segments", format!("expected at least 2 segments, got {}", p.segments)));
         }
         for (key, value) in [("segment_length", p.segment_length), ("radius", p.radius), ("density", p.density)] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(invalid(key, format!("expected a positive finite number, got {value}")));
-            }
+            ctx.positive(params, key, key, value)?;
         }
         if p.segment_length < 2.0 * p.radius {
             return Err(invalid("segment_length", format!("expected at least 2 radius = {}", 2.0 * p.radius)));

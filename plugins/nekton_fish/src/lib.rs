@@ -124,19 +124,6 @@ struct Servo {
     max_torque: f64,
 }
 
-fn positive(ctx: &MorphologyContext<'_>, raw: &RawValue, key: &str, path: &str, value: f64) -> Result<f64, SceneError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(ctx.source.invalid(
-            raw,
-            key,
-            format!("{}.{path}", ctx.path),
-            format!("expected a positive finite number, got {value}"),
-        ))
-    }
-}
-
 impl Morphology for Fish {
     fn name(&self) -> &str {
         "fish"
@@ -153,20 +140,20 @@ impl Morphology for Fish {
         sections.extend(p.segments.iter().enumerate().map(|(i, s)| ("segments", format!("segments[{i}]"), *s)));
         for (key, path, s) in &sections {
             for (field, value) in [("length", s.length), ("mass", s.mass), ("width", s.width), ("depth", s.depth)] {
-                positive(ctx, params, key, &format!("{path}.{field}"), value)?;
+                ctx.positive(params, key, &format!("{path}.{field}"), value)?;
             }
         }
         let fin = p.caudal_fin;
         for (field, value) in
             [("chord", fin.chord), ("span", fin.span), ("thickness", fin.thickness), ("mass", fin.mass)]
         {
-            positive(ctx, params, "caudal_fin", &format!("caudal_fin.{field}"), value)?;
+            ctx.positive(params, "caudal_fin", &format!("caudal_fin.{field}"), value)?;
         }
         let d = p.drag;
         for (field, value) in
             [("axial", d.axial), ("normal", d.normal), ("fin_normal", d.fin_normal), ("fin_in_plane", d.fin_in_plane)]
         {
-            positive(ctx, params, "drag", &format!("drag.{field}"), value)?;
+            ctx.positive(params, "drag", &format!("drag.{field}"), value)?;
         }
         if !p.buoyancy_offset.is_finite() {
             return Err(ctx.source.invalid(
@@ -182,7 +169,7 @@ impl Morphology for Fish {
             max_torque: p.servo.max_torque,
             integral: 0.0,
         };
-        positive(ctx, params, "servo", "servo.max_torque", servo.max_torque)?;
+        ctx.positive(params, "servo", "servo.max_torque", servo.max_torque)?;
 
         let mut links = Vec::new();
         for (i, (_, _, s)) in sections.iter().enumerate() {
@@ -255,7 +242,7 @@ impl Morphology for Fish {
         if let Some(pec) = p.pectoral_fins {
             for (field, value) in [("span", pec.span), ("chord", pec.chord), ("mass", pec.mass), ("cn_max", pec.cn_max)]
             {
-                positive(ctx, params, "pectoral_fins", &format!("pectoral_fins.{field}"), value)?;
+                ctx.positive(params, "pectoral_fins", &format!("pectoral_fins.{field}"), value)?;
             }
             // A horizontal plate: chord along x, span along y, thin along z (its normal).
             let shape = Shape::Box { half_extents: DVec3::new(0.5 * pec.chord, 0.5 * pec.span, 0.5 * fin.thickness) };

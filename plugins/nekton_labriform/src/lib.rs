@@ -113,18 +113,6 @@ impl Morphology for Labriform {
 
     fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
         let p: Params = ctx.source.parse(params)?;
-        let check = |key: &str, field: &str, value: f64| -> Result<f64, SceneError> {
-            if value.is_finite() && value > 0.0 {
-                Ok(value)
-            } else {
-                Err(ctx.source.invalid(
-                    params,
-                    key,
-                    format!("{}.{key}.{field}", ctx.path),
-                    format!("expected a positive finite number, got {value}"),
-                ))
-            }
-        };
         let b = &p.body;
         for (field, value) in [
             ("length", b.length),
@@ -133,11 +121,11 @@ impl Morphology for Labriform {
             ("axial_cd", b.axial_cd),
             ("normal_cd", b.normal_cd),
         ] {
-            check("body", field, value)?;
+            ctx.positive(params, "body", &format!("body.{field}"), value)?;
         }
         let f = &p.fin;
         for (field, value) in [("span", f.span), ("area", f.area), ("mass", f.mass), ("thickness", f.thickness)] {
-            check("fin", field, value)?;
+            ctx.positive(params, "fin", &format!("fin.{field}"), value)?;
         }
         if f.strips == 0 {
             return Err(ctx.source.invalid(
@@ -147,7 +135,7 @@ impl Morphology for Labriform {
                 "expected at least one strip",
             ));
         }
-        check("servo", "max_torque", p.servo.max_torque)?;
+        ctx.positive(params, "servo", "servo.max_torque", p.servo.max_torque)?;
         let rho = ctx.water.density;
 
         let (a, r) = (0.5 * b.length, 0.5 * b.width);
