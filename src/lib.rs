@@ -5,6 +5,7 @@
 //! - [`gait`]: pure gait kinematics and control laws;
 //! - [`core`]: ECS components, the rapier bridge, the step schedule, the spawning API;
 //! - [`scene`]: RON scenes with located errors, the morphology registry, the `chain` morphology;
+//! - [`rerun`]: recording runs for the Rerun viewer, and reading recordings back;
 //! - [`cli`]: the command line;
 //! - [`fish`]: the `fish` morphology plugin (plugins/nekton_fish);
 //! - [`labriform`]: the `labriform` morphology plugin (plugins/nekton_labriform).
@@ -13,6 +14,7 @@ pub use nekton_cli as cli;
 pub use nekton_core as core;
 pub use nekton_gait as gait;
 pub use nekton_hydro as hydro;
+pub use nekton_rerun as rerun;
 pub use nekton_scene as scene;
 
 pub use nekton_fish as fish;

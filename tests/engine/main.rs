@@ -18,5 +18,6 @@ mod paper002;
 mod paper003;
 mod paper004;
 mod reactive;
+mod recording;
 mod scenery;
 mod swimmer;

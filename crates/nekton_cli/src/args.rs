@@ -48,12 +48,37 @@ pub struct RunArgs {
     /// and <robot>_joints.csv (angle, target, torque per joint). See the README for the columns.
     #[arg(long, value_name = "DIR")]
     pub csv: Option<PathBuf>,
-    /// Recording rate in Hz, instead of the scene's (default: every step).
+    /// Record the run for the Rerun viewer into this .rrd file (open it with `rerun FILE`).
+    #[arg(long, value_name = "FILE", group = "rerun_sink")]
+    pub rrd: Option<PathBuf>,
+    /// Stream the run to a new Rerun viewer (needs the `rerun` binary on PATH:
+    /// `pip install rerun-sdk==0.36.3`).
+    #[arg(long, group = "rerun_sink")]
+    pub spawn: bool,
+    /// Stream the run to a running Rerun viewer at this URL, e.g. rerun+http://127.0.0.1:9876/proxy.
+    #[arg(long, value_name = "URL", group = "rerun_sink")]
+    pub connect: Option<String>,
+    /// Recording rate in Hz for CSV and Rerun alike (they sample the same steps), instead of the
+    /// scene's. Default: every step, or 30 Hz when recording for Rerun.
     #[arg(long, value_name = "HZ")]
     pub record_hz: Option<f64>,
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+}
+
+impl RunArgs {
+    /// The Rerun sink asked for, if any.
+    #[must_use]
+    pub fn sink(&self) -> Option<nekton_rerun::Sink> {
+        if let Some(path) = &self.rrd {
+            Some(nekton_rerun::Sink::File(path.clone()))
+        } else if self.spawn {
+            Some(nekton_rerun::Sink::Spawn)
+        } else {
+            self.connect.clone().map(nekton_rerun::Sink::Connect)
+        }
+    }
 }
 
 /// A scene file argument.

@@ -21,7 +21,7 @@ mod run;
 
 pub use args::{Cli, Command};
 pub use csv::CsvRecorder;
-pub use run::{RunOutcome, run_scene};
+pub use run::{Recorders, RunOutcome, VIEWING_HZ, run_scene};
 
 use clap::Parser;
 use nekton_scene::MorphologyRegistry;

@@ -6,9 +6,14 @@ use crate::{DEMO_SCENE, DEMO_SCENE_NAME, EXIT_BAD_INPUT, EXIT_RUN_FAILED, report
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::{Divergence, Engine, RobotSummary};
+use nekton_rerun::Recorder;
 use nekton_scene::{LoadedScene, MorphologyRegistry, SceneSource, load_scene, load_scene_str};
 use std::io::IsTerminal;
 use std::process::ExitCode;
+
+/// Recording rate when a Rerun sink is asked for and neither the command line nor the scene sets
+/// one: a viewing rate, decimating the physics steps.
+pub const VIEWING_HZ: f64 = 30.0;
 
 /// How a run ended.
 #[derive(Debug)]
@@ -27,42 +32,70 @@ pub(crate) fn load(args: &RunArgs, registry: &MorphologyRegistry) -> Result<Load
     }
 }
 
-/// Runs a loaded scene for `duration` seconds, recording CSV every `record_every` steps when a
-/// recorder is given, with an optional progress bar.
+/// Where a run is recorded: CSV, Rerun, both or neither. Both sample the same steps.
+#[derive(Default)]
+pub struct Recorders<'a> {
+    /// CSV time series.
+    pub csv: Option<&'a mut CsvRecorder>,
+    /// A Rerun recording.
+    pub rerun: Option<&'a mut Recorder>,
+}
+
+impl Recorders<'_> {
+    fn record(&mut self, engine: &mut Engine) -> Result<()> {
+        if let Some(csv) = self.csv.as_deref_mut() {
+            csv.record(engine)?;
+        }
+        if let Some(rerun) = self.rerun.as_deref_mut() {
+            rerun.record(engine)?;
+        }
+        Ok(())
+    }
+
+    /// Writes the cycles table and flushes the CSV files; the Rerun stream is flushed by its owner.
+    fn finish(&mut self, engine: &mut Engine) -> Result<()> {
+        if let Some(csv) = self.csv.as_deref_mut() {
+            csv.write_cycles(engine)?;
+            csv.flush()?;
+        }
+        Ok(())
+    }
+}
+
+/// Runs a loaded scene for `duration` seconds, recording every `record_every` steps, with an
+/// optional progress bar.
 pub fn run_scene(
     engine: &mut Engine,
     duration: f64,
     record_every: u64,
-    mut csv: Option<&mut CsvRecorder>,
+    mut recorders: Recorders,
     progress: Option<&ProgressBar>,
 ) -> Result<RunOutcome> {
     let steps = (duration / engine.dt()).round() as u64;
-    if let Some(csv) = csv.as_deref_mut() {
+    if let Some(csv) = recorders.csv.as_deref_mut() {
+        // The Rerun recorder samples the first step when it is created.
         csv.record(engine)?;
     }
     for _ in 0..steps {
         if let Err(divergence) = engine.step() {
-            if let Some(csv) = csv.as_deref_mut() {
-                // The diverged step's state is the last row: it shows the blow-up.
+            // The diverged step's state is the last sample: it shows the blow-up.
+            if let Some(csv) = recorders.csv.as_deref_mut() {
                 csv.record(engine)?;
-                csv.write_cycles(engine)?;
-                csv.flush()?;
             }
+            if let Some(rerun) = recorders.rerun.as_deref_mut() {
+                rerun.divergence(engine, &divergence)?;
+            }
+            recorders.finish(engine)?;
             return Ok(RunOutcome::Diverged(engine.summaries(), divergence));
         }
-        if engine.steps().is_multiple_of(record_every)
-            && let Some(csv) = csv.as_deref_mut()
-        {
-            csv.record(engine)?;
+        if engine.steps().is_multiple_of(record_every) {
+            recorders.record(engine)?;
         }
         if let Some(bar) = progress {
             bar.inc(1);
         }
     }
-    if let Some(csv) = csv {
-        csv.write_cycles(engine)?;
-        csv.flush()?;
-    }
+    recorders.finish(engine)?;
     Ok(RunOutcome::Done(engine.summaries()))
 }
 
@@ -122,13 +155,22 @@ fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome,
         Some(hz) if !(hz.is_finite() && hz > 0.0) => {
             return Err(bad(anyhow::anyhow!("--record-hz must be a positive rate, got {hz}")));
         }
-        other => other,
+        Some(hz) => Some(hz),
+        None => args.sink().map(|_| VIEWING_HZ),
     };
     let dt = scene.settings.dt;
     let record_every = record_hz.map_or(1, |hz| ((1.0 / (hz * dt)).round() as u64).max(1));
     let mut engine = scene.build_engine().map_err(|e| bad(e.into()))?;
     let mut csv = match &args.csv {
         Some(dir) => Some(CsvRecorder::create(dir, &mut engine).map_err(|e| (e, EXIT_BAD_INPUT))?),
+        None => None,
+    };
+    let mut rerun = match args.sink() {
+        Some(sink) => {
+            let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
+            let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
+            Some(Recorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?)
+        }
         None => None,
     };
     let steps = (duration / dt).round() as u64;
@@ -140,10 +182,14 @@ fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome,
         );
         bar
     });
+    let recorders = Recorders { csv: csv.as_mut(), rerun: rerun.as_mut() };
     let outcome =
-        run_scene(&mut engine, duration, record_every, csv.as_mut(), bar.as_ref()).map_err(|e| (e, EXIT_RUN_FAILED))?;
+        run_scene(&mut engine, duration, record_every, recorders, bar.as_ref()).map_err(|e| (e, EXIT_RUN_FAILED))?;
     if let Some(bar) = bar {
         bar.finish_and_clear();
+    }
+    if let Some(rerun) = rerun {
+        rerun.finish().map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
     }
     Ok((outcome, engine.time()))
 }
@@ -157,7 +203,12 @@ pub(crate) fn command(args: &RunArgs, registry: &MorphologyRegistry) -> ExitCode
         }
         Ok((RunOutcome::Diverged(summaries, divergence), time)) => {
             print_summary(&summaries, time);
-            let kept = if args.csv.is_some() { " (the CSV written so far is kept)" } else { "" };
+            let kept = match (args.csv.is_some(), args.sink().is_some()) {
+                (true, true) => " (the CSV and the Rerun recording written so far are kept)",
+                (true, false) => " (the CSV written so far is kept)",
+                (false, true) => " (the Rerun recording written so far is kept)",
+                (false, false) => "",
+            };
             report(&anyhow::Error::new(divergence).context(format!("the run stopped{kept}")));
             ExitCode::from(EXIT_RUN_FAILED)
         }

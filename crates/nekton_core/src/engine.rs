@@ -141,6 +141,7 @@ impl Engine {
         world.insert_resource(Contacts(settings.contacts));
         if let Some(pool) = &settings.pool {
             world.resource_mut::<PhysicsBridge>().insert_pool(pool);
+            world.insert_resource(*pool);
         }
         Ok(Self { world, schedule: build_schedule() })
     }

@@ -21,8 +21,9 @@ pub(crate) const WALL: u128 = u128::MAX - 1;
 const WALL_THICKNESS: f64 = 0.1;
 
 /// The pool: a floor at z = 0 and four walls around `x in [-L/2, L/2]`, `y in [-W/2, W/2]`, up to
-/// the depth, whose centre of the floor is the world origin.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// the depth, whose centre of the floor is the world origin. Also a resource of the world, so that
+/// recorders can draw it.
+#[derive(bevy_ecs::prelude::Resource, Clone, Copy, Debug, PartialEq)]
 pub struct PoolSpec {
     /// Inner length (x), width (y) and depth (z), m.
     pub size: DVec3,
@@ -41,6 +42,27 @@ impl PoolSpec {
             && point.y.abs() <= self.size.y / 2.0
             && point.z >= 0.0
             && point.z <= self.size.z
+    }
+
+    /// The boxes of the floor (first), the walls and the lid, each as (half extents, centre), m,
+    /// world frame, `WALL_THICKNESS` thick outside the water volume.
+    #[must_use]
+    pub fn boxes(&self) -> Vec<(DVec3, DVec3)> {
+        let t = WALL_THICKNESS;
+        let (l, w, d) = (self.size.x, self.size.y, self.size.z);
+        let mut boxes = vec![(DVec3::new(l / 2.0 + t, w / 2.0 + t, t / 2.0), DVec3::new(0.0, 0.0, -t / 2.0))];
+        if self.walls {
+            let x_wall = DVec3::new(t / 2.0, w / 2.0 + t, d / 2.0);
+            let y_wall = DVec3::new(l / 2.0 + t, t / 2.0, d / 2.0);
+            boxes.push((x_wall, DVec3::new(l / 2.0 + t / 2.0, 0.0, d / 2.0)));
+            boxes.push((x_wall, DVec3::new(-l / 2.0 - t / 2.0, 0.0, d / 2.0)));
+            boxes.push((y_wall, DVec3::new(0.0, w / 2.0 + t / 2.0, d / 2.0)));
+            boxes.push((y_wall, DVec3::new(0.0, -w / 2.0 - t / 2.0, d / 2.0)));
+        }
+        if self.lid {
+            boxes.push((DVec3::new(l / 2.0 + t, w / 2.0 + t, t / 2.0), DVec3::new(0.0, 0.0, d + t / 2.0)));
+        }
+        boxes
     }
 }
 
@@ -84,21 +106,7 @@ pub(crate) fn attach(world: &mut PhysicsWorld, body: RigidBodyHandle, shape: &Sh
 
 /// Builds the pool's floor and walls as fixed colliders.
 pub(crate) fn insert_pool(world: &mut PhysicsWorld, pool: &PoolSpec) {
-    let t = WALL_THICKNESS;
-    let (l, w, d) = (pool.size.x, pool.size.y, pool.size.z);
-    let mut boxes = vec![(DVec3::new(l / 2.0 + t, w / 2.0 + t, t / 2.0), DVec3::new(0.0, 0.0, -t / 2.0))];
-    if pool.walls {
-        let x_wall = DVec3::new(t / 2.0, w / 2.0 + t, d / 2.0);
-        let y_wall = DVec3::new(l / 2.0 + t, t / 2.0, d / 2.0);
-        boxes.push((x_wall, DVec3::new(l / 2.0 + t / 2.0, 0.0, d / 2.0)));
-        boxes.push((x_wall, DVec3::new(-l / 2.0 - t / 2.0, 0.0, d / 2.0)));
-        boxes.push((y_wall, DVec3::new(0.0, w / 2.0 + t / 2.0, d / 2.0)));
-        boxes.push((y_wall, DVec3::new(0.0, -w / 2.0 - t / 2.0, d / 2.0)));
-    }
-    if pool.lid {
-        boxes.push((DVec3::new(l / 2.0 + t, w / 2.0 + t, t / 2.0), DVec3::new(0.0, 0.0, d + t / 2.0)));
-    }
-    for (k, (half, centre)) in boxes.into_iter().enumerate() {
+    for (k, (half, centre)) in pool.boxes().into_iter().enumerate() {
         let collider = ColliderBuilder::cuboid(half.x as f32, half.y as f32, half.z as f32)
             .position(Pose::from_translation(centre.as_vec3()))
             .friction(FRICTION)

@@ -1,0 +1,38 @@
+//! Recording Nekton runs for the Rerun viewer.
+//!
+//! The [`Recorder`] reads the engine's components (it never changes them: no physics depends on
+//! it) and logs, at the steps it is asked to sample, to a `.rrd` file, a spawned viewer or a
+//! running one ([`Sink`]). [`read_recording`] reads a `.rrd` file back with rerun's own decoder.
+//!
+//! # Entity paths
+//!
+//! World coordinates, z up, metres.
+//!
+//! | path | what | when |
+//! |---|---|---|
+//! | `world/pool/floor`, `world/pool/wall_<k>`, `world/pool/lid` | boxes of the pool | static |
+//! | `world/<robot>/<link>` | the link's pose (centre of mass, orientation) | every sample |
+//! | `world/<robot>/<link>/shape` | the geometry the force models use, link frame | static |
+//! | `world/<robot>/<link>/force/<model>` | force arrow of one model (drag, added_mass, fin, buoyancy, reactive, ...) at the centre of mass | every sample |
+//! | `world/<robot>/trail` | the root link's path over the last [`TRAIL_SAMPLES`] samples | every sample |
+//! | `plots/<robot>/speed`, `plots/<robot>/power` | root speed (m/s), summed joint power (W) | every sample |
+//! | `plots/<robot>/joints/<joint>/{angle,target,torque}` | rad, rad, N m | every sample |
+//! | `events` | text log: run start, torque-limit hits, divergence | when they happen |
+//!
+//! Timelines: `step` (the physics step index, a sequence) and `sim_time` (simulated time, a
+//! duration). A force arrow one body length long stands for the robot's dry weight.
+
+mod blueprint;
+mod paths;
+mod readback;
+mod recorder;
+mod shapes;
+mod sink;
+
+pub use paths::{TIMELINE_STEP, TIMELINE_TIME};
+pub use readback::{EntityRecord, ReadError, Recording, Sample, read_recording};
+pub use recorder::{Recorder, TRAIL_SAMPLES};
+pub use sink::{RecorderError, Sink};
+
+/// The Rerun SDK this crate records with (0.36), for callers that open their own streams.
+pub use rerun as sdk;

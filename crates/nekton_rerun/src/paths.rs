@@ -1,0 +1,39 @@
+//! The entity-path scheme (see the crate documentation).
+
+/// The step timeline (a sequence: the physics step index).
+pub const TIMELINE_STEP: &str = "step";
+/// The simulated-time timeline (a duration, s).
+pub const TIMELINE_TIME: &str = "sim_time";
+
+/// A link's pose.
+pub(crate) fn link(robot: &str, link: &str) -> String {
+    format!("world/{robot}/{link}")
+}
+
+/// A link's static shape, in the link's frame.
+pub(crate) fn shape(robot: &str, link_name: &str) -> String {
+    format!("{}/shape", link(robot, link_name))
+}
+
+/// One force model's arrow on a link.
+pub(crate) fn force(robot: &str, link_name: &str, model: &str) -> String {
+    format!("{}/force/{model}", link(robot, link_name))
+}
+
+/// A robot's head trail.
+pub(crate) fn trail(robot: &str) -> String {
+    format!("world/{robot}/trail")
+}
+
+/// A robot scalar series.
+pub(crate) fn plot(robot: &str, what: &str) -> String {
+    format!("plots/{robot}/{what}")
+}
+
+/// A joint scalar series.
+pub(crate) fn joint_plot(robot: &str, joint: &str, what: &str) -> String {
+    format!("plots/{robot}/joints/{joint}/{what}")
+}
+
+/// The text log of events.
+pub(crate) const EVENTS: &str = "events";

@@ -1,0 +1,97 @@
+//! Static geometry: each link's shape (the one its force models use) and the pool.
+
+use crate::paths;
+use glam::{DVec3, Quat, Vec3};
+use nekton_core::PoolSpec;
+use nekton_core::hydro::Shape;
+use rerun::components::FillMode;
+use rerun::{
+    Boxes3D, Capsules3D, Color, Cylinders3D, Ellipsoids3D, Quaternion, RecordingStream, RecordingStreamResult,
+};
+
+/// Colour of the pool's boxes: translucent tile blue.
+const POOL_COLOR: [u8; 4] = [120, 170, 210, 60];
+
+/// rerun draws capsules and cylinders along +z; ours lie along body x: a quarter turn about y.
+fn z_to_x() -> Quaternion {
+    Quaternion::from_xyzw(Quat::from_rotation_y(std::f32::consts::FRAC_PI_2).to_array())
+}
+
+fn f32x3(v: DVec3) -> [f32; 3] {
+    v.as_vec3().to_array()
+}
+
+/// Logs a link's shape (static, in the link's frame: centred on its centre of mass).
+pub(crate) fn log_link_shape(
+    rec: &RecordingStream,
+    robot: &str,
+    link: &str,
+    shape: &Shape,
+    color: Color,
+) -> RecordingStreamResult<()> {
+    let path = paths::shape(robot, link);
+    match *shape {
+        Shape::Sphere { radius } => rec.log_static(
+            path,
+            &Ellipsoids3D::from_radii([radius as f32]).with_colors([color]).with_fill_mode(FillMode::Solid),
+        ),
+        Shape::Ellipsoid { semi_axes } => rec.log_static(
+            path,
+            &Ellipsoids3D::from_half_sizes([f32x3(semi_axes)]).with_colors([color]).with_fill_mode(FillMode::Solid),
+        ),
+        Shape::Box { half_extents } => rec.log_static(
+            path,
+            &Boxes3D::from_half_sizes([f32x3(half_extents)]).with_colors([color]).with_fill_mode(FillMode::Solid),
+        ),
+        Shape::Cylinder { radius, length } => rec.log_static(
+            path,
+            &Cylinders3D::from_lengths_and_radii([length as f32], [radius as f32])
+                .with_quaternions([z_to_x()])
+                .with_colors([color])
+                .with_fill_mode(FillMode::Solid),
+        ),
+        Shape::Capsule { radius, length } => {
+            // rerun's capsule runs from its translation along +z for `length` between the centres
+            // of its end caps.
+            let straight = (length - 2.0 * radius).max(0.0) as f32;
+            rec.log_static(
+                path,
+                &Capsules3D::from_lengths_and_radii([straight], [radius as f32])
+                    .with_translations([Vec3::new(-0.5 * straight, 0.0, 0.0).to_array()])
+                    .with_quaternions([z_to_x()])
+                    .with_colors([color])
+                    .with_fill_mode(FillMode::Solid),
+            )
+        }
+        Shape::Plate { chord, span, thickness } => rec.log_static(
+            path,
+            &Boxes3D::from_half_sizes([f32x3(DVec3::new(chord, thickness, span) * 0.5)])
+                .with_colors([color])
+                .with_fill_mode(FillMode::Solid),
+        ),
+    }
+}
+
+/// Logs the pool's floor, walls and lid (static, world frame).
+pub(crate) fn log_pool(rec: &RecordingStream, pool: &PoolSpec) -> RecordingStreamResult<()> {
+    let walls = usize::from(pool.walls) * 4;
+    for (k, (half, centre)) in pool.boxes().into_iter().enumerate() {
+        let name = match k {
+            0 => "floor".to_owned(),
+            k if k <= walls => format!("wall_{k}"),
+            _ => "lid".to_owned(),
+        };
+        rec.log_static(
+            format!("world/pool/{name}"),
+            &Boxes3D::from_centers_and_half_sizes([f32x3(centre)], [f32x3(half)])
+                .with_colors([Color::from_unmultiplied_rgba(
+                    POOL_COLOR[0],
+                    POOL_COLOR[1],
+                    POOL_COLOR[2],
+                    POOL_COLOR[3],
+                )])
+                .with_fill_mode(FillMode::Solid),
+        )?;
+    }
+    Ok(())
+}

@@ -1,0 +1,84 @@
+//! Where a recording goes.
+
+use rerun::{RecordingStream, RecordingStreamBuilder};
+use std::path::PathBuf;
+
+/// The application id of every Nekton recording.
+const APPLICATION_ID: &str = "nekton";
+
+/// Where a recording goes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Sink {
+    /// A `.rrd` file.
+    File(PathBuf),
+    /// A new viewer started from the `rerun` binary on PATH.
+    Spawn,
+    /// A running viewer at this gRPC URL (e.g. `rerun+http://127.0.0.1:9876/proxy`).
+    Connect(String),
+}
+
+/// What can go wrong when recording.
+#[derive(Debug, thiserror::Error)]
+pub enum RecorderError {
+    /// The `rerun` binary is not on PATH.
+    #[error(
+        "cannot open a Rerun viewer: no `rerun` binary on PATH (install it with `pip install rerun-sdk==0.36.3` \
+         or `cargo install rerun-cli --version 0.36.3`, or record to a file with --rrd)"
+    )]
+    NoViewer,
+    /// The file could not be created.
+    #[error("cannot create the recording {path}")]
+    File {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: rerun::RecordingStreamError,
+    },
+    /// The URL of `--connect` is not a viewer's.
+    #[error(
+        "cannot connect to {url}: a Rerun viewer's URL looks like rerun+http://127.0.0.1:9876/proxy \
+         (what `rerun` prints when it starts)"
+    )]
+    NotAViewerUrl {
+        /// The URL given.
+        url: String,
+    },
+    /// The sink could not write everything.
+    #[error("rerun: the recording could not be written completely: {0}")]
+    Flush(String),
+    /// Any other error of the SDK (spawning, connecting, logging).
+    #[error("the Rerun stream failed")]
+    Stream(#[from] rerun::RecordingStreamError),
+}
+
+impl Sink {
+    /// Opens a recording stream named after the scene.
+    ///
+    /// # Errors
+    /// [`RecorderError::NoViewer`] for `Spawn` without a `rerun` binary on PATH,
+    /// [`RecorderError::NotAViewerUrl`] for a URL without a Rerun scheme, the SDK's error when the
+    /// file cannot be created or the stream cannot start.
+    pub fn open(&self, scene_name: &str) -> Result<RecordingStream, RecorderError> {
+        let builder = RecordingStreamBuilder::new(APPLICATION_ID).recording_name(scene_name);
+        match self {
+            Sink::File(path) => builder.save(path).map_err(|source| RecorderError::File { path: path.clone(), source }),
+            Sink::Spawn => {
+                if !rerun_on_path() {
+                    return Err(RecorderError::NoViewer);
+                }
+                Ok(builder.spawn()?)
+            }
+            Sink::Connect(url) => {
+                if !["rerun://", "rerun+http://", "rerun+https://"].iter().any(|scheme| url.starts_with(scheme)) {
+                    return Err(RecorderError::NotAViewerUrl { url: url.clone() });
+                }
+                Ok(builder.connect_grpc_opts(url.clone())?)
+            }
+        }
+    }
+}
+
+/// Whether an executable `rerun` is on PATH.
+fn rerun_on_path() -> bool {
+    std::env::var_os("PATH").is_some_and(|paths| std::env::split_paths(&paths).any(|dir| dir.join("rerun").is_file()))
+}
