@@ -25,6 +25,8 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
     }
     let shape = &recording.entities["world/anguilliform/head/shape"];
     assert!(shape.static_components.contains("Capsules3D:radii"), "the head is a capsule: {shape:?}");
+    let fin = &recording.entities["world/rower/fin_left/fin"];
+    assert!(fin.static_components.contains("LineStrips3D:strips"), "the fin's strips are outlined: {fin:?}");
 
     // dt = 1 ms, 50 Hz: every 20th step from step 0 to step 500, 26 samples.
     let head = &recording.entities["world/anguilliform/head"];
@@ -85,10 +87,36 @@ fn spawning_without_a_viewer_on_path_says_how_to_get_one() {
 
 #[test]
 fn a_recording_that_cannot_be_created_or_a_bad_viewer_url_is_named() {
-    let (code, stderr) = nekton(&["run", "--rrd", "/nonexistent/dir/run.rrd", "--duration", "0.01"], None);
+    // A folder that cannot exist: its parent is a file.
+    let (code, stderr) = nekton(&["run", "--rrd", "Cargo.toml/run.rrd", "--duration", "0.01"], None);
     assert_eq!(code, Some(2), "{stderr}");
-    assert!(stderr.contains("cannot create the recording /nonexistent/dir/run.rrd"), "{stderr}");
+    assert!(stderr.contains("cannot create the folder of the recording Cargo.toml/run.rrd"), "{stderr}");
     let (code, stderr) = nekton(&["run", "--connect", "http://localhost:9876", "--duration", "0.01"], None);
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("cannot connect to http://localhost:9876"), "{stderr}");
+}
+
+#[test]
+fn the_combined_robots_switch_and_fin_deployment_are_logged_as_events() {
+    let dir = std::env::temp_dir().join(format!("nekton-rrd-events-{}", std::process::id()));
+    let rrd = dir.join("combined.rrd");
+    let out = Command::new(env!("CARGO_BIN_EXE_nekton"))
+        .args(["run", "scenes/p003_combined.ron", "--duration", "32.5", "--record-hz", "10", "--quiet", "--rrd"])
+        .arg(&rrd)
+        .current_dir(crate::support::root())
+        .output()
+        .expect("the binary runs");
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let recording = read_recording(&rrd).expect("rerun's decoder reads the file");
+    let events: Vec<(i64, String)> =
+        recording.entities["events"].samples.iter().filter_map(|s| Some((s.step, s.text.clone()?))).collect();
+    // The scene: the switch starts at 30 s and blends over 2 s; dt = 1 ms, samples every 100 steps.
+    let at = |needle: &str| events.iter().find(|(_, t)| t.contains(needle)).map(|(step, _)| *step);
+    assert_eq!(at("gait switch starts"), Some(30_000), "{events:?}");
+    assert_eq!(at("deploying l4 over 2 s"), Some(30_000), "{events:?}");
+    assert_eq!(at("gait switch complete"), Some(32_000), "{events:?}");
+    let cycles: Vec<&String> = recording.entities.keys().filter(|k| k.contains("/cycle/")).collect();
+    assert_eq!(cycles.len(), 3, "mean_speed, surge and positive_work per cycle: {cycles:?}");
+    assert!(recording.entities.keys().any(|k| k.ends_with("/metrics/U")), "the whole-cycle speed is plotted");
+    let _ = std::fs::remove_dir_all(&dir);
 }

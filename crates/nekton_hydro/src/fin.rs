@@ -185,6 +185,8 @@ pub struct BladeStrip {
     pub centre: DVec3,
     /// Area, m^2.
     pub area: f64,
+    /// Width along the span, m (the strip's chord is `area / width`).
+    pub width: f64,
 }
 
 /// A blade-element fin on a link.
@@ -219,7 +221,7 @@ impl BladeFin {
             .map(|j| {
                 let s = (j as f64 + 0.5) * ds;
                 let (chord, mid) = planform.chord_at(s);
-                BladeStrip { centre: root + span_axis * s + chord_axis * mid, area: chord * ds }
+                BladeStrip { centre: root + span_axis * s + chord_axis * mid, area: chord * ds, width: ds }
             })
             .filter(|s| s.area > 0.0)
             .collect();

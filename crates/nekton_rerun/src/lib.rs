@@ -13,11 +13,14 @@
 //! | `world/pool/floor`, `world/pool/wall_<k>`, `world/pool/lid` | boxes of the pool | static |
 //! | `world/<robot>/<link>` | the link's pose (centre of mass, orientation) | every sample |
 //! | `world/<robot>/<link>/shape` | the geometry the force models use, link frame | static |
+//! | `world/<robot>/<link>/fin` | a blade-element fin: the outline of each strip, link frame | static |
 //! | `world/<robot>/<link>/force/<model>` | force arrow of one model (drag, added_mass, fin, buoyancy, reactive, ...) at the centre of mass | every sample |
 //! | `world/<robot>/trail` | the root link's path over the last [`TRAIL_SAMPLES`] samples | every sample |
 //! | `plots/<robot>/speed`, `plots/<robot>/power` | root speed (m/s), summed joint power (W) | every sample |
 //! | `plots/<robot>/joints/<joint>/{angle,target,torque}` | rad, rad, N m | every sample |
-//! | `events` | text log: run start, torque-limit hits, divergence | when they happen |
+//! | `plots/<robot>/metrics/{U,St,A_L}` | the run summary's whole-cycle speed (m/s), Strouhal number and amplitude ratio so far | every sample, once defined |
+//! | `plots/<robot>/cycle/{mean_speed,surge,positive_work}` | each whole gait cycle's row of the cycles table (m/s, m, J) | at the sample after the cycle ends |
+//! | `events` | text log: run start, gait switches, fin deployment and retraction, torque-limit hits, divergence | when they happen |
 //!
 //! Timelines: `step` (the physics step index, a sequence) and `sim_time` (simulated time, a
 //! duration). A force arrow one body length long stands for the robot's dry weight.

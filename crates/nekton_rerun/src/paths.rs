@@ -15,6 +15,11 @@ pub(crate) fn shape(robot: &str, link_name: &str) -> String {
     format!("{}/shape", link(robot, link_name))
 }
 
+/// A link's blade-element fin (strip outlines), in the link's frame.
+pub(crate) fn fin(robot: &str, link_name: &str) -> String {
+    format!("{}/fin", link(robot, link_name))
+}
+
 /// One force model's arrow on a link.
 pub(crate) fn force(robot: &str, link_name: &str, model: &str) -> String {
     format!("{}/force/{model}", link(robot, link_name))

@@ -30,7 +30,7 @@ pub enum ReadError {
 }
 
 /// One sample of an entity on the `step` timeline.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Sample {
     /// The step index.
     pub step: i64,
@@ -42,6 +42,8 @@ pub struct Sample {
     pub quaternion: Option<[f32; 4]>,
     /// A scalar, if this entity logs scalars.
     pub scalar: Option<f64>,
+    /// A text log entry, if this entity logs text.
+    pub text: Option<String>,
 }
 
 /// Everything logged at one entity path.
@@ -123,6 +125,11 @@ fn add_chunk(recording: &mut Recording, chunk: &Chunk) {
             "Scalars:scalars" => {
                 for (sample, values) in samples.iter_mut().zip(chunk.iter_slices::<f64>(component)) {
                     sample.scalar = values.first().copied();
+                }
+            }
+            "TextLog:text" => {
+                for (sample, values) in samples.iter_mut().zip(chunk.iter_slices::<String>(component)) {
+                    sample.text = values.first().map(ToString::to_string);
                 }
             }
             _ => {}

@@ -3,8 +3,8 @@
 use crate::{RecorderError, blueprint, paths, shapes};
 use bevy_ecs::prelude::{Entity, World};
 use nekton_core::{
-    Divergence, Engine, ForceModel, Joint, JointMetrics, JointState, JointTarget, Link, LinkState, LinkWrench,
-    PoolSpec, Robot, Water,
+    Deployment, Divergence, Engine, Fin, ForceModel, Gait, Joint, JointMetrics, JointState, JointTarget, Link,
+    LinkState, LinkWrench, PoolSpec, Robot, RobotGait, RobotMetrics, Water,
 };
 use rerun::{
     Arrows3D, Color, LineStrips3D, Quaternion, RecordingStream, Scalars, TextLog, Transform3D, ViewCoordinates,
@@ -44,12 +44,45 @@ struct JointEntry {
 
 struct RobotEntry {
     name: String,
+    entity: Entity,
+    robot: Robot,
     root: Entity,
+    /// Timed events still to come, latest first: (time, text).
+    milestones: Vec<(f64, String)>,
+    /// Cycles already logged.
+    cycles_logged: usize,
     links: Vec<LinkEntry>,
     joints: Vec<JointEntry>,
     /// Metres of arrow per newton: one body length for the robot's dry weight.
     arrow_scale: f64,
     trail: VecDeque<[f32; 3]>,
+}
+
+/// The run summary's metrics so far, and the cycles completed since the last sample.
+fn log_metrics(
+    rec: &RecordingStream,
+    robot: &mut RobotEntry,
+    metrics: &RobotMetrics,
+    time: f64,
+) -> Result<(), RecorderError> {
+    let summary = metrics.summary(&robot.robot, time);
+    if summary.cycles > 0 {
+        rec.log(paths::plot(&robot.name, "metrics/U"), &Scalars::single(summary.forward_speed))?;
+    }
+    for (what, value) in [("St", summary.strouhal), ("A_L", summary.amplitude_ratio)] {
+        if let Some(value) = value {
+            rec.log(paths::plot(&robot.name, &format!("metrics/{what}")), &Scalars::single(value))?;
+        }
+    }
+    for cycle in &metrics.cycles[robot.cycles_logged.min(metrics.cycles.len())..] {
+        for (what, value) in
+            [("mean_speed", cycle.mean_speed), ("surge", cycle.surge), ("positive_work", cycle.positive_work)]
+        {
+            rec.log(paths::plot(&robot.name, &format!("cycle/{what}")), &Scalars::single(value))?;
+        }
+    }
+    robot.cycles_logged = metrics.cycles.len();
+    Ok(())
 }
 
 /// Records a run for the Rerun viewer (see the crate documentation for the entity paths).
@@ -58,11 +91,35 @@ pub struct Recorder {
     robots: Vec<RobotEntry>,
 }
 
-fn robots_in_order(world: &World) -> Vec<Robot> {
-    let mut robots: Vec<Robot> =
-        world.try_query::<&Robot>().map(|mut q| q.iter(world).cloned().collect()).unwrap_or_default();
-    robots.sort_by_key(|r| r.order);
+fn robots_in_order(world: &World) -> Vec<(Entity, Robot)> {
+    let mut robots: Vec<(Entity, Robot)> = world
+        .try_query::<(Entity, &Robot)>()
+        .map(|mut q| q.iter(world).map(|(e, r)| (e, r.clone())).collect())
+        .unwrap_or_default();
+    robots.sort_by_key(|(_, r)| r.order);
     robots
+}
+
+/// The timed events of a robot's gait switch and deployment, latest first.
+fn milestones(world: &World, entity: Entity, robot: &Robot) -> Vec<(f64, String)> {
+    let link_names = |links: &[Entity]| -> String {
+        links.iter().filter_map(|&l| world.get::<Link>(l).map(|l| l.name.clone())).collect::<Vec<_>>().join(", ")
+    };
+    let mut events = Vec::new();
+    if let Some(RobotGait(Gait::Switch { at, blend, .. })) = world.get::<RobotGait>(entity) {
+        events.push((*at, format!("{}: gait switch starts (blend over {blend} s)", robot.name)));
+        events.push((at + blend, format!("{}: gait switch complete", robot.name)));
+    }
+    if let Some(d) = world.get::<Deployment>(entity) {
+        if !d.deploy.is_empty() {
+            events.push((d.at, format!("{}: deploying {} over {} s", robot.name, link_names(&d.deploy), d.blend)));
+        }
+        if !d.retract.is_empty() {
+            events.push((d.at, format!("{}: retracting {} over {} s", robot.name, link_names(&d.retract), d.blend)));
+        }
+    }
+    events.sort_by(|a, b| b.0.total_cmp(&a.0));
+    events
 }
 
 impl Recorder {
@@ -81,13 +138,16 @@ impl Recorder {
         }
         let gravity = world.get_resource::<Water>().map_or(nekton_core::hydro::GRAVITY, |w| w.gravity);
         let mut robots = Vec::new();
-        for (k, robot) in robots_in_order(world).into_iter().enumerate() {
+        for (k, (entity, robot)) in robots_in_order(world).into_iter().enumerate() {
             let [r, g, b] = PALETTE[k % PALETTE.len()];
             let color = Color::from_rgb(r, g, b);
             let mut links = Vec::new();
             for &entity in &robot.links {
                 let Some(link) = world.get::<Link>(entity) else { continue };
                 shapes::log_link_shape(&rec, &robot.name, &link.name, &link.shape, color)?;
+                if let Some(Fin(fin)) = world.get::<Fin>(entity) {
+                    shapes::log_fin(&rec, &robot.name, &link.name, fin, color)?;
+                }
                 links.push(LinkEntry { entity, name: link.name.clone(), active: [false; ARROW_MODELS.len()] });
             }
             let joints = robot
@@ -101,11 +161,15 @@ impl Recorder {
             let weight = robot.dry_mass * gravity;
             robots.push(RobotEntry {
                 name: robot.name.clone(),
+                entity,
+                milestones: milestones(world, entity, &robot),
+                cycles_logged: 0,
                 root: robot.root,
                 links,
                 joints,
                 arrow_scale: if weight > 0.0 { robot.body_length / weight } else { 1.0 },
                 trail: VecDeque::with_capacity(TRAIL_SAMPLES),
+                robot,
             });
         }
         let names: Vec<String> = robots.iter().map(|r| r.name.clone()).collect();
@@ -192,6 +256,13 @@ impl Recorder {
                 joint.saturated = state.saturated;
             }
             self.rec.log(paths::plot(&robot.name, "power"), &Scalars::single(power))?;
+            while robot.milestones.last().is_some_and(|(at, _)| *at <= engine.time()) {
+                let (_, text) = robot.milestones.pop().expect("checked");
+                self.rec.log(paths::EVENTS, &TextLog::new(text).with_level("INFO"))?;
+            }
+            if let Some(metrics) = world.get::<RobotMetrics>(robot.entity) {
+                log_metrics(&self.rec, robot, metrics, engine.time())?;
+            }
         }
         Ok(())
     }

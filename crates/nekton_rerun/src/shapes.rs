@@ -4,9 +4,11 @@ use crate::paths;
 use glam::{DVec3, Quat, Vec3};
 use nekton_core::PoolSpec;
 use nekton_core::hydro::Shape;
+use nekton_core::hydro::fin::BladeFin;
 use rerun::components::FillMode;
 use rerun::{
-    Boxes3D, Capsules3D, Color, Cylinders3D, Ellipsoids3D, Quaternion, RecordingStream, RecordingStreamResult,
+    Boxes3D, Capsules3D, Color, Cylinders3D, Ellipsoids3D, LineStrips3D, Quaternion, RecordingStream,
+    RecordingStreamResult,
 };
 
 /// Colour of the pool's boxes: translucent tile blue.
@@ -70,6 +72,32 @@ pub(crate) fn log_link_shape(
                 .with_fill_mode(FillMode::Solid),
         ),
     }
+}
+
+/// Logs a blade-element fin as the outline of each of its strips (static, link frame): the
+/// planform exactly as the fin model cuts it, each strip `width` along the span and
+/// `area / width` along the chord about its centre.
+pub(crate) fn log_fin(
+    rec: &RecordingStream,
+    robot: &str,
+    link: &str,
+    fin: &BladeFin,
+    color: Color,
+) -> RecordingStreamResult<()> {
+    let chord_axis = fin.normal.cross(fin.span_axis);
+    let outlines: Vec<Vec<[f32; 3]>> = fin
+        .strips
+        .iter()
+        .map(|strip| {
+            let half_span = fin.span_axis * (0.5 * strip.width);
+            let half_chord = chord_axis * (0.5 * strip.area / strip.width);
+            [(1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)]
+                .into_iter()
+                .map(|(a, b)| f32x3(strip.centre + half_span * a + half_chord * b))
+                .collect()
+        })
+        .collect();
+    rec.log_static(paths::fin(robot, link), &LineStrips3D::new(outlines).with_colors([color]))
 }
 
 /// Logs the pool's floor, walls and lid (static, world frame).

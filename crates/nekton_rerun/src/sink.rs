@@ -34,6 +34,14 @@ pub enum RecorderError {
         /// Why.
         source: rerun::RecordingStreamError,
     },
+    /// The file's folder could not be created.
+    #[error("cannot create the folder of the recording {path}")]
+    Folder {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
     /// The URL of `--connect` is not a viewer's.
     #[error(
         "cannot connect to {url}: a Rerun viewer's URL looks like rerun+http://127.0.0.1:9876/proxy \
@@ -61,7 +69,14 @@ impl Sink {
     pub fn open(&self, scene_name: &str) -> Result<RecordingStream, RecorderError> {
         let builder = RecordingStreamBuilder::new(APPLICATION_ID).recording_name(scene_name);
         match self {
-            Sink::File(path) => builder.save(path).map_err(|source| RecorderError::File { path: path.clone(), source }),
+            Sink::File(path) => {
+                // Like the CSV folder, the file's folder is created when missing.
+                if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                    std::fs::create_dir_all(dir)
+                        .map_err(|source| RecorderError::Folder { path: path.clone(), source })?;
+                }
+                builder.save(path).map_err(|source| RecorderError::File { path: path.clone(), source })
+            }
             Sink::Spawn => {
                 if !rerun_on_path() {
                     return Err(RecorderError::NoViewer);
