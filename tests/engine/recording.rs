@@ -120,3 +120,51 @@ fn the_combined_robots_switch_and_fin_deployment_are_logged_as_events() {
     assert!(recording.entities.keys().any(|k| k.ends_with("/metrics/U")), "the whole-cycle speed is plotted");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--connect` against a real Rerun server: `rerun --serve-grpc --save FILE` (the binary of the
+/// pinned rerun-sdk, headless) receives the stream and saves it; the saved file is read back.
+/// Needs `rerun` 0.36.3 on PATH: .ci/run installs it and runs
+/// `cargo test --test engine rerun_viewer_connect -- --ignored`.
+#[test]
+#[ignore = "needs the rerun binary 0.36.3 on PATH (pip install -r tests/crosscheck/requirements.txt)"]
+fn rerun_viewer_connect() {
+    let dir = std::env::temp_dir().join(format!("nekton-rrd-connect-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp folder");
+    let saved = dir.join("received.rrd");
+    let port = std::net::TcpListener::bind("127.0.0.1:0").expect("a free port").local_addr().expect("addr").port();
+    let mut server = Command::new("rerun")
+        .args(["--serve-grpc", "--port", &port.to_string(), "--save"])
+        .arg(&saved)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("the rerun binary starts");
+    let listening = (0..100).any(|_| {
+        std::thread::sleep(std::time::Duration::from_millis(100));
+        std::net::TcpStream::connect(("127.0.0.1", port)).is_ok()
+    });
+    assert!(listening, "the rerun server listens on port {port}");
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let out = Command::new(env!("CARGO_BIN_EXE_nekton"))
+        .args(["run", "scenes/swimmer.ron", "--duration", "0.5", "--quiet", "--connect", &url])
+        .current_dir(crate::support::root())
+        .output()
+        .expect("the binary runs");
+    // The server writes what it received as it arrives; give it a moment after the run's flush.
+    let mut samples = 0;
+    for _ in 0..50 {
+        std::thread::sleep(std::time::Duration::from_millis(200));
+        if let Ok(recording) = read_recording(&saved) {
+            samples = recording.entities.get("world/swimmer/head").map_or(0, |e| e.samples.len());
+            if samples == 16 {
+                break;
+            }
+        }
+    }
+    let _ = server.kill();
+    let _ = server.wait();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    // Default viewing rate 30 Hz at dt = 1 ms: every 33rd step, steps 0 to 495.
+    assert_eq!(samples, 16, "the server received every pose sample");
+    let _ = std::fs::remove_dir_all(&dir);
+}
