@@ -545,24 +545,11 @@ impl GaitSpec {
                 }
                 Ok(Gait::Tables(out))
             }
-            GaitSpec::PhaseLag {
-                amplitude_deg,
-                frequency,
-                phase_lag_deg,
-                offset_deg,
-                envelope,
-                ramp,
-                weights: Some(weights),
-            } => {
-                let unweighted = GaitSpec::PhaseLag {
-                    amplitude_deg,
-                    frequency,
-                    phase_lag_deg,
-                    offset_deg,
-                    envelope,
-                    ramp,
-                    weights: None,
-                };
+            GaitSpec::PhaseLag { weights: Some(weights), .. } => {
+                let mut unweighted = self.clone();
+                if let GaitSpec::PhaseLag { weights, .. } = &mut unweighted {
+                    *weights = None;
+                }
                 let inner = unweighted.check_with(c, driven)?;
                 for w in &weights {
                     c.finite("gait.weights", *w)?;

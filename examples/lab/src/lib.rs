@@ -17,7 +17,7 @@ use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
 use nekton_hydro::Shape;
 use nekton_hydro::added_mass;
 use nekton_hydro::drag::SlenderDrag;
-use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError};
+use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError, ServoSpec};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -34,19 +34,11 @@ struct EelParams {
     density: f64,
     c_f: f64,
     c_d: f64,
-    servo: ServoParams,
+    servo: ServoSpec,
 }
 
 fn neutral() -> f64 {
     1000.0
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ServoParams {
-    stiffness: f64,
-    damping: f64,
-    max_torque: f64,
 }
 
 impl Morphology for Eel {
@@ -90,12 +82,7 @@ impl Morphology for Eel {
             fin: None,
             fluid: None,
         };
-        let servo = nekton_core::gait::PdGains {
-            stiffness: p.servo.stiffness,
-            damping: p.servo.damping,
-            max_torque: p.servo.max_torque,
-            integral: 0.0,
-        };
+        let servo = ctx.servo(params, "servo", &p.servo)?;
         let links: Vec<LinkSpec> = (0..p.segments).map(link).collect();
         let joints = (1..p.segments)
             .map(|i| JointSpec {

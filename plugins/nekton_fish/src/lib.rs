@@ -36,11 +36,10 @@
 //!   mass.
 
 use glam::DVec3;
-use nekton_core::gait::PdGains;
 use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::{Shape, added_mass, reactive};
-use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError};
+use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError, ServoSpec};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -54,7 +53,7 @@ struct FishParams {
     segments: Vec<Section>,
     caudal_fin: Fin,
     drag: DragCoefficients,
-    servo: Servo,
+    servo: ServoSpec,
     #[serde(default)]
     buoyancy_offset: f64,
     #[serde(default)]
@@ -116,14 +115,6 @@ fn skin() -> f64 {
     0.02
 }
 
-#[derive(Deserialize, Clone, Copy)]
-#[serde(deny_unknown_fields)]
-struct Servo {
-    stiffness: f64,
-    damping: f64,
-    max_torque: f64,
-}
-
 impl Morphology for Fish {
     fn name(&self) -> &str {
         "fish"
@@ -163,13 +154,7 @@ impl Morphology for Fish {
                 "expected a finite number",
             ));
         }
-        let servo = PdGains {
-            stiffness: p.servo.stiffness,
-            damping: p.servo.damping,
-            max_torque: p.servo.max_torque,
-            integral: 0.0,
-        };
-        ctx.positive(params, "servo", "servo.max_torque", servo.max_torque)?;
+        let servo = ctx.servo(params, "servo", &p.servo)?;
 
         let mut links = Vec::new();
         for (i, (_, _, s)) in sections.iter().enumerate() {

@@ -28,13 +28,12 @@
 //!   wing).
 
 use glam::DVec3;
-use nekton_core::gait::PdGains;
 use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
 use nekton_hydro::added_mass::{LambFactors, rectangular_plate_factor};
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
 use nekton_hydro::{AddedMassMatrices, Shape};
-use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError};
+use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError, ServoSpec};
 use ron::value::RawValue;
 use serde::Deserialize;
 use std::f64::consts::PI;
@@ -47,7 +46,7 @@ pub struct Labriform;
 struct Params {
     body: Body,
     fin: FinParams,
-    servo: Servo,
+    servo: ServoSpec,
 }
 
 #[derive(Deserialize)]
@@ -90,16 +89,6 @@ enum Law {
     Labriform,
     LabriformAsPrinted,
     FlatPlate,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Servo {
-    stiffness: f64,
-    damping: f64,
-    max_torque: f64,
-    #[serde(default)]
-    integral: f64,
 }
 
 impl Morphology for Labriform {
@@ -180,12 +169,7 @@ impl Morphology for Labriform {
             Law::LabriformAsPrinted => CoefficientLaw::LabriformAsPrinted,
             Law::FlatPlate => CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 },
         };
-        let servo = PdGains {
-            stiffness: p.servo.stiffness,
-            damping: p.servo.damping,
-            max_torque: p.servo.max_torque,
-            integral: p.servo.integral.max(0.0),
-        };
+        let servo = ctx.servo(params, "servo", &p.servo)?;
         let mut links = vec![body];
         let mut joints = Vec::new();
         for (side, sign) in [("left", 1.0), ("right", -1.0)] {

@@ -22,7 +22,7 @@ use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
 use nekton_hydro::{AddedMassMatrices, Shape, added_mass};
-use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError};
+use nekton_scene::{Morphology, MorphologyContext, RobotBody, SceneError, ServoSpec};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -39,8 +39,8 @@ struct Params {
     pelvis: Segment,
     foreflipper: Flipper,
     hind_flipper: Flipper,
-    flipper_servo: Servo,
-    neck_servo: Servo,
+    flipper_servo: ServoSpec,
+    neck_servo: ServoSpec,
     #[serde(default)]
     buoyancy_offset: f64,
 }
@@ -77,14 +77,6 @@ struct Segmented {
     upper_mass: f64,
     hinge_stiffness: f64,
     hinge_damping: f64,
-}
-
-#[derive(Deserialize, Clone, Copy)]
-#[serde(deny_unknown_fields)]
-struct Servo {
-    stiffness: f64,
-    damping: f64,
-    max_torque: f64,
 }
 
 fn v(t: V3) -> DVec3 {
@@ -228,10 +220,6 @@ impl Builder {
     }
 }
 
-fn gains(s: &Servo) -> PdGains {
-    PdGains { stiffness: s.stiffness, damping: s.damping, max_torque: s.max_torque, integral: 0.0 }
-}
-
 impl Morphology for Sealion {
     fn name(&self) -> &str {
         "sealion"
@@ -268,7 +256,8 @@ impl Morphology for Sealion {
         let mut b =
             Builder { rho: ctx.water.density, offset: p.buoyancy_offset, links: Vec::new(), joints: Vec::new() };
         let body = b.segment("main_body", &p.main_body, "general-ellipsoid integrals");
-        let (fs, ns) = (gains(&p.flipper_servo), gains(&p.neck_servo));
+        let (fs, ns) =
+            (ctx.servo(params, "flipper_servo", &p.flipper_servo)?, ctx.servo(params, "neck_servo", &p.neck_servo)?);
         let body_r = v(p.main_body.semi_axes);
 
         let head = b.segment("head", &p.head, "general-ellipsoid integrals");
