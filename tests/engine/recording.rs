@@ -52,7 +52,7 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
         ("world/anguilliform/l4/force/drag", "Arrows3D:vectors"),
         ("world/carangiform/l2/force/reactive", "Arrows3D:vectors"),
         ("world/rower/fin_left/force/fin", "Arrows3D:vectors"),
-        ("world/seamour/trail", "LineStrips3D:strips"),
+        ("world/seamour/trail/0", "LineStrips3D:strips"),
         ("plots/anguilliform/joints/j1/angle", "Scalars:scalars"),
         ("plots/anguilliform/joints/j1/target", "Scalars:scalars"),
         ("plots/anguilliform/joints/j1/torque", "Scalars:scalars"),
@@ -65,6 +65,31 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
     }
     let speed = &recording.entities["plots/anguilliform/speed"];
     assert_eq!(speed.samples.len(), 26, "scalars sample the same steps");
+    let fin_arrow = &recording.entities["world/rower/fin_left/force/fin"];
+    assert!(fin_arrow.static_components.contains("Arrows3D:colors"), "arrows are coloured by model: {fin_arrow:?}");
+
+    // The layout: the pool in 3D without weight and buoyancy, a tab per robot, series by unit,
+    // the time axis in simulated seconds.
+    let layout = |component: &str| recording.blueprint.get(component).cloned().unwrap_or_default();
+    assert_eq!(layout("TimePanelBlueprint:timeline"), ["sim_time"]);
+    let tabs = layout("ContainerBlueprint:display_name");
+    for robot in ["fish000", "fish001", "rower", "anguilliform", "carangiform", "combined", "seamour"] {
+        assert!(tabs.iter().any(|t| t == robot), "a tab for {robot}: {tabs:?}");
+    }
+    let views = layout("ViewBlueprint:display_name");
+    for view in ["pool", "events", "speed (m/s)", "joint angle and target (rad)", "joint torque (N m)"] {
+        assert!(views.iter().any(|v| v == view), "a view {view}: {views:?}");
+    }
+    let queries = layout("ViewContents:query");
+    for query in [
+        "+ $origin/**",
+        "- world/anguilliform/head/force/weight",
+        "- world/anguilliform/head/force/buoyancy",
+        "+ $origin/joints/j1/angle",
+        "+ $origin/joints/j1/target",
+    ] {
+        assert!(queries.iter().any(|q| q == query), "query {query}: {queries:?}");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -115,6 +140,24 @@ fn the_combined_robots_switch_and_fin_deployment_are_logged_as_events() {
     assert_eq!(at("gait switch starts"), Some(30_000), "{events:?}");
     assert_eq!(at("deploying l4 over 2 s"), Some(30_000), "{events:?}");
     assert_eq!(at("gait switch complete"), Some(32_000), "{events:?}");
+    // 326 samples (steps 0, 100, ..., 32500); the trail's segments hold 100 samples and share
+    // their end points: segment 0 is sent at samples 0..=100, then 100 samples per segment.
+    let trail: Vec<(&str, usize)> = recording
+        .entities
+        .iter()
+        .filter(|(k, _)| k.starts_with("world/combined/trail/"))
+        .map(|(k, e)| (k.as_str(), e.samples.len()))
+        .collect();
+    assert_eq!(
+        trail,
+        [
+            ("world/combined/trail/0", 101),
+            ("world/combined/trail/1", 100),
+            ("world/combined/trail/2", 100),
+            ("world/combined/trail/3", 25)
+        ],
+        "trail segments"
+    );
     let cycles: Vec<&String> = recording.entities.keys().filter(|k| k.contains("/cycle/")).collect();
     assert_eq!(cycles.len(), 3, "mean_speed, surge and positive_work per cycle: {cycles:?}");
     assert!(recording.entities.keys().any(|k| k.ends_with("/metrics/U")), "the whole-cycle speed is plotted");

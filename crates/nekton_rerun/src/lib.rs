@@ -15,7 +15,7 @@
 //! | `world/<robot>/<link>/shape` | the geometry the force models use, link frame | static |
 //! | `world/<robot>/<link>/fin` | a blade-element fin: the outline of each strip, link frame | static |
 //! | `world/<robot>/<link>/force/<model>` | force arrow of one model (drag, added_mass, fin, buoyancy, reactive, ...) at the centre of mass | every sample |
-//! | `world/<robot>/trail` | the root link's path over the last [`TRAIL_SAMPLES`] samples | every sample |
+//! | `world/<robot>/trail/<k>` | the root link's path since the start, in segments of [`TRAIL_SEGMENT_SAMPLES`] samples (k = 0, 1, ...; only the open one is re-sent) | every sample |
 //! | `plots/<robot>/speed`, `plots/<robot>/power` | root speed (m/s), summed joint power (W) | every sample |
 //! | `plots/<robot>/joints/<joint>/{angle,target,torque}` | rad, rad, N m | every sample |
 //! | `plots/<robot>/metrics/{U,St,A_L}` | the run summary's whole-cycle speed (m/s), Strouhal number and amplitude ratio so far | every sample, once defined |
@@ -23,7 +23,10 @@
 //! | `events` | text log: run start, gait switches, fin deployment and retraction, torque-limit hits, divergence | when they happen |
 //!
 //! Timelines: `step` (the physics step index, a sequence) and `sim_time` (simulated time, a
-//! duration). A force arrow one body length long stands for the robot's dry weight.
+//! duration). A force arrow one body length long stands for [`ARROW_WEIGHT_FRACTION`] of the
+//! robot's dry weight; arrows are coloured by model (drag red, added mass violet, reactive orange,
+//! fin green, fluid yellow, buoyancy light blue, weight grey). The blueprint leaves weight and
+//! buoyancy out of the 3D view (they are recorded; the view's entity query brings them back).
 
 mod blueprint;
 mod paths;
@@ -34,7 +37,7 @@ mod sink;
 
 pub use paths::{TIMELINE_STEP, TIMELINE_TIME};
 pub use readback::{EntityRecord, ReadError, Recording, Sample, read_recording};
-pub use recorder::{Recorder, TRAIL_SAMPLES};
+pub use recorder::{ARROW_WEIGHT_FRACTION, Recorder, TRAIL_SEGMENT_SAMPLES};
 pub use sink::{RecorderError, Sink};
 
 /// The Rerun SDK this crate records with (0.36), for callers that open their own streams.

@@ -25,9 +25,9 @@ pub(crate) fn force(robot: &str, link_name: &str, model: &str) -> String {
     format!("{}/force/{model}", link(robot, link_name))
 }
 
-/// A robot's head trail.
-pub(crate) fn trail(robot: &str) -> String {
-    format!("world/{robot}/trail")
+/// One segment of a robot's head trail (segments are numbered from 0 in time order).
+pub(crate) fn trail(robot: &str, segment: usize) -> String {
+    format!("world/{robot}/trail/{segment}")
 }
 
 /// A robot scalar series.

@@ -1,7 +1,9 @@
 //! Reading a `.rrd` recording back with rerun's own decoder: what was logged where, on which
-//! timelines, and the logged poses and scalars, exactly as stored (f32 poses, f64 scalars).
+//! timelines, and the logged poses and scalars, exactly as stored (f32 poses, f64 scalars); and the
+//! text of the viewer layout (view names, entity queries, the time panel's timeline).
 
 use re_chunk::Chunk;
+use re_chunk::external::arrow::datatypes::DataType;
 use re_log_encoding::DecoderApp;
 use re_log_types::{LogMsg, StoreKind};
 use std::collections::{BTreeMap, BTreeSet};
@@ -59,11 +61,14 @@ pub struct EntityRecord {
     pub samples: Vec<Sample>,
 }
 
-/// A recording's data store (the viewer layout is skipped), by entity path without the leading `/`.
+/// A recording's data store, by entity path without the leading `/`, and its layout's text.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Recording {
     /// The entities.
     pub entities: BTreeMap<String, EntityRecord>,
+    /// Every text value of the blueprint (the viewer layout), by component: e.g.
+    /// `ViewBlueprint:display_name`, `ViewContents:query`, `TimePanelBlueprint:timeline`.
+    pub blueprint: BTreeMap<String, Vec<String>>,
 }
 
 /// Reads a `.rrd` file.
@@ -77,16 +82,30 @@ pub fn read_recording(path: &Path) -> Result<Recording, ReadError> {
     for msg in DecoderApp::decode_lazy(BufReader::new(file)) {
         let msg = msg.map_err(|e| decode(e.to_string()))?;
         let LogMsg::ArrowMsg(store, arrow) = msg else { continue };
-        if store.kind() != StoreKind::Recording {
-            continue;
-        }
         let chunk = Chunk::from_arrow_msg(&arrow).map_err(|e| decode(e.to_string()))?;
-        add_chunk(&mut recording, &chunk);
+        match store.kind() {
+            StoreKind::Recording => add_chunk(&mut recording, &chunk),
+            StoreKind::Blueprint => add_blueprint_texts(&mut recording.blueprint, &chunk),
+        }
     }
     for entity in recording.entities.values_mut() {
         entity.samples.sort_by_key(|s| s.step);
     }
     Ok(recording)
+}
+
+fn add_blueprint_texts(texts: &mut BTreeMap<String, Vec<String>>, chunk: &Chunk) {
+    for descriptor in chunk.component_descriptors() {
+        let component = descriptor.component;
+        let is_text = chunk
+            .components()
+            .get_array(component)
+            .is_some_and(|list| matches!(list.values().data_type(), DataType::Utf8));
+        if is_text {
+            let values = chunk.iter_slices::<String>(component).flatten().map(|v| v.to_string());
+            texts.entry(component.to_string()).or_default().extend(values);
+        }
+    }
 }
 
 fn add_chunk(recording: &mut Recording, chunk: &Chunk) {

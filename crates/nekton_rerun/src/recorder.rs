@@ -7,12 +7,15 @@ use nekton_core::{
     LinkState, LinkWrench, PoolSpec, Robot, RobotGait, RobotMetrics, Water,
 };
 use rerun::{
-    Arrows3D, Color, LineStrips3D, Quaternion, RecordingStream, Scalars, TextLog, Transform3D, ViewCoordinates,
+    Arrows3D, Color, EntityPath, LineStrips3D, Quaternion, RecordingStream, Scalars, TextLog, Transform3D,
+    ViewCoordinates,
 };
-use std::collections::VecDeque;
 
-/// How many samples of a robot's head the trail keeps.
-pub const TRAIL_SAMPLES: usize = 300;
+/// Samples per segment of a head trail. The trail is the whole path since the start, logged as
+/// consecutive segments `world/<robot>/trail/<k>` that share their end points: each sample
+/// re-sends only the open segment, and a finished segment stays in view because nothing
+/// replaces it (scrubbing back in time shows the path up to that time).
+pub const TRAIL_SEGMENT_SAMPLES: usize = 100;
 
 /// Force models drawn as arrows (servo torques and prescribed loads have none to draw).
 const ARROW_MODELS: [ForceModel; 7] = [
@@ -25,13 +28,23 @@ const ARROW_MODELS: [ForceModel; 7] = [
     ForceModel::Fluid,
 ];
 
+/// One colour per force model, in the order of [`ARROW_MODELS`]: weight grey, buoyancy light
+/// blue, drag red, added mass violet, reactive orange, fin green, fluid yellow.
+const MODEL_COLORS: [[u8; 3]; ARROW_MODELS.len()] =
+    [[150, 150, 150], [120, 190, 255], [230, 60, 50], [170, 90, 230], [255, 150, 30], [40, 200, 70], [240, 220, 40]];
+
+/// A force of this fraction of the robot's dry weight is drawn one body length long.
+pub const ARROW_WEIGHT_FRACTION: f64 = 0.1;
+
 /// One colour per robot, in spawn order (cycled).
 const PALETTE: [[u8; 3]; 7] =
     [[230, 120, 40], [60, 150, 220], [90, 190, 90], [200, 80, 160], [220, 200, 60], [130, 110, 220], [60, 200, 190]];
 
+/// Entity paths are parsed and hashed once, at the start, not at every sample.
 struct LinkEntry {
     entity: Entity,
-    name: String,
+    pose: EntityPath,
+    forces: [EntityPath; ARROW_MODELS.len()],
     /// Which of [`ARROW_MODELS`] have acted on this link so far: only those are drawn.
     active: [bool; ARROW_MODELS.len()],
 }
@@ -39,7 +52,37 @@ struct LinkEntry {
 struct JointEntry {
     entity: Entity,
     name: String,
+    /// angle, target, torque.
+    series: [EntityPath; 3],
     saturated: bool,
+}
+
+/// The head trail: the open segment's points and its number.
+struct Trail {
+    segment: usize,
+    path: EntityPath,
+    points: Vec<[f32; 3]>,
+}
+
+impl Trail {
+    fn new(robot: &str) -> Self {
+        Self { segment: 0, path: paths::trail(robot, 0).into(), points: Vec::with_capacity(TRAIL_SEGMENT_SAMPLES + 1) }
+    }
+
+    /// Adds a point and logs the open segment; a full segment is closed and the next one starts
+    /// at its last point.
+    fn extend(&mut self, rec: &RecordingStream, robot: &str, point: [f32; 3]) -> Result<(), RecorderError> {
+        if self.points.len() > TRAIL_SEGMENT_SAMPLES {
+            let last = self.points[TRAIL_SEGMENT_SAMPLES];
+            self.points.clear();
+            self.points.push(last);
+            self.segment += 1;
+            self.path = paths::trail(robot, self.segment).into();
+        }
+        self.points.push(point);
+        rec.log(self.path.clone(), &LineStrips3D::new([self.points.as_slice()]))?;
+        Ok(())
+    }
 }
 
 struct RobotEntry {
@@ -53,9 +96,16 @@ struct RobotEntry {
     cycles_logged: usize,
     links: Vec<LinkEntry>,
     joints: Vec<JointEntry>,
-    /// Metres of arrow per newton: one body length for the robot's dry weight.
+    /// Metres of arrow per newton: one body length for [`ARROW_WEIGHT_FRACTION`] of the robot's
+    /// dry weight.
     arrow_scale: f64,
-    trail: VecDeque<[f32; 3]>,
+    trail: Trail,
+    speed: EntityPath,
+    power: EntityPath,
+    /// The run summary's U, St and A/L.
+    metrics: [EntityPath; 3],
+    /// The cycles table's mean speed, surge and positive work.
+    cycle: [EntityPath; 3],
 }
 
 /// The run summary's metrics so far, and the cycles completed since the last sample.
@@ -66,19 +116,15 @@ fn log_metrics(
     time: f64,
 ) -> Result<(), RecorderError> {
     let summary = metrics.summary(&robot.robot, time);
-    if summary.cycles > 0 {
-        rec.log(paths::plot(&robot.name, "metrics/U"), &Scalars::single(summary.forward_speed))?;
-    }
-    for (what, value) in [("St", summary.strouhal), ("A_L", summary.amplitude_ratio)] {
+    let speed = (summary.cycles > 0).then_some(summary.forward_speed);
+    for (path, value) in robot.metrics.iter().zip([speed, summary.strouhal, summary.amplitude_ratio]) {
         if let Some(value) = value {
-            rec.log(paths::plot(&robot.name, &format!("metrics/{what}")), &Scalars::single(value))?;
+            rec.log(path.clone(), &Scalars::single(value))?;
         }
     }
     for cycle in &metrics.cycles[robot.cycles_logged.min(metrics.cycles.len())..] {
-        for (what, value) in
-            [("mean_speed", cycle.mean_speed), ("surge", cycle.surge), ("positive_work", cycle.positive_work)]
-        {
-            rec.log(paths::plot(&robot.name, &format!("cycle/{what}")), &Scalars::single(value))?;
+        for (path, value) in robot.cycle.iter().zip([cycle.mean_speed, cycle.surge, cycle.positive_work]) {
+            rec.log(path.clone(), &Scalars::single(value))?;
         }
     }
     robot.cycles_logged = metrics.cycles.len();
@@ -138,6 +184,7 @@ impl Recorder {
         }
         let gravity = world.get_resource::<Water>().map_or(nekton_core::hydro::GRAVITY, |w| w.gravity);
         let mut robots = Vec::new();
+        let mut layouts = Vec::new();
         for (k, (entity, robot)) in robots_in_order(world).into_iter().enumerate() {
             let [r, g, b] = PALETTE[k % PALETTE.len()];
             let color = Color::from_rgb(r, g, b);
@@ -148,16 +195,28 @@ impl Recorder {
                 if let Some(Fin(fin)) = world.get::<Fin>(entity) {
                     shapes::log_fin(&rec, &robot.name, &link.name, fin, color)?;
                 }
-                links.push(LinkEntry { entity, name: link.name.clone(), active: [false; ARROW_MODELS.len()] });
+                links.push(LinkEntry {
+                    entity,
+                    pose: paths::link(&robot.name, &link.name).into(),
+                    forces: ARROW_MODELS.map(|model| paths::force(&robot.name, &link.name, model.name()).into()),
+                    active: [false; ARROW_MODELS.len()],
+                });
             }
-            let joints = robot
+            let joints: Vec<JointEntry> = robot
                 .joints
                 .iter()
                 .filter_map(|&entity| {
                     let joint = world.get::<Joint>(entity)?;
-                    Some(JointEntry { entity, name: joint.name.clone(), saturated: false })
+                    let series = ["angle", "target", "torque"]
+                        .map(|what| paths::joint_plot(&robot.name, &joint.name, what).into());
+                    Some(JointEntry { entity, name: joint.name.clone(), series, saturated: false })
                 })
                 .collect();
+            layouts.push(blueprint::RobotLayout {
+                name: robot.name.clone(),
+                links: robot.links.iter().filter_map(|&l| world.get::<Link>(l).map(|l| l.name.clone())).collect(),
+                joints: joints.iter().map(|j| j.name.clone()).collect(),
+            });
             let weight = robot.dry_mass * gravity;
             robots.push(RobotEntry {
                 name: robot.name.clone(),
@@ -167,18 +226,23 @@ impl Recorder {
                 root: robot.root,
                 links,
                 joints,
-                arrow_scale: if weight > 0.0 { robot.body_length / weight } else { 1.0 },
-                trail: VecDeque::with_capacity(TRAIL_SAMPLES),
+                arrow_scale: if weight > 0.0 { robot.body_length / (ARROW_WEIGHT_FRACTION * weight) } else { 1.0 },
+                trail: Trail::new(&robot.name),
+                speed: paths::plot(&robot.name, "speed").into(),
+                power: paths::plot(&robot.name, "power").into(),
+                metrics: ["metrics/U", "metrics/St", "metrics/A_L"].map(|what| paths::plot(&robot.name, what).into()),
+                cycle: ["cycle/mean_speed", "cycle/surge", "cycle/positive_work"]
+                    .map(|what| paths::plot(&robot.name, what).into()),
                 robot,
             });
         }
-        let names: Vec<String> = robots.iter().map(|r| r.name.clone()).collect();
-        blueprint::send(&rec, &names)?;
+        blueprint::send(&rec, &layouts)?;
         let mut recorder = Self { rec, robots };
         recorder.set_time(engine);
         recorder.rec.log(
             paths::EVENTS,
-            &TextLog::new(format!("{scene}: {} robots, dt = {} s", names.len(), engine.dt())).with_level("INFO"),
+            &TextLog::new(format!("{scene}: {} robots, dt = {} s", recorder.robots.len(), engine.dt()))
+                .with_level("INFO"),
         )?;
         recorder.record(engine)?;
         Ok(recorder)
@@ -201,7 +265,7 @@ impl Recorder {
             for link in &mut robot.links {
                 let Some(state) = world.get::<LinkState>(link.entity) else { continue };
                 self.rec.log(
-                    paths::link(&robot.name, &link.name),
+                    link.pose.clone(),
                     &Transform3D::from_translation_rotation(
                         state.position.to_array(),
                         Quaternion::from_xyzw(state.rotation.to_array()),
@@ -211,34 +275,30 @@ impl Recorder {
                 let to_link = state.rotation_f64().inverse();
                 for (k, model) in ARROW_MODELS.into_iter().enumerate() {
                     let force = wrench.of(model).force;
-                    link.active[k] |= force != glam::DVec3::ZERO;
+                    if !link.active[k] && force != glam::DVec3::ZERO {
+                        link.active[k] = true;
+                        let [r, g, b] = MODEL_COLORS[k];
+                        self.rec.log_static(
+                            link.forces[k].clone(),
+                            &Arrows3D::update_fields().with_colors([Color::from_rgb(r, g, b)]),
+                        )?;
+                    }
                     if link.active[k] {
                         let arrow = (to_link * force * robot.arrow_scale).as_vec3();
-                        self.rec.log(
-                            paths::force(&robot.name, &link.name, model.name()),
-                            &Arrows3D::from_vectors([arrow.to_array()]),
-                        )?;
+                        self.rec.log(link.forces[k].clone(), &Arrows3D::from_vectors([arrow.to_array()]))?;
                     }
                 }
             }
             let Some(root) = world.get::<LinkState>(robot.root) else { continue };
-            if robot.trail.len() == TRAIL_SAMPLES {
-                robot.trail.pop_front();
-            }
-            robot.trail.push_back(root.position.to_array());
-            self.rec.log(
-                paths::trail(&robot.name),
-                &LineStrips3D::new([robot.trail.iter().copied().collect::<Vec<_>>()]),
-            )?;
-            self.rec
-                .log(paths::plot(&robot.name, "speed"), &Scalars::single(f64::from(root.linear_velocity.length())))?;
+            robot.trail.extend(&self.rec, &robot.name, root.position.to_array())?;
+            self.rec.log(robot.speed.clone(), &Scalars::single(f64::from(root.linear_velocity.length())))?;
             let mut power = 0.0;
             for joint in &mut robot.joints {
                 let state = world.get::<JointState>(joint.entity).copied().unwrap_or_default();
                 let target = world.get::<JointTarget>(joint.entity).copied().unwrap_or_default();
                 power += world.get::<JointMetrics>(joint.entity).map_or(0.0, |m| m.power);
-                for (what, value) in [("angle", state.angle), ("target", target.angle), ("torque", state.torque)] {
-                    self.rec.log(paths::joint_plot(&robot.name, &joint.name, what), &Scalars::single(value))?;
+                for (path, value) in joint.series.iter().zip([state.angle, target.angle, state.torque]) {
+                    self.rec.log(path.clone(), &Scalars::single(value))?;
                 }
                 if state.saturated && !joint.saturated {
                     self.rec.log(
@@ -255,7 +315,7 @@ impl Recorder {
                 }
                 joint.saturated = state.saturated;
             }
-            self.rec.log(paths::plot(&robot.name, "power"), &Scalars::single(power))?;
+            self.rec.log(robot.power.clone(), &Scalars::single(power))?;
             while robot.milestones.last().is_some_and(|(at, _)| *at <= engine.time()) {
                 let (_, text) = robot.milestones.pop().expect("checked");
                 self.rec.log(paths::EVENTS, &TextLog::new(text).with_level("INFO"))?;

@@ -11,8 +11,10 @@ use rerun::{
     RecordingStreamResult,
 };
 
-/// Colour of the pool's boxes: translucent tile blue.
+/// Colour of the pool's floor: translucent tile blue.
 const POOL_COLOR: [u8; 4] = [120, 170, 210, 60];
+/// Colour of the edges of the walls and the lid.
+const POOL_EDGE_COLOR: [u8; 4] = [90, 140, 190, 220];
 
 /// rerun draws capsules and cylinders along +z; ours lie along body x: a quarter turn about y.
 fn z_to_x() -> Quaternion {
@@ -109,16 +111,15 @@ pub(crate) fn log_pool(rec: &RecordingStream, pool: &PoolSpec) -> RecordingStrea
             k if k <= walls => format!("wall_{k}"),
             _ => "lid".to_owned(),
         };
+        // The floor solid; walls and lid as edges only, so that they neither hide the robots nor
+        // catch the mouse in front of them.
+        let (fill, [r, g, b, a]) =
+            if k == 0 { (FillMode::Solid, POOL_COLOR) } else { (FillMode::MajorWireframe, POOL_EDGE_COLOR) };
         rec.log_static(
             format!("world/pool/{name}"),
             &Boxes3D::from_centers_and_half_sizes([f32x3(centre)], [f32x3(half)])
-                .with_colors([Color::from_unmultiplied_rgba(
-                    POOL_COLOR[0],
-                    POOL_COLOR[1],
-                    POOL_COLOR[2],
-                    POOL_COLOR[3],
-                )])
-                .with_fill_mode(FillMode::Solid),
+                .with_colors([Color::from_unmultiplied_rgba(r, g, b, a)])
+                .with_fill_mode(fill),
         )?;
     }
     Ok(())

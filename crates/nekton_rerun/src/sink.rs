@@ -1,10 +1,21 @@
 //! Where a recording goes.
 
+use rerun::log::ChunkBatcherConfig;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::PathBuf;
+use std::time::Duration;
 
 /// The application id of every Nekton recording.
 const APPLICATION_ID: &str = "nekton";
+
+/// Batching for a file: the SDK's default flushes every 200 ms of wall-clock, which cuts each
+/// series into a chunk per flush (a 10 s mixed pool made 29 chunks of 10 rows per entity, mostly
+/// per-chunk overhead). Nobody watches a file while it is written: flush every 5 s or 16 MiB.
+const FILE_BATCHING: ChunkBatcherConfig = ChunkBatcherConfig {
+    flush_tick: Duration::from_secs(5),
+    flush_num_bytes: 16 * 1024 * 1024,
+    ..ChunkBatcherConfig::DEFAULT
+};
 
 /// Where a recording goes.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -75,7 +86,10 @@ impl Sink {
                     std::fs::create_dir_all(dir)
                         .map_err(|source| RecorderError::Folder { path: path.clone(), source })?;
                 }
-                builder.save(path).map_err(|source| RecorderError::File { path: path.clone(), source })
+                builder
+                    .batcher_config(FILE_BATCHING)
+                    .save(path)
+                    .map_err(|source| RecorderError::File { path: path.clone(), source })
             }
             Sink::Spawn => {
                 if !rerun_on_path() {

@@ -285,7 +285,7 @@ impl Morphology for Chain {
                 }
             };
             let servo = match (&entry.servo, kind) {
-                (Some(s), JointKind::Revolute { .. } | JointKind::TwoAxis { .. }) => Some(s.check(&c)?),
+                (Some(s), JointKind::Revolute { .. } | JointKind::TwoAxis { .. }) => Some(s.check(&c, "servo")?),
                 (Some(_), _) => return Err(c.error("servo", "a servo needs a revolute or two-axis joint")),
                 (None, _) => None,
             };

@@ -20,4 +20,4 @@ pub use error::{Location, SceneError};
 pub use located::SceneSource;
 pub use morphology::{Morphology, MorphologyContext, MorphologyRegistry, RobotBody};
 pub use schema::{LoadedScene, SCHEMA_VERSION, load_scene, load_scene_str};
-pub use values::{DragSpec, GaitSpec, ServoSpec, Vec3Spec};
+pub use values::{Checker, DragSpec, GaitSpec, ServoSpec, Vec3Spec};

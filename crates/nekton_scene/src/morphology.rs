@@ -2,8 +2,7 @@
 
 use crate::error::SceneError;
 use crate::located::SceneSource;
-use crate::values::ServoSpec;
-use nekton_core::gait::PdGains;
+use crate::values::Checker;
 use nekton_core::{JointSpec, LinkSpec, Water};
 use ron::value::RawValue;
 use std::collections::BTreeMap;
@@ -38,47 +37,12 @@ pub struct MorphologyContext<'s> {
 }
 
 impl MorphologyContext<'_> {
-    /// `value`, if it is finite and positive; otherwise an error at field `key` of the parameter
-    /// block `params`, with the field path `<robot path>.<path>` (for a plugin's own checks).
-    pub fn positive(&self, params: &RawValue, key: &str, path: &str, value: f64) -> Result<f64, SceneError> {
-        self.require(params, key, path, value, value > 0.0, "a positive finite number")
-    }
-
-    /// `value`, if it is finite and not negative; otherwise an error as for [`Self::positive`].
-    pub fn non_negative(&self, params: &RawValue, key: &str, path: &str, value: f64) -> Result<f64, SceneError> {
-        self.require(params, key, path, value, value >= 0.0, "a finite number >= 0")
-    }
-
-    /// A servo's checked gains (gains and integral not negative, a positive torque limit), with
-    /// errors at field `key` of `params` (e.g. `servo`), path `<robot path>.<key>.<gain>`.
-    pub fn servo(&self, params: &RawValue, key: &str, spec: &ServoSpec) -> Result<PdGains, SceneError> {
-        Ok(PdGains {
-            stiffness: self.non_negative(params, key, &format!("{key}.stiffness"), spec.stiffness)?,
-            damping: self.non_negative(params, key, &format!("{key}.damping"), spec.damping)?,
-            max_torque: self.positive(params, key, &format!("{key}.max_torque"), spec.max_torque)?,
-            integral: self.non_negative(params, key, &format!("{key}.integral"), spec.integral)?,
-        })
-    }
-
-    fn require(
-        &self,
-        params: &RawValue,
-        key: &str,
-        path: &str,
-        value: f64,
-        holds: bool,
-        expected: &str,
-    ) -> Result<f64, SceneError> {
-        if value.is_finite() && holds {
-            Ok(value)
-        } else {
-            Err(self.source.invalid(
-                params,
-                key,
-                format!("{}.{path}", self.path),
-                format!("expected {expected}, got {value}"),
-            ))
-        }
+    /// The checks for the parameter block `params`, located in the file and named by field path
+    /// (`robots[fish].params.servo.max_torque`): `ctx.checker(params).positive("body.mass", m)`,
+    /// `servo_spec.check(&checker, "servo")`.
+    #[must_use]
+    pub fn checker<'a>(&'a self, params: &'a RawValue) -> Checker<'a> {
+        Checker::new(self.source, params, self.path.clone())
     }
 }
 

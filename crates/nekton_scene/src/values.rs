@@ -18,6 +18,9 @@ pub(crate) fn vec3(v: Vec3Spec) -> DVec3 {
 }
 
 /// Checks of parsed values, located at a field of the struct in `raw`, with a field path prefix.
+///
+/// A key is the field path below that struct (`servo.max_torque`, `segments[2].mass`); the error
+/// points at the struct's top field of that path (`servo`, `segments`) in the file.
 pub struct Checker<'s> {
     pub(crate) source: &'s SceneSource,
     pub(crate) raw: &'s RawValue,
@@ -300,13 +303,14 @@ pub struct ServoSpec {
 }
 
 impl ServoSpec {
-    /// The checked gains.
-    pub fn check(&self, c: &Checker<'_>) -> Result<PdGains, SceneError> {
+    /// The checked gains (gains and integral not negative, a positive torque limit), with errors
+    /// at the field `key` (e.g. `servo`, field paths `<key>.stiffness` ...).
+    pub fn check(&self, c: &Checker<'_>, key: &str) -> Result<PdGains, SceneError> {
         Ok(PdGains {
-            stiffness: c.non_negative("servo.stiffness", self.stiffness)?,
-            damping: c.non_negative("servo.damping", self.damping)?,
-            max_torque: c.positive("servo.max_torque", self.max_torque)?,
-            integral: c.non_negative("servo.integral", self.integral)?,
+            stiffness: c.non_negative(&format!("{key}.stiffness"), self.stiffness)?,
+            damping: c.non_negative(&format!("{key}.damping"), self.damping)?,
+            max_torque: c.positive(&format!("{key}.max_torque"), self.max_torque)?,
+            integral: c.non_negative(&format!("{key}.integral"), self.integral)?,
         })
     }
 }

@@ -52,16 +52,15 @@ impl Morphology for Eel {
 
     fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
         let p: EelParams = ctx.source.parse(params)?;
-        let invalid =
-            |key: &str, message: String| ctx.source.invalid(params, key, format!("{}.{key}", ctx.path), message);
+        let c = ctx.checker(params);
         if p.segments < 2 {
-            return Err(invalid("segments", format!("expected at least 2 segments, got {}", p.segments)));
+            return Err(c.error("segments", format!("expected at least 2 segments, got {}", p.segments)));
         }
         for (key, value) in [("segment_length", p.segment_length), ("radius", p.radius), ("density", p.density)] {
-            ctx.positive(params, key, key, value)?;
+            c.positive(key, value)?;
         }
         if p.segment_length < 2.0 * p.radius {
-            return Err(invalid("segment_length", format!("expected at least 2 radius = {}", 2.0 * p.radius)));
+            return Err(c.error("segment_length", format!("expected at least 2 radius = {}", 2.0 * p.radius)));
         }
         let rho = ctx.water.density;
         let shape = Shape::Capsule { radius: p.radius, length: p.segment_length };
@@ -82,7 +81,7 @@ impl Morphology for Eel {
             fin: None,
             fluid: None,
         };
-        let servo = ctx.servo(params, "servo", &p.servo)?;
+        let servo = p.servo.check(&c, "servo")?;
         let links: Vec<LinkSpec> = (0..p.segments).map(link).collect();
         let joints = (1..p.segments)
             .map(|i| JointSpec {

@@ -127,37 +127,31 @@ impl Morphology for Fish {
     fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
         let p: FishParams = ctx.source.parse(params)?;
         let rho = ctx.water.density;
-        let mut sections = vec![("head", "head".to_owned(), p.head)];
-        sections.extend(p.segments.iter().enumerate().map(|(i, s)| ("segments", format!("segments[{i}]"), *s)));
-        for (key, path, s) in &sections {
+        let mut sections = vec![("head".to_owned(), p.head)];
+        sections.extend(p.segments.iter().enumerate().map(|(i, s)| (format!("segments[{i}]"), *s)));
+        let c = ctx.checker(params);
+        for (path, s) in &sections {
             for (field, value) in [("length", s.length), ("mass", s.mass), ("width", s.width), ("depth", s.depth)] {
-                ctx.positive(params, key, &format!("{path}.{field}"), value)?;
+                c.positive(&format!("{path}.{field}"), value)?;
             }
         }
         let fin = p.caudal_fin;
         for (field, value) in
             [("chord", fin.chord), ("span", fin.span), ("thickness", fin.thickness), ("mass", fin.mass)]
         {
-            ctx.positive(params, "caudal_fin", &format!("caudal_fin.{field}"), value)?;
+            c.positive(&format!("caudal_fin.{field}"), value)?;
         }
         let d = p.drag;
         for (field, value) in
             [("axial", d.axial), ("normal", d.normal), ("fin_normal", d.fin_normal), ("fin_in_plane", d.fin_in_plane)]
         {
-            ctx.positive(params, "drag", &format!("drag.{field}"), value)?;
+            c.positive(&format!("drag.{field}"), value)?;
         }
-        if !p.buoyancy_offset.is_finite() {
-            return Err(ctx.source.invalid(
-                params,
-                "buoyancy_offset",
-                format!("{}.buoyancy_offset", ctx.path),
-                "expected a finite number",
-            ));
-        }
-        let servo = ctx.servo(params, "servo", &p.servo)?;
+        c.finite("buoyancy_offset", p.buoyancy_offset)?;
+        let servo = p.servo.check(&c, "servo")?;
 
         let mut links = Vec::new();
-        for (i, (_, _, s)) in sections.iter().enumerate() {
+        for (i, (_, s)) in sections.iter().enumerate() {
             let shape = Shape::Ellipsoid { semi_axes: DVec3::new(s.length, s.width, s.depth) * 0.5 };
             let (added, basis) = if i == 0 {
                 (
@@ -227,7 +221,7 @@ impl Morphology for Fish {
         if let Some(pec) = p.pectoral_fins {
             for (field, value) in [("span", pec.span), ("chord", pec.chord), ("mass", pec.mass), ("cn_max", pec.cn_max)]
             {
-                ctx.positive(params, "pectoral_fins", &format!("pectoral_fins.{field}"), value)?;
+                c.positive(&format!("pectoral_fins.{field}"), value)?;
             }
             // A horizontal plate: chord along x, span along y, thin along z (its normal).
             let shape = Shape::Box { half_extents: DVec3::new(0.5 * pec.chord, 0.5 * pec.span, 0.5 * fin.thickness) };

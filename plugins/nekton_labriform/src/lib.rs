@@ -102,6 +102,7 @@ impl Morphology for Labriform {
 
     fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
         let p: Params = ctx.source.parse(params)?;
+        let c = ctx.checker(params);
         let b = &p.body;
         for (field, value) in [
             ("length", b.length),
@@ -110,21 +111,15 @@ impl Morphology for Labriform {
             ("axial_cd", b.axial_cd),
             ("normal_cd", b.normal_cd),
         ] {
-            ctx.positive(params, "body", &format!("body.{field}"), value)?;
+            c.positive(&format!("body.{field}"), value)?;
         }
         let f = &p.fin;
         for (field, value) in [("span", f.span), ("area", f.area), ("mass", f.mass), ("thickness", f.thickness)] {
-            ctx.positive(params, "fin", &format!("fin.{field}"), value)?;
+            c.positive(&format!("fin.{field}"), value)?;
         }
         if f.strips == 0 {
-            return Err(ctx.source.invalid(
-                params,
-                "fin",
-                format!("{}.fin.strips", ctx.path),
-                "expected at least one strip",
-            ));
+            return Err(c.error("fin.strips", "expected at least one strip"));
         }
-        ctx.positive(params, "servo", "servo.max_torque", p.servo.max_torque)?;
         let rho = ctx.water.density;
 
         let (a, r) = (0.5 * b.length, 0.5 * b.width);
@@ -169,7 +164,7 @@ impl Morphology for Labriform {
             Law::LabriformAsPrinted => CoefficientLaw::LabriformAsPrinted,
             Law::FlatPlate => CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 },
         };
-        let servo = ctx.servo(params, "servo", &p.servo)?;
+        let servo = p.servo.check(&c, "servo")?;
         let mut links = vec![body];
         let mut joints = Vec::new();
         for (side, sign) in [("left", 1.0), ("right", -1.0)] {

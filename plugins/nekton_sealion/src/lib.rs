@@ -231,9 +231,8 @@ impl Morphology for Sealion {
 
     fn build(&self, params: &RawValue, ctx: &MorphologyContext<'_>) -> Result<RobotBody, SceneError> {
         let p: Params = ctx.source.parse(params)?;
-        let bad = |key: &str, what: &str| {
-            ctx.source.invalid(params, key, format!("{}.{key}", ctx.path), format!("expected {what}"))
-        };
+        let c = ctx.checker(params);
+        let bad = |key: &str, what: &str| c.error(key, format!("expected {what}"));
         for (key, s) in [("main_body", &p.main_body), ("head", &p.head), ("pelvis", &p.pelvis)] {
             let r = v(s.semi_axes);
             if !(r.is_finite() && r.min_element() > 0.0 && s.mass.is_finite() && s.mass > 0.0 && v(s.cd).is_finite()) {
@@ -256,8 +255,7 @@ impl Morphology for Sealion {
         let mut b =
             Builder { rho: ctx.water.density, offset: p.buoyancy_offset, links: Vec::new(), joints: Vec::new() };
         let body = b.segment("main_body", &p.main_body, "general-ellipsoid integrals");
-        let (fs, ns) =
-            (ctx.servo(params, "flipper_servo", &p.flipper_servo)?, ctx.servo(params, "neck_servo", &p.neck_servo)?);
+        let (fs, ns) = (p.flipper_servo.check(&c, "flipper_servo")?, p.neck_servo.check(&c, "neck_servo")?);
         let body_r = v(p.main_body.semi_axes);
 
         let head = b.segment("head", &p.head, "general-ellipsoid integrals");
