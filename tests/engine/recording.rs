@@ -51,7 +51,9 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
     for (path, component) in [
         ("world/anguilliform/l4/force/drag", "Arrows3D:vectors"),
         ("world/carangiform/l2/force/reactive", "Arrows3D:vectors"),
-        ("world/rower/fin_left/force/fin", "Arrows3D:vectors"),
+        // The rower's fins row broadside (drag only); SEAMOUR's flippers also lift.
+        ("world/rower/fin_left/force/fin_drag", "Arrows3D:vectors"),
+        ("world/seamour/fore_left/force/lift", "Arrows3D:vectors"),
         ("world/seamour/trail/0", "LineStrips3D:strips"),
         ("plots/anguilliform/joints/j1/angle", "Scalars:scalars"),
         ("plots/anguilliform/joints/j1/target", "Scalars:scalars"),
@@ -65,7 +67,7 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
     }
     let speed = &recording.entities["plots/anguilliform/speed"];
     assert_eq!(speed.samples.len(), 26, "scalars sample the same steps");
-    let fin_arrow = &recording.entities["world/rower/fin_left/force/fin"];
+    let fin_arrow = &recording.entities["world/rower/fin_left/force/fin_drag"];
     assert!(fin_arrow.static_components.contains("Arrows3D:colors"), "arrows are coloured by model: {fin_arrow:?}");
 
     // The layout: the pool in 3D without weight and buoyancy, a tab per robot, series by unit,
@@ -167,7 +169,7 @@ fn the_combined_robots_switch_and_fin_deployment_are_logged_as_events() {
 /// `--connect` against a real Rerun server: `rerun --serve-grpc --save FILE` (the binary of the
 /// pinned rerun-sdk, headless) receives the stream and saves it; the saved file is read back.
 /// Needs `rerun` 0.36.3 on PATH: .ci/run installs it and runs
-/// `cargo test --test engine rerun_viewer_connect -- --ignored`.
+/// `cargo test --test engine rerun_viewer -- --ignored`.
 #[test]
 #[ignore = "needs the rerun binary 0.36.3 on PATH (pip install -r tests/crosscheck/requirements.txt)"]
 fn rerun_viewer_connect() {
@@ -209,5 +211,60 @@ fn rerun_viewer_connect() {
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     // Default viewing rate 30 Hz at dt = 1 ms: every 33rd step, steps 0 to 495.
     assert_eq!(samples, 16, "the server received every pose sample");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `--spawn` through the SDK's own spawning: a stand-in `rerun` first on PATH (a script that
+/// starts the real binary of the pinned rerun-sdk as a headless server on the port the SDK asks
+/// for, saving what it receives) plays the viewer; the saved file is read back. Needs `rerun`
+/// 0.36.3 on PATH and port 9876 free: .ci/run runs it with `cargo test --test engine rerun_viewer
+/// -- --ignored`.
+#[test]
+#[ignore = "needs the rerun binary 0.36.3 on PATH (pip install -r tests/crosscheck/requirements.txt)"]
+fn rerun_viewer_spawn() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = std::env::temp_dir().join(format!("nekton-rrd-spawn-{}", std::process::id()));
+    let bin = dir.join("bin");
+    std::fs::create_dir_all(&bin).expect("temp folder");
+    let (saved, pid_file) = (dir.join("spawned.rrd"), dir.join("viewer.pid"));
+    let path = std::env::var_os("PATH").expect("PATH is set");
+    let real = std::env::split_paths(&path).map(|d| d.join("rerun")).find(|p| p.is_file()).expect("rerun on PATH");
+    let script = format!(
+        "#!/bin/sh\nfor arg in \"$@\"; do\n  case \"$arg\" in\n    --version) exec '{real}' --version ;;\n    \
+         --port=*) port=\"${{arg#--port=}}\" ;;\n  esac\ndone\necho $$ > '{pid}'\n\
+         exec '{real}' --serve-grpc --port \"$port\" --save '{saved}'\n",
+        real = real.display(),
+        pid = pid_file.display(),
+        saved = saved.display()
+    );
+    let stand_in = bin.join("rerun");
+    std::fs::write(&stand_in, script).expect("script written");
+    std::fs::set_permissions(&stand_in, std::fs::Permissions::from_mode(0o755)).expect("executable");
+    let mut paths = vec![bin.clone()];
+    paths.extend(std::env::split_paths(&path));
+    let out = Command::new(env!("CARGO_BIN_EXE_nekton"))
+        .args(["run", "scenes/swimmer.ron", "--duration", "0.5", "--quiet", "--spawn"])
+        .env("PATH", std::env::join_paths(paths).expect("PATH"))
+        .current_dir(crate::support::root())
+        .output()
+        .expect("the binary runs");
+    let mut samples = 0;
+    for _ in 0..50 {
+        std::thread::sleep(std::time::Duration::from_millis(200));
+        if let Ok(recording) = read_recording(&saved) {
+            samples = recording.entities.get("world/swimmer/head").map_or(0, |e| e.samples.len());
+            if samples == 16 {
+                break;
+            }
+        }
+    }
+    let spawned = std::fs::read_to_string(&pid_file);
+    if let Ok(pid) = &spawned {
+        let _ = Command::new("kill").arg(pid.trim()).status();
+    }
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(spawned.is_ok(), "nekton started the `rerun` on PATH");
+    // Default viewing rate 30 Hz at dt = 1 ms: every 33rd step, steps 0 to 495.
+    assert_eq!(samples, 16, "the spawned viewer received every pose sample");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -22,15 +22,17 @@ pub enum ForceModel {
     Applied,
     /// Lighthill's trailing-edge force.
     Reactive,
-    /// Blade-element fins (lift and drag of every strip).
-    Fin,
+    /// Blade-element fins: the lift of every strip.
+    FinLift,
+    /// Blade-element fins: the drag of every strip.
+    FinDrag,
     /// MuJoCo's ellipsoid fluid model.
     Fluid,
 }
 
 impl ForceModel {
     /// Every model, in accumulation order.
-    pub const ALL: [ForceModel; 9] = [
+    pub const ALL: [ForceModel; 10] = [
         ForceModel::Weight,
         ForceModel::Buoyancy,
         ForceModel::Drag,
@@ -38,7 +40,8 @@ impl ForceModel {
         ForceModel::Actuator,
         ForceModel::Applied,
         ForceModel::Reactive,
-        ForceModel::Fin,
+        ForceModel::FinLift,
+        ForceModel::FinDrag,
         ForceModel::Fluid,
     ];
 
@@ -53,7 +56,8 @@ impl ForceModel {
             ForceModel::Actuator => "actuator",
             ForceModel::Applied => "applied",
             ForceModel::Reactive => "reactive",
-            ForceModel::Fin => "fin",
+            ForceModel::FinLift => "lift",
+            ForceModel::FinDrag => "fin_drag",
             ForceModel::Fluid => "fluid",
         }
     }
@@ -67,7 +71,7 @@ pub struct LinkWrench {
     /// Sum of every model's wrench.
     pub total: Wrench,
     /// Per-model entries, indexed as [`ForceModel::ALL`].
-    pub by_model: [Wrench; 9],
+    pub by_model: [Wrench; ForceModel::ALL.len()],
 }
 
 impl LinkWrench {

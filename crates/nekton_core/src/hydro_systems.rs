@@ -165,8 +165,10 @@ pub fn compute_trailing_edge(
 pub fn compute_fins(water: Res<Water>, mut links: Query<(&Fin, &LinkState, &mut LinkWrench, Option<&Deployable>)>) {
     for (fin, state, mut wrench, deployable) in &mut links {
         let v = body_velocity(state, &water);
-        let w = fin.0.wrench(water.density, &v).rotated(state.rotation_f64());
-        wrench.add(ForceModel::Fin, w.scaled(deployed(deployable)));
+        let forces = fin.0.forces(water.density, &v);
+        let (rotation, share) = (state.rotation_f64(), deployed(deployable));
+        wrench.add(ForceModel::FinLift, forces.lift.rotated(rotation).scaled(share));
+        wrench.add(ForceModel::FinDrag, forces.drag.rotated(rotation).scaled(share));
     }
 }
 

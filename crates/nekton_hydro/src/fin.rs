@@ -229,10 +229,19 @@ impl BladeFin {
     }
 
     /// The fin's wrench about the link's centre of mass, body frame, for body-frame velocity `v`
-    /// relative to the water.
+    /// relative to the water: the sum of [`Self::forces`].
     #[must_use]
     pub fn wrench(&self, density: f64, v: &BodyVelocity) -> Wrench {
-        let mut total = Wrench::ZERO;
+        let forces = self.forces(density, v);
+        forces.lift + forces.drag
+    }
+
+    /// The fin's lift and drag, each summed over the strips as a wrench about the link's centre of
+    /// mass, body frame, for body-frame velocity `v` relative to the water (the module's
+    /// equations: drag along `-v_hat`, lift along `e_L`).
+    #[must_use]
+    pub fn forces(&self, density: f64, v: &BodyVelocity) -> FinForces {
+        let mut total = FinForces { lift: Wrench::ZERO, drag: Wrench::ZERO };
         for strip in &self.strips {
             let mut vj = v.at_point(strip.centre);
             vj -= self.span_axis * vj.dot(self.span_axis);
@@ -245,15 +254,24 @@ impl BladeFin {
             let alpha = normal_component.abs().clamp(0.0, 1.0).asin().min(FRAC_PI_2);
             let (cl, cd) = self.law.coefficients(alpha);
             let q = 0.5 * density * speed2 * strip.area;
-            let mut force = -cd * q * v_hat;
+            total.drag += Wrench::force_at(-cd * q * v_hat, strip.centre);
             let n_perp = self.normal - normal_component * v_hat;
             if n_perp.length() > 1e-9 {
-                force += -normal_component.signum() * cl * q * n_perp.normalize();
+                let lift = -normal_component.signum() * cl * q * n_perp.normalize();
+                total.lift += Wrench::force_at(lift, strip.centre);
             }
-            total += Wrench::force_at(force, strip.centre);
         }
         total
     }
+}
+
+/// A fin's lift and drag, each about the link's centre of mass (see [`BladeFin::forces`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FinForces {
+    /// The strips' lift, normal to their flow.
+    pub lift: Wrench,
+    /// The strips' drag, against their flow.
+    pub drag: Wrench,
 }
 
 #[cfg(test)]
@@ -282,6 +300,19 @@ mod tests {
         assert!(w.force.x < 0.0 && w.force.z < 0.0, "{:?}", w.force);
         let flipped = f.wrench(1000.0, &BodyVelocity { linear: DVec3::new(-v.x, 0.0, v.z), angular: DVec3::ZERO });
         assert!(flipped.force.x > 0.0, "{:?}", flipped.force);
+    }
+
+    #[test]
+    fn lift_and_drag_split_at_thirty_degrees() {
+        // |v| = 1 at 30 deg to the plane: C_L = 2 sin30 cos30 = 0.866025, C_D = 0.02 cos^2 30 +
+        // 2 sin^2 30 = 0.515; q A = 1/2 1000 1 0.005 = 2.5 N. Drag 1.2875 N along -v_hat =
+        // -(0.5, 0, 0.866025); lift 2.165064 N along e_L = (-0.866025, 0, 0.5).
+        let f = fin(CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 });
+        let v = BodyVelocity { linear: DVec3::new(0.5, 0.0, 3f64.sqrt() / 2.0), angular: DVec3::ZERO };
+        let forces = f.forces(1000.0, &v);
+        assert!((forces.lift.force - DVec3::new(-1.875, 0.0, 1.082532)).length() < 1e-6, "{:?}", forces.lift);
+        assert!((forces.drag.force - DVec3::new(-0.64375, 0.0, -1.115010)).length() < 1e-6, "{:?}", forces.drag);
+        assert_eq!(f.wrench(1000.0, &v), forces.lift + forces.drag);
     }
 
     #[test]

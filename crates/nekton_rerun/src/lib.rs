@@ -14,7 +14,7 @@
 //! | `world/<robot>/<link>` | the link's pose (centre of mass, orientation) | every sample |
 //! | `world/<robot>/<link>/shape` | the geometry the force models use, link frame | static |
 //! | `world/<robot>/<link>/fin` | a blade-element fin: the outline of each strip, link frame | static |
-//! | `world/<robot>/<link>/force/<model>` | force arrow of one model (drag, added_mass, fin, buoyancy, reactive, ...) at the centre of mass | every sample |
+//! | `world/<robot>/<link>/force/<model>` | force arrow of one model (drag, added_mass, lift, fin_drag, buoyancy, reactive, ...) at the centre of mass | every sample |
 //! | `world/<robot>/trail/<k>` | the root link's path since the start, in segments of [`TRAIL_SEGMENT_SAMPLES`] samples (k = 0, 1, ...; only the open one is re-sent) | every sample |
 //! | `plots/<robot>/speed`, `plots/<robot>/power` | root speed (m/s), summed joint power (W) | every sample |
 //! | `plots/<robot>/joints/<joint>/{angle,target,torque}` | rad, rad, N m | every sample |
@@ -25,7 +25,7 @@
 //! Timelines: `step` (the physics step index, a sequence) and `sim_time` (simulated time, a
 //! duration). A force arrow one body length long stands for [`ARROW_WEIGHT_FRACTION`] of the
 //! robot's dry weight; arrows are coloured by model (drag red, added mass violet, reactive orange,
-//! fin green, fluid yellow, buoyancy light blue, weight grey). The blueprint leaves weight and
+//! fin lift green, fin drag pink, fluid yellow, buoyancy light blue, weight grey). The blueprint leaves weight and
 //! buoyancy out of the 3D view (they are recorded; the view's entity query brings them back).
 
 mod blueprint;

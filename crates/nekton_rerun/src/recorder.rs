@@ -18,20 +18,30 @@ use rerun::{
 pub const TRAIL_SEGMENT_SAMPLES: usize = 100;
 
 /// Force models drawn as arrows (servo torques and prescribed loads have none to draw).
-const ARROW_MODELS: [ForceModel; 7] = [
+const ARROW_MODELS: [ForceModel; 8] = [
     ForceModel::Weight,
     ForceModel::Buoyancy,
     ForceModel::Drag,
     ForceModel::AddedMass,
     ForceModel::Reactive,
-    ForceModel::Fin,
+    ForceModel::FinLift,
+    ForceModel::FinDrag,
     ForceModel::Fluid,
 ];
 
 /// One colour per force model, in the order of [`ARROW_MODELS`]: weight grey, buoyancy light
-/// blue, drag red, added mass violet, reactive orange, fin green, fluid yellow.
-const MODEL_COLORS: [[u8; 3]; ARROW_MODELS.len()] =
-    [[150, 150, 150], [120, 190, 255], [230, 60, 50], [170, 90, 230], [255, 150, 30], [40, 200, 70], [240, 220, 40]];
+/// blue, drag red, added mass violet, reactive orange, fin lift green, fin drag pink, fluid
+/// yellow.
+const MODEL_COLORS: [[u8; 3]; ARROW_MODELS.len()] = [
+    [150, 150, 150],
+    [120, 190, 255],
+    [230, 60, 50],
+    [170, 90, 230],
+    [255, 150, 30],
+    [40, 200, 70],
+    [255, 120, 200],
+    [240, 220, 40],
+];
 
 /// A force of this fraction of the robot's dry weight is drawn one body length long.
 pub const ARROW_WEIGHT_FRACTION: f64 = 0.1;
