@@ -160,6 +160,10 @@ fn the_combined_robots_switch_and_fin_deployment_are_logged_as_events() {
         ],
         "trail segments"
     );
+    for k in 0..4 {
+        let segment = &recording.entities[&format!("world/combined/trail/{k}")];
+        assert!(segment.static_components.contains("LineStrips3D:colors"), "segment {k} in the robot's colour");
+    }
     let cycles: Vec<&String> = recording.entities.keys().filter(|k| k.contains("/cycle/")).collect();
     assert_eq!(cycles.len(), 3, "mean_speed, surge and positive_work per cycle: {cycles:?}");
     assert!(recording.entities.keys().any(|k| k.ends_with("/metrics/U")), "the whole-cycle speed is plotted");

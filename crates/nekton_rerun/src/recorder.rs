@@ -67,20 +67,24 @@ struct JointEntry {
     saturated: bool,
 }
 
-/// The head trail: the open segment's points and its number.
+/// The head trail: the open segment's points and its number, in the robot's colour.
 struct Trail {
     segment: usize,
     path: EntityPath,
     points: Vec<[f32; 3]>,
+    color: Color,
+    /// The open segment's colour is still to be logged.
+    fresh: bool,
 }
 
 impl Trail {
-    fn new(robot: &str) -> Self {
-        Self { segment: 0, path: paths::trail(robot, 0).into(), points: Vec::with_capacity(TRAIL_SEGMENT_SAMPLES + 1) }
+    fn new(robot: &str, color: Color) -> Self {
+        let points = Vec::with_capacity(TRAIL_SEGMENT_SAMPLES + 1);
+        Self { segment: 0, path: paths::trail(robot, 0).into(), points, color, fresh: true }
     }
 
     /// Adds a point and logs the open segment; a full segment is closed and the next one starts
-    /// at its last point.
+    /// at its last point. Each segment's colour is logged once, statically.
     fn extend(&mut self, rec: &RecordingStream, robot: &str, point: [f32; 3]) -> Result<(), RecorderError> {
         if self.points.len() > TRAIL_SEGMENT_SAMPLES {
             let last = self.points[TRAIL_SEGMENT_SAMPLES];
@@ -88,6 +92,11 @@ impl Trail {
             self.points.push(last);
             self.segment += 1;
             self.path = paths::trail(robot, self.segment).into();
+            self.fresh = true;
+        }
+        if self.fresh {
+            rec.log_static(self.path.clone(), &LineStrips3D::update_fields().with_colors([self.color]))?;
+            self.fresh = false;
         }
         self.points.push(point);
         rec.log(self.path.clone(), &LineStrips3D::new([self.points.as_slice()]))?;
@@ -237,7 +246,7 @@ impl Recorder {
                 links,
                 joints,
                 arrow_scale: if weight > 0.0 { robot.body_length / (ARROW_WEIGHT_FRACTION * weight) } else { 1.0 },
-                trail: Trail::new(&robot.name),
+                trail: Trail::new(&robot.name, color),
                 speed: paths::plot(&robot.name, "speed").into(),
                 power: paths::plot(&robot.name, "power").into(),
                 metrics: ["metrics/U", "metrics/St", "metrics/A_L"].map(|what| paths::plot(&robot.name, what).into()),
