@@ -177,15 +177,19 @@ fn the_combined_robots_switch_and_fin_deployment_are_logged_as_events() {
 #[test]
 #[ignore = "needs the rerun binary 0.36.3 on PATH (pip install -r tests/crosscheck/requirements.txt)"]
 fn rerun_viewer_connect() {
+    use std::os::unix::process::CommandExt;
     let dir = std::env::temp_dir().join(format!("nekton-rrd-connect-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp folder");
     let saved = dir.join("received.rrd");
     let port = std::net::TcpListener::bind("127.0.0.1:0").expect("a free port").local_addr().expect("addr").port();
+    // In its own process group: `rerun` may be a launcher (pip's) that starts the real binary as
+    // its child, and both must go at the end.
     let mut server = Command::new("rerun")
         .args(["--serve-grpc", "--port", &port.to_string(), "--save"])
         .arg(&saved)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
+        .process_group(0)
         .spawn()
         .expect("the rerun binary starts");
     let listening = (0..100).any(|_| {
@@ -210,7 +214,7 @@ fn rerun_viewer_connect() {
             }
         }
     }
-    let _ = server.kill();
+    kill_process_group(server.id());
     let _ = server.wait();
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     // Default viewing rate 30 Hz at dt = 1 ms: every 33rd step, steps 0 to 495.
@@ -236,7 +240,7 @@ fn rerun_viewer_spawn() {
     let script = format!(
         "#!/bin/sh\nfor arg in \"$@\"; do\n  case \"$arg\" in\n    --version) exec '{real}' --version ;;\n    \
          --port=*) port=\"${{arg#--port=}}\" ;;\n  esac\ndone\necho $$ > '{pid}'\n\
-         exec '{real}' --serve-grpc --port \"$port\" --save '{saved}'\n",
+         exec '{real}' --serve-grpc --port \"$port\" --save '{saved}' > /dev/null 2>&1\n",
         real = real.display(),
         pid = pid_file.display(),
         saved = saved.display()
@@ -262,13 +266,19 @@ fn rerun_viewer_spawn() {
             }
         }
     }
+    // The SDK starts the viewer as a session leader: its process group holds every process of it.
     let spawned = std::fs::read_to_string(&pid_file);
-    if let Ok(pid) = &spawned {
-        let _ = Command::new("kill").arg(pid.trim()).status();
+    if let Ok(pid) = spawned.as_deref().map(str::trim).map(str::parse::<u32>) {
+        kill_process_group(pid.expect("a pid"));
     }
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(spawned.is_ok(), "nekton started the `rerun` on PATH");
     // Default viewing rate 30 Hz at dt = 1 ms: every 33rd step, steps 0 to 495.
     assert_eq!(samples, 16, "the spawned viewer received every pose sample");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Ends every process of the group `pid` leads.
+fn kill_process_group(pid: u32) {
+    let _ = Command::new("kill").args(["-TERM", "--", &format!("-{pid}")]).status();
 }

@@ -47,8 +47,9 @@ const MODEL_COLORS: [[u8; 3]; ARROW_MODELS.len()] = [
 pub const ARROW_WEIGHT_FRACTION: f64 = 0.1;
 
 /// One colour per robot, in spawn order (cycled).
+/// Muted, so that the saturated force arrows stand out on the bodies and trails.
 const PALETTE: [[u8; 3]; 7] =
-    [[230, 120, 40], [60, 150, 220], [90, 190, 90], [200, 80, 160], [220, 200, 60], [130, 110, 220], [60, 200, 190]];
+    [[70, 110, 160], [40, 140, 140], [190, 170, 130], [110, 120, 140], [140, 100, 70], [130, 130, 60], [0, 110, 130]];
 
 /// Entity paths are parsed and hashed once, at the start, not at every sample.
 struct LinkEntry {
@@ -255,7 +256,6 @@ impl Recorder {
                 robot,
             });
         }
-        blueprint::send(&rec, &layouts)?;
         let mut recorder = Self { rec, robots };
         recorder.set_time(engine);
         recorder.rec.log(
@@ -264,6 +264,10 @@ impl Recorder {
                 .with_level("INFO"),
         )?;
         recorder.record(engine)?;
+        // The layout names the `sim_time` timeline: send it after the first sample, so that the
+        // viewer knows the timeline when the layout arrives (the flush does not wait).
+        recorder.rec.flush_async().map_err(|e| RecorderError::Flush(e.to_string()))?;
+        blueprint::send(&recorder.rec, &layouts)?;
         Ok(recorder)
     }
 
