@@ -306,12 +306,13 @@ mod tests {
     fn lift_and_drag_split_at_thirty_degrees() {
         // |v| = 1 at 30 deg to the plane: C_L = 2 sin30 cos30 = 0.866025, C_D = 0.02 cos^2 30 +
         // 2 sin^2 30 = 0.515; q A = 1/2 1000 1 0.005 = 2.5 N. Drag 1.2875 N along -v_hat =
-        // -(0.5, 0, 0.866025); lift 2.165064 N along e_L = (-0.866025, 0, 0.5).
+        // -(0.5, 0, 0.866025), i.e. (-0.64375, 0, -1.115008); lift 2.165064 N along
+        // e_L = (-0.866025, 0, 0.5), i.e. (-1.875, 0, 1.082532).
         let f = fin(CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 });
         let v = BodyVelocity { linear: DVec3::new(0.5, 0.0, 3f64.sqrt() / 2.0), angular: DVec3::ZERO };
         let forces = f.forces(1000.0, &v);
         assert!((forces.lift.force - DVec3::new(-1.875, 0.0, 1.082532)).length() < 1e-6, "{:?}", forces.lift);
-        assert!((forces.drag.force - DVec3::new(-0.64375, 0.0, -1.115010)).length() < 1e-6, "{:?}", forces.drag);
+        assert!((forces.drag.force - DVec3::new(-0.64375, 0.0, -1.115008)).length() < 1e-6, "{:?}", forces.drag);
         assert_eq!(f.wrench(1000.0, &v), forces.lift + forces.drag);
     }
 
