@@ -282,3 +282,42 @@ fn rerun_viewer_spawn() {
 fn kill_process_group(pid: u32) {
     let _ = Command::new("kill").args(["-TERM", "--", &format!("-{pid}")]).status();
 }
+
+/// Ctrl-C ends a run between steps: the summary of what ran, exit 130, and both recordings
+/// flushed up to the last step (its state sampled even off the recording grid).
+#[test]
+fn an_interrupted_run_keeps_its_recordings() {
+    let dir = std::env::temp_dir().join(format!("nekton-rrd-interrupt-{}", std::process::id()));
+    let (rrd, csv) = (dir.join("run.rrd"), dir.join("csv"));
+    let child = Command::new(env!("CARGO_BIN_EXE_nekton"))
+        .args(["run", "scenes/mixed_pool.ron", "--duration", "120", "--record-hz", "50", "--quiet", "--rrd"])
+        .arg(&rrd)
+        .arg("--csv")
+        .arg(&csv)
+        .current_dir(crate::support::root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let signalled = Command::new("kill").args(["-INT", &child.id().to_string()]).status().expect("kill runs");
+    assert!(signalled.success());
+    let out = child.wait_with_output().expect("the run ends");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(String::from_utf8_lossy(&out.stdout).contains("anguilliform"), "the summary is printed");
+
+    let text = std::fs::read_to_string(csv.join("anguilliform.csv")).expect("csv written");
+    let last_row = text.lines().last().expect("rows");
+    let last_step: i64 = last_row.split(',').next().expect("step").parse().expect("a step");
+    assert!(last_step > 0 && last_step < 120_000, "stopped early, at step {last_step}");
+    // dt = 1 ms: the message's time is the last step's.
+    let message = format!("interrupted at t = {:.3} s", last_step as f64 * 0.001);
+    assert!(stderr.contains(&message) && stderr.contains("are kept"), "{message}: {stderr}");
+    let recording = read_recording(&rrd).expect("the recording is complete and readable");
+    let head = &recording.entities["world/anguilliform/head"];
+    assert_eq!(head.samples.last().map(|s| s.step), Some(last_step), "both recorders end at the same step");
+    assert_eq!(head.samples.len(), text.lines().count() - 1, "the same samples as the CSV rows");
+    assert!(csv.join("anguilliform_cycles.csv").is_file(), "the cycles table is written");
+    let _ = std::fs::remove_dir_all(&dir);
+}

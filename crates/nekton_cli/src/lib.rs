@@ -21,7 +21,7 @@ mod run;
 
 pub use args::{Cli, Command};
 pub use csv::CsvRecorder;
-pub use run::{Recorders, RunOutcome, VIEWING_HZ, run_scene};
+pub use run::{Recorders, RunControl, RunOutcome, VIEWING_HZ, run_scene};
 
 use clap::Parser;
 use nekton_scene::MorphologyRegistry;
@@ -37,6 +37,8 @@ pub const DEMO_SCENE_NAME: &str = "<demo: scenes/swimmer.ron>";
 pub const EXIT_BAD_INPUT: u8 = 2;
 /// Exit code: the run failed (diverged).
 pub const EXIT_RUN_FAILED: u8 = 1;
+/// Exit code of a run stopped by Ctrl-C or SIGTERM (128 + SIGINT, as shells report it).
+pub const EXIT_INTERRUPTED: u8 = 130;
 
 /// Parses the process arguments and runs the command with the given morphologies.
 #[must_use]

@@ -2,7 +2,7 @@
 
 use crate::args::RunArgs;
 use crate::csv::CsvRecorder;
-use crate::{DEMO_SCENE, DEMO_SCENE_NAME, EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
+use crate::{DEMO_SCENE, DEMO_SCENE_NAME, EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_RUN_FAILED, report};
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::{Divergence, Engine, RobotSummary};
@@ -10,6 +10,8 @@ use nekton_rerun::Recorder;
 use nekton_scene::{LoadedScene, MorphologyRegistry, SceneSource, load_scene, load_scene_str};
 use std::io::IsTerminal;
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Recording rate when a Rerun sink is asked for and neither the command line nor the scene sets
 /// one: a viewing rate, decimating the physics steps.
@@ -22,6 +24,31 @@ pub enum RunOutcome {
     Done(Vec<RobotSummary>),
     /// It diverged; the summaries cover what ran.
     Diverged(Vec<RobotSummary>, Divergence),
+    /// It was asked to stop (Ctrl-C); the summaries cover what ran.
+    Interrupted(Vec<RobotSummary>),
+}
+
+/// What steers a run besides the scene: a progress bar, and a flag that stops it between steps.
+#[derive(Clone, Copy, Default)]
+pub struct RunControl<'a> {
+    /// Advanced by one per step.
+    pub progress: Option<&'a ProgressBar>,
+    /// When set, the run ends after the current step, sampling and flushing its recorders.
+    pub stop: Option<&'a AtomicBool>,
+}
+
+/// A flag that the first Ctrl-C (or SIGTERM) sets, so that the run ends with its recordings
+/// flushed; a second signal ends the process at once with [`EXIT_INTERRUPTED`]. `None` when the
+/// handlers cannot be installed (the run is then simply killed by the signal).
+fn stop_on_signal() -> Option<Arc<AtomicBool>> {
+    let flag = Arc::new(AtomicBool::new(false));
+    for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        // The shutdown first: it only fires when the flag is already set, by an earlier signal.
+        signal_hook::flag::register_conditional_shutdown(signal, i32::from(EXIT_INTERRUPTED), Arc::clone(&flag))
+            .ok()?;
+        signal_hook::flag::register(signal, Arc::clone(&flag)).ok()?;
+    }
+    Some(flag)
 }
 
 /// Loads the scene named by `args` (or the demo scene).
@@ -62,14 +89,14 @@ impl Recorders<'_> {
     }
 }
 
-/// Runs a loaded scene for `duration` seconds, recording every `record_every` steps, with an
-/// optional progress bar.
+/// Runs a loaded scene for `duration` seconds, recording every `record_every` steps, steered by
+/// `control` (progress bar, stop flag).
 pub fn run_scene(
     engine: &mut Engine,
     duration: f64,
     record_every: u64,
     mut recorders: Recorders,
-    progress: Option<&ProgressBar>,
+    control: RunControl,
 ) -> Result<RunOutcome> {
     let steps = (duration / engine.dt()).round() as u64;
     if let Some(csv) = recorders.csv.as_deref_mut() {
@@ -77,6 +104,14 @@ pub fn run_scene(
         csv.record(engine)?;
     }
     for _ in 0..steps {
+        if control.stop.is_some_and(|stop| stop.load(Ordering::Relaxed)) {
+            // The last step's state ends the recordings, as a diverged step's does.
+            if !engine.steps().is_multiple_of(record_every) {
+                recorders.record(engine)?;
+            }
+            recorders.finish(engine)?;
+            return Ok(RunOutcome::Interrupted(engine.summaries()));
+        }
         if let Err(divergence) = engine.step() {
             // The diverged step's state is the last sample: it shows the blow-up.
             if let Some(csv) = recorders.csv.as_deref_mut() {
@@ -91,7 +126,7 @@ pub fn run_scene(
         if engine.steps().is_multiple_of(record_every) {
             recorders.record(engine)?;
         }
-        if let Some(bar) = progress {
+        if let Some(bar) = control.progress {
             bar.inc(1);
         }
     }
@@ -183,8 +218,10 @@ fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome,
         bar
     });
     let recorders = Recorders { csv: csv.as_mut(), rerun: rerun.as_mut() };
+    let stop = stop_on_signal();
+    let control = RunControl { progress: bar.as_ref(), stop: stop.as_deref() };
     let outcome =
-        run_scene(&mut engine, duration, record_every, recorders, bar.as_ref()).map_err(|e| (e, EXIT_RUN_FAILED))?;
+        run_scene(&mut engine, duration, record_every, recorders, control).map_err(|e| (e, EXIT_RUN_FAILED))?;
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
@@ -194,7 +231,7 @@ fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome,
     Ok((outcome, engine.time()))
 }
 
-/// `nekton run`: exit 0 when done, 1 when the run diverged, 2 on bad input.
+/// `nekton run`: exit 0 when done, 1 when the run diverged, 2 on bad input, 130 when interrupted.
 pub(crate) fn command(args: &RunArgs, registry: &MorphologyRegistry) -> ExitCode {
     match execute(args, registry) {
         Ok((RunOutcome::Done(summaries), time)) => {
@@ -203,18 +240,27 @@ pub(crate) fn command(args: &RunArgs, registry: &MorphologyRegistry) -> ExitCode
         }
         Ok((RunOutcome::Diverged(summaries, divergence), time)) => {
             print_summary(&summaries, time);
-            let kept = match (args.csv.is_some(), args.sink().is_some()) {
-                (true, true) => " (the CSV and the Rerun recording written so far are kept)",
-                (true, false) => " (the CSV written so far is kept)",
-                (false, true) => " (the Rerun recording written so far is kept)",
-                (false, false) => "",
-            };
-            report(&anyhow::Error::new(divergence).context(format!("the run stopped{kept}")));
+            report(&anyhow::Error::new(divergence).context(format!("the run stopped{}", kept(args))));
             ExitCode::from(EXIT_RUN_FAILED)
+        }
+        Ok((RunOutcome::Interrupted(summaries), time)) => {
+            print_summary(&summaries, time);
+            report(&anyhow::anyhow!("interrupted at t = {time:.3} s{}", kept(args)));
+            ExitCode::from(EXIT_INTERRUPTED)
         }
         Err((error, code)) => {
             report(&error);
             ExitCode::from(code)
         }
+    }
+}
+
+/// What a run that ended early leaves behind.
+fn kept(args: &RunArgs) -> &'static str {
+    match (args.csv.is_some(), args.sink().is_some()) {
+        (true, true) => " (the CSV and the Rerun recording written so far are kept)",
+        (true, false) => " (the CSV written so far is kept)",
+        (false, true) => " (the Rerun recording written so far is kept)",
+        (false, false) => "",
     }
 }
