@@ -231,6 +231,9 @@ fn rerun_viewer_connect() {
 #[ignore = "needs the rerun binary 0.36.3 on PATH (pip install -r tests/crosscheck/requirements.txt)"]
 fn rerun_viewer_spawn() {
     use std::os::unix::fs::PermissionsExt;
+    // The SDK spawns on port 9876, and streams to whatever already listens there instead.
+    let free = std::net::TcpListener::bind("127.0.0.1:9876").is_ok();
+    assert!(free, "port 9876 is in use (a running Rerun viewer?): this test needs it free");
     let dir = std::env::temp_dir().join(format!("nekton-rrd-spawn-{}", std::process::id()));
     let bin = dir.join("bin");
     std::fs::create_dir_all(&bin).expect("temp folder");
