@@ -322,5 +322,9 @@ fn an_interrupted_run_keeps_its_recordings() {
     assert_eq!(head.samples.last().map(|s| s.step), Some(last_step), "both recorders end at the same step");
     assert_eq!(head.samples.len(), text.lines().count() - 1, "the same samples as the CSV rows");
     assert!(csv.join("anguilliform_cycles.csv").is_file(), "the cycles table is written");
+    let events = &recording.entities["events"].samples;
+    let last = events.last().expect("events");
+    assert_eq!(last.step, last_step, "{events:?}");
+    assert!(last.text.as_deref().is_some_and(|t| t.starts_with("run interrupted at t = ")), "{events:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }

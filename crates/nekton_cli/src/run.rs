@@ -109,6 +109,9 @@ pub fn run_scene(
             if !engine.steps().is_multiple_of(record_every) {
                 recorders.record(engine)?;
             }
+            if let Some(rerun) = recorders.rerun.as_deref_mut() {
+                rerun.interrupted(engine)?;
+            }
             recorders.finish(engine)?;
             return Ok(RunOutcome::Interrupted(engine.summaries()));
         }

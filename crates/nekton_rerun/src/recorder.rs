@@ -360,6 +360,17 @@ impl Recorder {
         Ok(())
     }
 
+    /// Logs that the run was stopped by the user, at the last step (sampled by the caller).
+    ///
+    /// # Errors
+    /// The SDK's error if logging fails.
+    pub fn interrupted(&mut self, engine: &Engine) -> Result<(), RecorderError> {
+        self.set_time(engine);
+        let text = format!("run interrupted at t = {:.3} s (step {})", engine.time(), engine.steps());
+        self.rec.log(paths::EVENTS, &TextLog::new(text).with_level("WARN"))?;
+        Ok(())
+    }
+
     /// Flushes everything to the sink and closes it.
     ///
     /// # Errors
