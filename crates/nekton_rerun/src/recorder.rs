@@ -49,7 +49,7 @@ pub const ARROW_WEIGHT_FRACTION: f64 = 0.1;
 /// One colour per robot, in spawn order (cycled).
 /// Muted, so that the saturated force arrows stand out on the bodies and trails.
 const PALETTE: [[u8; 3]; 7] =
-    [[70, 110, 160], [40, 140, 140], [190, 170, 130], [110, 120, 140], [140, 100, 70], [130, 130, 60], [0, 110, 130]];
+    [[70, 110, 160], [40, 140, 140], [190, 170, 130], [110, 120, 140], [140, 100, 70], [130, 130, 60], [150, 110, 130]];
 
 /// Entity paths are parsed and hashed once, at the start, not at every sample.
 struct LinkEntry {
