@@ -67,6 +67,13 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
     }
     let speed = &recording.entities["plots/anguilliform/speed"];
     assert_eq!(speed.samples.len(), 26, "scalars sample the same steps");
+    // What made the recording, and what the run printed, at its last step.
+    let scene = &recording.entities["scene"];
+    assert!(scene.static_components.contains("TextDocument:text"), "the scene file is kept: {scene:?}");
+    let summary = recording.entities["summary"].samples.last().expect("the summary is logged").clone();
+    assert_eq!(summary.step, 500, "at the last step");
+    let table = summary.text.expect("text");
+    assert!(table.contains("simulated 0.500 s") && table.contains("seamour "), "{table}");
     let fin_arrow = &recording.entities["world/rower/fin_left/force/fin_drag"];
     assert!(fin_arrow.static_components.contains("Arrows3D:colors"), "arrows are coloured by model: {fin_arrow:?}");
 
@@ -79,7 +86,9 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
         assert!(tabs.iter().any(|t| t == robot), "a tab for {robot}: {tabs:?}");
     }
     let views = layout("ViewBlueprint:display_name");
-    for view in ["pool", "events", "speed (m/s)", "joint angle and target (rad)", "joint torque (N m)"] {
+    for view in
+        ["pool", "events", "summary", "scene", "speed (m/s)", "joint angle and target (rad)", "joint torque (N m)"]
+    {
         assert!(views.iter().any(|v| v == view), "a view {view}: {views:?}");
     }
     let queries = layout("ViewContents:query");

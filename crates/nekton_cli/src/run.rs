@@ -142,23 +142,24 @@ fn optional(value: Option<f64>, precision: usize) -> String {
 }
 
 fn print_summary(summaries: &[RobotSummary], time: f64) {
-    out!("simulated {time:.3} s");
-    out!(
+    out!("{}", summary_table(summaries, time));
+}
+
+/// The run summary as printed: the simulated time, a row per robot, and a line on the columns.
+fn summary_table(summaries: &[RobotSummary], time: f64) -> String {
+    use std::fmt::Write;
+    let mut text = String::new();
+    let mut line = |args: std::fmt::Arguments| {
+        let _ = text.write_fmt(args);
+        text.push('\n');
+    };
+    line(format_args!("simulated {time:.3} s"));
+    line(format_args!(
         "{:<16} {:<12} {:>11} {:>9} {:>6} {:>7} {:>6} {:>6} {:>9} {:>9} {:>9}",
-        "robot",
-        "morphology",
-        "distance m",
-        "U m/s",
-        "cycles",
-        "BL/s",
-        "St",
-        "A/L",
-        "P+ W",
-        "E+ J/m",
-        "length m"
-    );
+        "robot", "morphology", "distance m", "U m/s", "cycles", "BL/s", "St", "A/L", "P+ W", "E+ J/m", "length m"
+    ));
     for s in summaries {
-        out!(
+        line(format_args!(
             "{:<16} {:<12} {:>11.4} {:>9.4} {:>6} {:>7.3} {:>6} {:>6} {:>9.3e} {:>9} {:>9.3}",
             s.name,
             s.morphology,
@@ -171,12 +172,14 @@ fn print_summary(summaries: &[RobotSummary], time: f64) {
             s.mean_positive_power,
             s.energy_per_metre.map_or_else(|| "-".to_owned(), |e| format!("{e:.3e}")),
             s.body_length
-        );
+        ));
     }
-    out!(
+    line(format_args!(
         "U: mean forward speed over whole gait cycles after settling (or distance / time without a gait); \
          St = f A_pp / U; A/L: tail peak-to-peak over body length; P+: mean positive servo power; E+: positive work per metre"
-    );
+    ));
+    text.pop();
+    text
 }
 
 fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome, f64), (anyhow::Error, u8)> {
@@ -207,7 +210,9 @@ fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome,
         Some(sink) => {
             let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
             let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
-            Some(Recorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?)
+            let recorder = Recorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+            recorder.scene_source(&name, &scene.source.text).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+            Some(recorder)
         }
         None => None,
     };
@@ -229,7 +234,12 @@ fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome,
         bar.finish_and_clear();
     }
     if let Some(rerun) = rerun {
-        rerun.finish().map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+        let summaries = match &outcome {
+            RunOutcome::Done(s) | RunOutcome::Diverged(s, _) | RunOutcome::Interrupted(s) => s,
+        };
+        let failed = |e: nekton_rerun::RecorderError| (e.into(), EXIT_RUN_FAILED);
+        rerun.summary(&engine, &summary_table(summaries, engine.time())).map_err(failed)?;
+        rerun.finish().map_err(failed)?;
     }
     Ok((outcome, engine.time()))
 }

@@ -4,8 +4,8 @@
 use crate::paths;
 use rerun::RecordingStream;
 use rerun::blueprint::{
-    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, Tabs, TextLogView, TimePanel,
-    TimeSeriesView, Vertical,
+    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, Tabs, TextDocumentView,
+    TextLogView, TimePanel, TimeSeriesView, Vertical,
 };
 
 /// Force models left out of the 3D view at first: weight and buoyancy are nearly constant and, at
@@ -57,7 +57,12 @@ pub(crate) fn send(rec: &RecordingStream, robots: &[RobotLayout]) -> rerun::Reco
     let pool = Spatial3DView::new("pool").with_origin("world").with_contents(contents);
     let side = Vertical::new([
         Tabs::new(robots.iter().map(robot_panels)).into(),
-        TextLogView::new("events").with_origin(paths::EVENTS).into(),
+        Tabs::new([
+            TextLogView::new("events").with_origin(paths::EVENTS).into(),
+            TextDocumentView::new("summary").with_origin(paths::SUMMARY).into(),
+            TextDocumentView::new("scene").with_origin(paths::SCENE).into(),
+        ])
+        .into(),
     ])
     .with_row_shares([3.0, 1.0]);
     let layout = Horizontal::new([pool.into(), side.into()]).with_column_shares([3.0, 2.0]);

@@ -20,6 +20,8 @@
 //! | `plots/<robot>/joints/<joint>/{angle,target,torque}` | rad, rad, N m | every sample |
 //! | `plots/<robot>/metrics/{U,St,A_L}` | the run summary's whole-cycle speed (m/s), Strouhal number and amplitude ratio so far | every sample, once defined |
 //! | `plots/<robot>/cycle/{mean_speed,surge,positive_work}` | each whole gait cycle's row of the cycles table (m/s, m, J) | at the sample after the cycle ends |
+//! | `scene` | the scene file the run was built from (markdown, with the Nekton version) | static |
+//! | `summary` | the run summary table as `nekton run` prints it | at the last step |
 //! | `events` | text log: run start, gait switches, fin deployment and retraction, torque-limit hits, divergence, interruption | when they happen |
 //!
 //! Timelines: `step` (the physics step index, a sequence) and `sim_time` (simulated time, a

@@ -42,3 +42,9 @@ pub(crate) fn joint_plot(robot: &str, joint: &str, what: &str) -> String {
 
 /// The text log of events.
 pub(crate) const EVENTS: &str = "events";
+
+/// The scene file the run was built from (a static markdown document).
+pub(crate) const SCENE: &str = "scene";
+
+/// The run summary table, logged at the last step.
+pub(crate) const SUMMARY: &str = "summary";

@@ -44,7 +44,7 @@ pub struct Sample {
     pub quaternion: Option<[f32; 4]>,
     /// A scalar, if this entity logs scalars.
     pub scalar: Option<f64>,
-    /// A text log entry, if this entity logs text.
+    /// A text log entry or text document, if this entity logs text.
     pub text: Option<String>,
 }
 
@@ -146,7 +146,7 @@ fn add_chunk(recording: &mut Recording, chunk: &Chunk) {
                     sample.scalar = values.first().copied();
                 }
             }
-            "TextLog:text" => {
+            "TextLog:text" | "TextDocument:text" => {
                 for (sample, values) in samples.iter_mut().zip(chunk.iter_slices::<String>(component)) {
                     sample.text = values.first().map(ToString::to_string);
                 }

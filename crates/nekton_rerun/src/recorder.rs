@@ -7,8 +7,8 @@ use nekton_core::{
     LinkState, LinkWrench, PoolSpec, Robot, RobotGait, RobotMetrics, Water,
 };
 use rerun::{
-    Arrows3D, Color, EntityPath, LineStrips3D, Quaternion, RecordingStream, Scalars, TextLog, Transform3D,
-    ViewCoordinates,
+    Arrows3D, Color, EntityPath, LineStrips3D, Quaternion, RecordingStream, Scalars, TextDocument, TextLog,
+    Transform3D, ViewCoordinates,
 };
 
 /// Samples per segment of a head trail. The trail is the whole path since the start, logged as
@@ -357,6 +357,28 @@ impl Recorder {
     pub fn divergence(&mut self, engine: &Engine, divergence: &Divergence) -> Result<(), RecorderError> {
         self.record(engine)?;
         self.rec.log(paths::EVENTS, &TextLog::new(divergence.to_string()).with_level("ERROR"))?;
+        Ok(())
+    }
+
+    /// Logs the scene file the run was built from, statically at `scene`, so that a recording
+    /// says what produced it.
+    ///
+    /// # Errors
+    /// The SDK's error if logging fails.
+    pub fn scene_source(&self, name: &str, text: &str) -> Result<(), RecorderError> {
+        let version = env!("CARGO_PKG_VERSION");
+        let markdown = format!("# {name}\n\nRecorded by Nekton {version}.\n\n```ron\n{text}\n```\n");
+        self.rec.log_static(paths::SCENE, &TextDocument::from_markdown(markdown))?;
+        Ok(())
+    }
+
+    /// Logs the run summary table (as `nekton run` prints it) at `summary`, at the current step.
+    ///
+    /// # Errors
+    /// The SDK's error if logging fails.
+    pub fn summary(&self, engine: &Engine, table: &str) -> Result<(), RecorderError> {
+        self.set_time(engine);
+        self.rec.log(paths::SUMMARY, &TextDocument::from_markdown(format!("```text\n{table}\n```\n")))?;
         Ok(())
     }
 
