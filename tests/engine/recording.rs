@@ -130,6 +130,12 @@ fn a_recording_that_cannot_be_created_or_a_bad_viewer_url_is_named() {
     let (code, stderr) = nekton(&["run", "--connect", "http://localhost:9876", "--duration", "0.01"], None);
     assert_eq!(code, Some(2), "{stderr}");
     assert!(stderr.contains("cannot connect to http://localhost:9876"), "{stderr}");
+    // A viewer URL where nothing listens fails at once instead of waiting for it.
+    let port = std::net::TcpListener::bind("127.0.0.1:0").expect("a free port").local_addr().expect("addr").port();
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let (code, stderr) = nekton(&["run", "--connect", &url, "--duration", "0.01"], None);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(stderr.contains(&format!("nothing answers at 127.0.0.1:{port}")), "{stderr}");
 }
 
 #[test]

@@ -211,7 +211,11 @@ fn execute(args: &RunArgs, registry: &MorphologyRegistry) -> Result<(RunOutcome,
             let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
             let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
             let recorder = Recorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
-            recorder.scene_source(&name, &scene.source.text).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+            let run = format!(
+                "Run for {duration} s at dt = {dt} s, sampled every {record_every} steps{}.",
+                if args.duration.is_some() { " (--duration)" } else { "" }
+            );
+            recorder.scene_source(&name, &scene.source.text, &run).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
             Some(recorder)
         }
         None => None,

@@ -43,6 +43,10 @@ const MODEL_COLORS: [[u8; 3]; ARROW_MODELS.len()] = [
     [240, 220, 40],
 ];
 
+/// How long the end of a run waits for the sink to take the rest of the recording, s (a viewer
+/// that never started would otherwise keep it waiting).
+const FINISH_TIMEOUT_S: u64 = 30;
+
 /// A force of this fraction of the robot's dry weight is drawn one body length long.
 pub const ARROW_WEIGHT_FRACTION: f64 = 0.1;
 
@@ -264,9 +268,6 @@ impl Recorder {
                 .with_level("INFO"),
         )?;
         recorder.record(engine)?;
-        // The layout names the `sim_time` timeline: send it after the first sample, so that the
-        // viewer knows the timeline when the layout arrives (the flush does not wait).
-        recorder.rec.flush_async().map_err(|e| RecorderError::Flush(e.to_string()))?;
         blueprint::send(&recorder.rec, &layouts)?;
         Ok(recorder)
     }
@@ -360,14 +361,14 @@ impl Recorder {
         Ok(())
     }
 
-    /// Logs the scene file the run was built from, statically at `scene`, so that a recording
-    /// says what produced it.
+    /// Logs the scene file the run was built from, statically at `scene`, with a line on how it
+    /// was run (`run`: duration, step, recording rate), so that a recording says what produced it.
     ///
     /// # Errors
     /// The SDK's error if logging fails.
-    pub fn scene_source(&self, name: &str, text: &str) -> Result<(), RecorderError> {
+    pub fn scene_source(&self, name: &str, text: &str, run: &str) -> Result<(), RecorderError> {
         let version = env!("CARGO_PKG_VERSION");
-        let markdown = format!("# {name}\n\nRecorded by Nekton {version}.\n\n```ron\n{text}\n```\n");
+        let markdown = format!("# {name}\n\nRecorded by Nekton {version}. {run}\n\n```ron\n{text}\n```\n");
         self.rec.log_static(paths::SCENE, &TextDocument::from_markdown(markdown))?;
         Ok(())
     }
@@ -398,8 +399,12 @@ impl Recorder {
     /// # Errors
     /// The sink's error if the data could not be written.
     pub fn finish(self) -> Result<(), RecorderError> {
-        self.rec.flush_blocking().map_err(|e| RecorderError::Flush(e.to_string()))?;
+        let flushed = self.rec.flush_with_timeout(std::time::Duration::from_secs(FINISH_TIMEOUT_S));
         self.rec.disconnect();
-        Ok(())
+        match flushed {
+            Ok(()) => Ok(()),
+            Err(rerun::sink::SinkFlushError::Timeout) => Err(RecorderError::Undelivered { seconds: FINISH_TIMEOUT_S }),
+            Err(e) => Err(RecorderError::Flush(e.to_string())),
+        }
     }
 }

@@ -62,6 +62,26 @@ pub enum RecorderError {
         /// The URL given.
         url: String,
     },
+    /// Nothing listens where `--connect` points.
+    #[error(
+        "cannot connect to {url}: nothing answers at {address} (start a viewer with `rerun`, or record \
+         to a file with --rrd)"
+    )]
+    NoViewerAt {
+        /// The URL given.
+        url: String,
+        /// The host and port tried.
+        address: String,
+    },
+    /// The viewer did not take the whole recording in time.
+    #[error(
+        "rerun: the viewer did not take the recording within {seconds} s; did it start? (without a \
+         display, record with --rrd FILE and open it with `rerun --serve-web FILE` in a browser)"
+    )]
+    Undelivered {
+        /// How long the run waited, s.
+        seconds: u64,
+    },
     /// The sink could not write everything.
     #[error("rerun: the recording could not be written completely: {0}")]
     Flush(String),
@@ -98,8 +118,13 @@ impl Sink {
                 Ok(builder.spawn()?)
             }
             Sink::Connect(url) => {
-                if !["rerun://", "rerun+http://", "rerun+https://"].iter().any(|scheme| url.starts_with(scheme)) {
+                let Some(address) = viewer_address(url) else {
                     return Err(RecorderError::NotAViewerUrl { url: url.clone() });
+                };
+                // The SDK would keep retrying an address where nothing listens and the run would
+                // wait for it at the end: check it first.
+                if !answers(&address) {
+                    return Err(RecorderError::NoViewerAt { url: url.clone(), address });
                 }
                 Ok(builder.connect_grpc_opts(url.clone())?)
             }
@@ -107,7 +132,38 @@ impl Sink {
     }
 }
 
+/// `host:port` of a viewer URL (`rerun+http://127.0.0.1:9876/proxy`; the port defaults to
+/// rerun's 9876), or `None` without a Rerun scheme.
+fn viewer_address(url: &str) -> Option<String> {
+    let rest = ["rerun://", "rerun+http://", "rerun+https://"].iter().find_map(|scheme| url.strip_prefix(scheme))?;
+    let authority = rest.split('/').next().filter(|a| !a.is_empty())?;
+    let has_port = authority.rsplit_once(':').is_some_and(|(_, port)| port.parse::<u16>().is_ok());
+    Some(if has_port { authority.to_owned() } else { format!("{authority}:9876") })
+}
+
+/// Whether something accepts a TCP connection at `address` within two seconds.
+fn answers(address: &str) -> bool {
+    use std::net::{TcpStream, ToSocketAddrs};
+    address
+        .to_socket_addrs()
+        .is_ok_and(|mut addrs| addrs.any(|a| TcpStream::connect_timeout(&a, std::time::Duration::from_secs(2)).is_ok()))
+}
+
 /// Whether an executable `rerun` is on PATH.
 fn rerun_on_path() -> bool {
     std::env::var_os("PATH").is_some_and(|paths| std::env::split_paths(&paths).any(|dir| dir.join("rerun").is_file()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::viewer_address;
+
+    #[test]
+    fn a_viewer_url_names_its_host_and_port() {
+        assert_eq!(viewer_address("rerun+http://127.0.0.1:9877/proxy").as_deref(), Some("127.0.0.1:9877"));
+        assert_eq!(viewer_address("rerun+http://localhost/proxy").as_deref(), Some("localhost:9876"));
+        assert_eq!(viewer_address("rerun://[::1]:9000/proxy").as_deref(), Some("[::1]:9000"));
+        assert_eq!(viewer_address("http://localhost:9876/proxy"), None);
+        assert_eq!(viewer_address("rerun+http:///proxy"), None);
+    }
 }
