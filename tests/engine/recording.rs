@@ -122,6 +122,30 @@ fn spawning_without_a_viewer_on_path_says_how_to_get_one() {
 }
 
 #[test]
+fn spawning_without_a_display_says_what_to_do_instead() {
+    use std::os::unix::fs::PermissionsExt;
+    // A `rerun` on PATH (it never runs), no display named.
+    let bin = std::env::temp_dir().join(format!("nekton-no-display-{}", std::process::id()));
+    std::fs::create_dir_all(&bin).expect("temp folder");
+    let stand_in = bin.join("rerun");
+    std::fs::write(&stand_in, "#!/bin/sh\nexit 1\n").expect("script");
+    std::fs::set_permissions(&stand_in, std::fs::Permissions::from_mode(0o755)).expect("executable");
+    let out = Command::new(env!("CARGO_BIN_EXE_nekton"))
+        .args(["run", "--spawn", "--duration", "0.01"])
+        .env("PATH", &bin)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .current_dir(crate::support::root())
+        .output()
+        .expect("the binary runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("no display") && stderr.contains("rerun --serve-web FILE"), "{stderr}");
+    let _ = std::fs::remove_dir_all(&bin);
+}
+
+#[test]
 fn a_recording_that_cannot_be_created_or_a_bad_viewer_url_is_named() {
     // A folder that cannot exist: its parent is a file.
     let (code, stderr) = nekton(&["run", "--rrd", "Cargo.toml/run.rrd", "--duration", "0.01"], None);
@@ -271,6 +295,8 @@ fn rerun_viewer_spawn() {
     let out = Command::new(env!("CARGO_BIN_EXE_nekton"))
         .args(["run", "scenes/swimmer.ron", "--duration", "0.5", "--quiet", "--spawn"])
         .env("PATH", std::env::join_paths(paths).expect("PATH"))
+        // The stand-in needs no display, but nekton asks for one before spawning a viewer.
+        .env("DISPLAY", ":0")
         .current_dir(crate::support::root())
         .output()
         .expect("the binary runs");

@@ -399,12 +399,21 @@ impl Recorder {
     /// # Errors
     /// The sink's error if the data could not be written.
     pub fn finish(self) -> Result<(), RecorderError> {
-        let flushed = self.rec.flush_with_timeout(std::time::Duration::from_secs(FINISH_TIMEOUT_S));
-        self.rec.disconnect();
-        match flushed {
-            Ok(()) => Ok(()),
-            Err(rerun::sink::SinkFlushError::Timeout) => Err(RecorderError::Undelivered { seconds: FINISH_TIMEOUT_S }),
-            Err(e) => Err(RecorderError::Flush(e.to_string())),
+        match self.rec.flush_with_timeout(std::time::Duration::from_secs(FINISH_TIMEOUT_S)) {
+            Ok(()) => {
+                self.rec.disconnect();
+                Ok(())
+            }
+            Err(rerun::sink::SinkFlushError::Timeout) => {
+                // Closing or dropping the stream would wait for the viewer without end: leave it to
+                // the process's exit.
+                std::mem::forget(self.rec);
+                Err(RecorderError::Undelivered { seconds: FINISH_TIMEOUT_S })
+            }
+            Err(e) => {
+                self.rec.disconnect();
+                Err(RecorderError::Flush(e.to_string()))
+            }
         }
     }
 }

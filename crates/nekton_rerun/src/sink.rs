@@ -37,6 +37,13 @@ pub enum RecorderError {
          or `cargo install rerun-cli --version 0.36.3`, or record to a file with --rrd)"
     )]
     NoViewer,
+    /// `--spawn` on Linux without a display: the native viewer cannot open a window.
+    #[error(
+        "cannot open a Rerun viewer: no display (neither DISPLAY nor WAYLAND_DISPLAY is set); record to a \
+         file with --rrd FILE and open it with `rerun --serve-web FILE` in a browser, or copy it to a \
+         machine with a screen"
+    )]
+    NoDisplay,
     /// The file could not be created.
     #[error("cannot create the recording {path}")]
     File {
@@ -115,6 +122,9 @@ impl Sink {
                 if !rerun_on_path() {
                     return Err(RecorderError::NoViewer);
                 }
+                if !display_available() {
+                    return Err(RecorderError::NoDisplay);
+                }
                 Ok(builder.spawn()?)
             }
             Sink::Connect(url) => {
@@ -147,6 +157,15 @@ fn answers(address: &str) -> bool {
     address
         .to_socket_addrs()
         .is_ok_and(|mut addrs| addrs.any(|a| TcpStream::connect_timeout(&a, std::time::Duration::from_secs(2)).is_ok()))
+}
+
+/// Whether a window can open: on Linux an X or Wayland display must be named; elsewhere the
+/// desktop is assumed.
+fn display_available() -> bool {
+    !cfg!(target_os = "linux")
+        || ["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"]
+            .iter()
+            .any(|v| std::env::var_os(v).is_some_and(|s| !s.is_empty()))
 }
 
 /// Whether an executable `rerun` is on PATH.
