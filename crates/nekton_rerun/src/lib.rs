@@ -31,16 +31,19 @@
 //! buoyancy out of the 3D view (they are recorded; the view's entity query brings them back).
 
 mod blueprint;
+mod events;
 mod paths;
 mod readback;
 mod recorder;
 mod shapes;
 mod sink;
+mod trail;
 
 pub use paths::{TIMELINE_STEP, TIMELINE_TIME};
 pub use readback::{EntityRecord, ReadError, Recording, Sample, read_recording};
-pub use recorder::{ARROW_WEIGHT_FRACTION, Recorder, TRAIL_SEGMENT_SAMPLES};
+pub use recorder::{ARROW_WEIGHT_FRACTION, Recorder};
 pub use sink::{RecorderError, Sink};
+pub use trail::TRAIL_SEGMENT_SAMPLES;
 
 /// The Rerun SDK this crate records with (0.36), for callers that open their own streams.
 pub use rerun as sdk;

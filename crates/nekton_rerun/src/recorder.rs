@@ -1,21 +1,17 @@
 //! The recorder: reads the engine's components at the sampled steps and logs them.
 
+use crate::events::milestones;
+use crate::trail::Trail;
 use crate::{RecorderError, blueprint, paths, shapes};
 use bevy_ecs::prelude::{Entity, World};
 use nekton_core::{
-    Deployment, Divergence, Engine, Fin, ForceModel, Gait, Joint, JointMetrics, JointState, JointTarget, Link,
-    LinkState, LinkWrench, PoolSpec, Robot, RobotGait, RobotMetrics, Water,
+    Divergence, Engine, Fin, ForceModel, Joint, JointMetrics, JointState, JointTarget, Link, LinkState, LinkWrench,
+    PoolSpec, Robot, RobotMetrics, Water,
 };
 use rerun::{
-    Arrows3D, Color, EntityPath, LineStrips3D, Quaternion, RecordingStream, Scalars, TextDocument, TextLog,
-    Transform3D, ViewCoordinates,
+    Arrows3D, Color, EntityPath, Quaternion, RecordingStream, Scalars, TextDocument, TextLog, Transform3D,
+    ViewCoordinates,
 };
-
-/// Samples per segment of a head trail. The trail is the whole path since the start, logged as
-/// consecutive segments `world/<robot>/trail/<k>` that share their end points: each sample
-/// re-sends only the open segment, and a finished segment stays in view because nothing
-/// replaces it (scrubbing back in time shows the path up to that time).
-pub const TRAIL_SEGMENT_SAMPLES: usize = 100;
 
 /// Force models drawn as arrows (servo torques and prescribed loads have none to draw).
 const ARROW_MODELS: [ForceModel; 8] = [
@@ -70,43 +66,6 @@ struct JointEntry {
     /// angle, target, torque.
     series: [EntityPath; 3],
     saturated: bool,
-}
-
-/// The head trail: the open segment's points and its number, in the robot's colour.
-struct Trail {
-    segment: usize,
-    path: EntityPath,
-    points: Vec<[f32; 3]>,
-    color: Color,
-    /// The open segment's colour is still to be logged.
-    fresh: bool,
-}
-
-impl Trail {
-    fn new(robot: &str, color: Color) -> Self {
-        let points = Vec::with_capacity(TRAIL_SEGMENT_SAMPLES + 1);
-        Self { segment: 0, path: paths::trail(robot, 0).into(), points, color, fresh: true }
-    }
-
-    /// Adds a point and logs the open segment; a full segment is closed and the next one starts
-    /// at its last point. Each segment's colour is logged once, statically.
-    fn extend(&mut self, rec: &RecordingStream, robot: &str, point: [f32; 3]) -> Result<(), RecorderError> {
-        if self.points.len() > TRAIL_SEGMENT_SAMPLES {
-            let last = self.points[TRAIL_SEGMENT_SAMPLES];
-            self.points.clear();
-            self.points.push(last);
-            self.segment += 1;
-            self.path = paths::trail(robot, self.segment).into();
-            self.fresh = true;
-        }
-        if self.fresh {
-            rec.log_static(self.path.clone(), &LineStrips3D::update_fields().with_colors([self.color]))?;
-            self.fresh = false;
-        }
-        self.points.push(point);
-        rec.log(self.path.clone(), &LineStrips3D::new([self.points.as_slice()]))?;
-        Ok(())
-    }
 }
 
 struct RobotEntry {
@@ -168,28 +127,6 @@ fn robots_in_order(world: &World) -> Vec<(Entity, Robot)> {
         .unwrap_or_default();
     robots.sort_by_key(|(_, r)| r.order);
     robots
-}
-
-/// The timed events of a robot's gait switch and deployment, latest first.
-fn milestones(world: &World, entity: Entity, robot: &Robot) -> Vec<(f64, String)> {
-    let link_names = |links: &[Entity]| -> String {
-        links.iter().filter_map(|&l| world.get::<Link>(l).map(|l| l.name.clone())).collect::<Vec<_>>().join(", ")
-    };
-    let mut events = Vec::new();
-    if let Some(RobotGait(Gait::Switch { at, blend, .. })) = world.get::<RobotGait>(entity) {
-        events.push((*at, format!("{}: gait switch starts (blend over {blend} s)", robot.name)));
-        events.push((at + blend, format!("{}: gait switch complete", robot.name)));
-    }
-    if let Some(d) = world.get::<Deployment>(entity) {
-        if !d.deploy.is_empty() {
-            events.push((d.at, format!("{}: deploying {} over {} s", robot.name, link_names(&d.deploy), d.blend)));
-        }
-        if !d.retract.is_empty() {
-            events.push((d.at, format!("{}: retracting {} over {} s", robot.name, link_names(&d.retract), d.blend)));
-        }
-    }
-    events.sort_by(|a, b| b.0.total_cmp(&a.0));
-    events
 }
 
 impl Recorder {
