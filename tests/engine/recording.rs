@@ -123,13 +123,11 @@ fn spawning_without_a_viewer_on_path_says_how_to_get_one() {
 
 #[test]
 fn spawning_without_a_display_says_what_to_do_instead() {
-    use std::os::unix::fs::PermissionsExt;
     // A `rerun` on PATH (it never runs), no display named.
     let bin = std::env::temp_dir().join(format!("nekton-no-display-{}", std::process::id()));
     std::fs::create_dir_all(&bin).expect("temp folder");
     let stand_in = bin.join("rerun");
-    std::fs::write(&stand_in, "#!/bin/sh\nexit 1\n").expect("script");
-    std::fs::set_permissions(&stand_in, std::fs::Permissions::from_mode(0o755)).expect("executable");
+    write_script(&stand_in, "#!/bin/sh\nexit 1\n");
     let out = Command::new(env!("CARGO_BIN_EXE_nekton"))
         .args(["run", "--spawn", "--duration", "0.01"])
         .env("PATH", &bin)
@@ -243,16 +241,7 @@ fn rerun_viewer_connect() {
         .output()
         .expect("the binary runs");
     // The server writes what it received as it arrives; give it a moment after the run's flush.
-    let mut samples = 0;
-    for _ in 0..50 {
-        std::thread::sleep(std::time::Duration::from_millis(200));
-        if let Ok(recording) = read_recording(&saved) {
-            samples = recording.entities.get("world/swimmer/head").map_or(0, |e| e.samples.len());
-            if samples == 16 {
-                break;
-            }
-        }
-    }
+    let samples = head_samples_arriving(&saved, 16);
     kill_process_group(server.id());
     let _ = server.wait();
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
@@ -269,7 +258,6 @@ fn rerun_viewer_connect() {
 #[test]
 #[ignore = "needs the rerun binary 0.36.3 on PATH (pip install -r tests/crosscheck/requirements.txt)"]
 fn rerun_viewer_spawn() {
-    use std::os::unix::fs::PermissionsExt;
     // The SDK spawns on port 9876, and streams to whatever already listens there instead.
     let free = std::net::TcpListener::bind("127.0.0.1:9876").is_ok();
     assert!(free, "port 9876 is in use (a running Rerun viewer?): this test needs it free");
@@ -288,8 +276,7 @@ fn rerun_viewer_spawn() {
         saved = saved.display()
     );
     let stand_in = bin.join("rerun");
-    std::fs::write(&stand_in, script).expect("script written");
-    std::fs::set_permissions(&stand_in, std::fs::Permissions::from_mode(0o755)).expect("executable");
+    write_script(&stand_in, &script);
     let mut paths = vec![bin.clone()];
     paths.extend(std::env::split_paths(&path));
     let out = Command::new(env!("CARGO_BIN_EXE_nekton"))
@@ -300,16 +287,7 @@ fn rerun_viewer_spawn() {
         .current_dir(crate::support::root())
         .output()
         .expect("the binary runs");
-    let mut samples = 0;
-    for _ in 0..50 {
-        std::thread::sleep(std::time::Duration::from_millis(200));
-        if let Ok(recording) = read_recording(&saved) {
-            samples = recording.entities.get("world/swimmer/head").map_or(0, |e| e.samples.len());
-            if samples == 16 {
-                break;
-            }
-        }
-    }
+    let samples = head_samples_arriving(&saved, 16);
     // The SDK starts the viewer as a session leader: its process group holds every process of it.
     let spawned = std::fs::read_to_string(&pid_file);
     if let Ok(pid) = spawned.as_deref().map(str::trim).map(str::parse::<u32>) {
@@ -368,4 +346,27 @@ fn an_interrupted_run_keeps_its_recordings() {
     assert_eq!(last.step, last_step, "{events:?}");
     assert!(last.text.as_deref().is_some_and(|t| t.starts_with("run interrupted at t = ")), "{events:?}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// An executable shell script at `path`.
+fn write_script(path: &std::path::Path, text: &str) {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::write(path, text).expect("script written");
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755)).expect("executable");
+}
+
+/// The swimmer's head samples in a file a Rerun server writes as data arrives: polled for up to
+/// 10 s until there are `want` of them.
+fn head_samples_arriving(saved: &std::path::Path, want: usize) -> usize {
+    let mut samples = 0;
+    for _ in 0..50 {
+        std::thread::sleep(std::time::Duration::from_millis(200));
+        if let Ok(recording) = read_recording(saved) {
+            samples = recording.entities.get("world/swimmer/head").map_or(0, |e| e.samples.len());
+            if samples == want {
+                break;
+            }
+        }
+    }
+    samples
 }

@@ -2,6 +2,7 @@
 //! series grouped by unit, and the event log under them; the time axis in simulated seconds.
 
 use crate::paths;
+use nekton_core::ForceModel;
 use rerun::RecordingStream;
 use rerun::blueprint::{
     Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, Tabs, TextDocumentView,
@@ -11,7 +12,7 @@ use rerun::blueprint::{
 /// Force models left out of the 3D view at first: weight and buoyancy are nearly constant and, at
 /// the arrows' scale, ten body lengths long, so they would hide the hydrodynamic forces. They are
 /// in the recording; the view's entity query brings them back.
-pub(crate) const HIDDEN_FORCES: [&str; 2] = ["weight", "buoyancy"];
+pub(crate) const HIDDEN_FORCES: [ForceModel; 2] = [ForceModel::Weight, ForceModel::Buoyancy];
 
 /// What the layout needs to know of a robot.
 pub(crate) struct RobotLayout {
@@ -51,7 +52,9 @@ pub(crate) fn send(rec: &RecordingStream, robots: &[RobotLayout]) -> rerun::Reco
     let mut contents = vec!["+ $origin/**".to_owned()];
     for robot in robots {
         for link in &robot.links {
-            contents.extend(HIDDEN_FORCES.iter().map(|model| format!("- {}", paths::force(&robot.name, link, model))));
+            contents.extend(
+                HIDDEN_FORCES.iter().map(|model| format!("- {}", paths::force(&robot.name, link, model.name()))),
+            );
         }
     }
     let pool = Spatial3DView::new("pool").with_origin("world").with_contents(contents);
