@@ -50,10 +50,10 @@ fn stokes_drag() -> nekton::hydro::Wrench {
 
 #[divan::bench]
 fn added_mass_velocity_terms(bencher: divan::Bencher) {
-    let rest = ellipsoid(1000.0, DVec3::new(0.06, 0.02, 0.03)).anisotropic_rest();
+    let rest = ellipsoid(1000.0, DVec3::new(0.06, 0.02, 0.03)).rest();
     bencher.bench_local(|| {
         let v = black_box(velocity());
-        kirchhoff_velocity_terms(black_box(rest), DVec3::ZERO, v.linear, v.angular)
+        kirchhoff_velocity_terms(black_box(&rest), v.linear, v.angular)
     });
 }
 

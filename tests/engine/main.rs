@@ -25,4 +25,5 @@ mod readme;
 mod recording;
 mod run_library;
 mod scenery;
+mod strip_coupling;
 mod swimmer;

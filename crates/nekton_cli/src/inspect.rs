@@ -89,6 +89,16 @@ pub(crate) fn inspect(args: &SceneArg, registry: &Registry) -> ExitCode {
         out!("  added mass basis     {}", l.added_mass_basis);
         out!("  added mass M11 diag  {} kg", triple(l.added_mass.translational));
         out!("  added mass M22 diag  {} kg m^2", triple(l.added_mass.rotational));
+        let c = l.added_mass.coupling;
+        if c != glam::DMat3::ZERO {
+            // Rows of M12: the impulse along x, y, z that a unit rotation about x, y, z makes.
+            out!(
+                "  added mass M12 rows  {} / {} / {} kg m (implicit in joint space)",
+                triple(c.row(0)),
+                triple(c.row(1)),
+                triple(c.row(2))
+            );
+        }
         out!(
             "  isotropic part       {:.6e} kg in rapier's mass; anisotropic rest {} kg implicit in joint space",
             l.added_mass.isotropic_mass(),

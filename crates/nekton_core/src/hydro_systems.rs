@@ -13,11 +13,11 @@ use crate::prescribed::PrescribedLink;
 use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Query, Res};
 use glam::DVec3;
-use nekton_hydro::added_mass::kirchhoff_velocity_terms;
+use nekton_hydro::added_mass::kirchhoff_wrench;
 use nekton_hydro::buoyancy::{buoyancy_wrench, weight_wrench};
 use nekton_hydro::drag::{implicit_drag_factor, stokes_wrench, strip_drag_wrench};
 use nekton_hydro::reactive::trailing_edge_force;
-use nekton_hydro::{BodyVelocity, Wrench};
+use nekton_hydro::{AddedMassMatrices, BodyVelocity, Wrench};
 
 /// The deployment factor of a link (1 when it is not deployable).
 fn deployed(deployable: Option<&Deployable>) -> f64 {
@@ -98,10 +98,11 @@ fn implicit_factors(k: DVec3, v: DVec3, dt: f64, mass: DVec3) -> DVec3 {
 
 /// Added mass (`docs/physics.md` section 2.8). On a link whose motion is prescribed, the whole
 /// Kirchhoff force from the known motion. Otherwise the isotropic part and the rotational added
-/// inertia are in rapier's mass properties, and the anisotropic rest `dM = M11 - m_iso I` carries
-/// the fluid impulse `p = dM v_b` (body frame), whose force `-dp/dt` the bridge applies implicitly
-/// in impulse form; what is left is Kirchhoff's moment `-v_b x (dM v_b)` (the Munk moment, which
-/// turns a slender body broadside), explicit, at the start-of-step state.
+/// inertia are in rapier's mass properties, and the rest (the anisotropic `dM = M11 - m_iso I` and
+/// the coupling `M12`) carries the fluid impulse `P = dM v_b + M12 w_b` (body frame), whose force
+/// and moment `-dP/dt`, `-dL/dt` the bridge applies implicitly in impulse form; what is left is
+/// Kirchhoff's moment `-v_b x P` (the Munk moment, which turns a slender body broadside),
+/// explicit, at the start-of-step state.
 pub fn compute_added_mass(
     water: Res<Water>,
     mut links: Query<(&AddedMass, &LinkState, &mut LinkWrench, Option<&PrescribedLink>)>,
@@ -112,20 +113,18 @@ pub fn compute_added_mass(
         if prescribed.is_some() {
             // A link whose motion is prescribed is outside the dynamics: its whole Kirchhoff
             // force, acceleration terms included, is computed from its known motion.
-            let m = added.matrices;
             let acceleration = rotation.conjugate() * state.linear_acceleration.as_dvec3() - v.angular.cross(v.linear);
             let angular_acceleration = rotation.conjugate() * state.angular_acceleration.as_dvec3();
-            let mut w = kirchhoff_velocity_terms(m.translational, m.rotational, v.linear, v.angular);
-            w.force -= m.translational * acceleration;
-            w.torque -= m.rotational * angular_acceleration;
+            let w = kirchhoff_wrench(&added.matrices, v.linear, v.angular, acceleration, angular_acceleration);
             wrench.add(ForceModelId::ADDED_MASS, w.rotated(rotation));
             continue;
         }
-        let rest = added.matrices.anisotropic_rest();
-        if rest == DVec3::ZERO {
+        let rest = added.matrices.rest();
+        if rest == AddedMassMatrices::ZERO {
             continue;
         }
-        let munk = -v.linear.cross(rest * v.linear);
+        let (impulse, _) = rest.impulse(v.linear, v.angular);
+        let munk = -v.linear.cross(impulse);
         wrench.add(ForceModelId::ADDED_MASS, Wrench::new(DVec3::ZERO, munk).rotated(rotation));
     }
 }

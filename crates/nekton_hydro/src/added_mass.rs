@@ -1,26 +1,46 @@
 //! Added mass (`docs/physics.md` section 2).
 //!
 //! Every shape's added mass is returned as the diagonal of `M11` (translation, kg) and `M22`
-//! (rotation, kg m^2) in the body frame; the off-diagonal couplings vanish for the symmetric
-//! shapes treated here.
+//! (rotation, kg m^2) in the body frame; the force-moment coupling `M12` vanishes for the shapes
+//! treated here, which are symmetric fore and aft, and is carried for the strips of a tapered link
+//! (`reactive::lateral_strip_added_mass`).
 
 use crate::shape::Shape;
 use crate::wrench::Wrench;
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 use std::f64::consts::PI;
 
-/// Diagonal added-mass matrices of a body in its own frame.
+/// The added-mass matrix of a body in its own frame, about its centre of mass: the 6x6
+/// `[[M11, M12], [M12^T, M22]]` with diagonal `M11` and `M22`, so that the fluid's impulse is
+/// `P = M11 v + M12 omega` and its angular impulse `L = M12^T v + M22 omega` (Kirchhoff; Lamb,
+/// *Hydrodynamics*, art. 124).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct AddedMassMatrices {
     /// Diagonal of `M11`, kg: added mass for translation along body x, y, z.
     pub translational: DVec3,
     /// Diagonal of `M22`, kg m^2: added inertia for rotation about body x, y, z.
     pub rotational: DVec3,
+    /// `M12`, kg m: the impulse that a rotation makes (row: impulse axis, column: rotation axis).
+    /// Zero for a body symmetric fore and aft about its centre.
+    pub coupling: DMat3,
 }
 
 impl AddedMassMatrices {
     /// No added mass.
-    pub const ZERO: Self = Self { translational: DVec3::ZERO, rotational: DVec3::ZERO };
+    pub const ZERO: Self = Self::diagonal(DVec3::ZERO, DVec3::ZERO);
+
+    /// Diagonal `M11` and `M22`, no coupling.
+    #[must_use]
+    pub const fn diagonal(translational: DVec3, rotational: DVec3) -> Self {
+        Self { translational, rotational, coupling: DMat3::ZERO }
+    }
+
+    /// The fluid's impulse and angular impulse for a body velocity (body frame):
+    /// `P = M11 v + M12 omega`, `L = M12^T v + M22 omega`.
+    #[must_use]
+    pub fn impulse(&self, v: DVec3, omega: DVec3) -> (DVec3, DVec3) {
+        (self.translational * v + self.coupling * omega, self.coupling.transpose() * v + self.rotational * omega)
+    }
 
     /// The isotropic part `m_iso`: the smallest diagonal entry of `M11`, which rapier can carry
     /// exactly in a link's scalar mass.
@@ -34,16 +54,20 @@ impl AddedMassMatrices {
     pub fn anisotropic_rest(&self) -> DVec3 {
         self.translational - DVec3::splat(self.isotropic_mass())
     }
+
+    /// What a rigid body's scalar mass and principal inertia cannot carry: the anisotropic rest,
+    /// no `M22`, and the coupling `M12` (`docs/physics.md` section 2.8).
+    #[must_use]
+    pub fn rest(&self) -> Self {
+        Self { translational: self.anisotropic_rest(), rotational: DVec3::ZERO, coupling: self.coupling }
+    }
 }
 
 /// Sphere of radius `r`: `m_a = 1/2 rho V = 2/3 pi rho r^3` on every axis, no rotational added
 /// mass (Lamb, *Hydrodynamics*, art. 92).
 #[must_use]
 pub fn sphere(density: f64, radius: f64) -> AddedMassMatrices {
-    AddedMassMatrices {
-        translational: DVec3::splat(2.0 / 3.0 * PI * density * radius.powi(3)),
-        rotational: DVec3::ZERO,
-    }
+    AddedMassMatrices::diagonal(DVec3::splat(2.0 / 3.0 * PI * density * radius.powi(3)), DVec3::ZERO)
 }
 
 /// Lamb's k-factors of a prolate spheroid (Lamb, *Hydrodynamics*, art. 373; Newman, *Marine
@@ -89,10 +113,10 @@ impl LambFactors {
     /// inertia (as paper 002 does, its eqs. 27-29).
     #[must_use]
     pub fn on_basis(&self, mass: f64, transverse_inertia: f64) -> AddedMassMatrices {
-        AddedMassMatrices {
-            translational: DVec3::new(self.k1, self.k2, self.k2) * mass,
-            rotational: DVec3::new(0.0, self.k_prime, self.k_prime) * transverse_inertia,
-        }
+        AddedMassMatrices::diagonal(
+            DVec3::new(self.k1, self.k2, self.k2) * mass,
+            DVec3::new(0.0, self.k_prime, self.k_prime) * transverse_inertia,
+        )
     }
 }
 
@@ -168,7 +192,7 @@ pub fn ellipsoid(density: f64, r: DVec3) -> AddedMassMatrices {
     };
     let rotational =
         DVec3::new(rot(r.y, r.z, kappa.y, kappa.z), rot(r.z, r.x, kappa.z, kappa.x), rot(r.x, r.y, kappa.x, kappa.y));
-    AddedMassMatrices { translational, rotational }
+    AddedMassMatrices::diagonal(translational, rotational)
 }
 
 /// Added-mass coefficient `k` of a rectangular flat plate moving normal to itself, against its
@@ -258,7 +282,7 @@ pub fn flat_plate_oriented(
     let mut rotational = DVec3::ZERO;
     rotational[chord_axis] = k * PI * density * c * c * span.powi(3) / 48.0;
     rotational[span_axis.index()] = k * PI * density * c.powi(4) * span / 128.0;
-    Some(AddedMassMatrices { translational, rotational })
+    Some(AddedMassMatrices::diagonal(translational, rotational))
 }
 
 /// Long circular cylinder of radius `r` and length `L` along x, by strip theory: normal added mass
@@ -268,10 +292,7 @@ pub fn flat_plate_oriented(
 pub fn long_cylinder(density: f64, radius: f64, length: f64) -> AddedMassMatrices {
     let normal = density * PI * radius * radius * length;
     let transverse = normal * length * length / 12.0;
-    AddedMassMatrices {
-        translational: DVec3::new(0.0, normal, normal),
-        rotational: DVec3::new(0.0, transverse, transverse),
-    }
+    AddedMassMatrices::diagonal(DVec3::new(0.0, normal, normal), DVec3::new(0.0, transverse, transverse))
 }
 
 /// The default added mass of a shape: sphere and ellipsoid exactly, plate and cylinder by strip
@@ -287,15 +308,27 @@ pub fn for_shape(density: f64, shape: &Shape) -> AddedMassMatrices {
     }
 }
 
-/// The velocity-only Kirchhoff terms of added mass (`docs/physics.md` section 2) for diagonal `M11`
-/// and `M22` in the body frame: `f = -omega x (M11 v)`, `g = -v x (M11 v) - omega x (M22 omega)`.
-/// The middle term is the Munk moment, which turns a slender body broadside. The acceleration
-/// terms `-M11 dv/dt`, `-M22 domega/dt` are not here: they are the solver's business.
+/// The velocity-only Kirchhoff terms of added mass (`docs/physics.md` section 2.1) in the body
+/// frame, with `(P, L)` the fluid's impulses ([`AddedMassMatrices::impulse`]): `f = -omega x P`,
+/// `g = -v x P - omega x L`. The term `-v x P` is the Munk moment, which turns a slender body
+/// broadside. The acceleration terms are in [`kirchhoff_wrench`].
 #[must_use]
-pub fn kirchhoff_velocity_terms(translational: DVec3, rotational: DVec3, v: DVec3, omega: DVec3) -> Wrench {
-    let p = translational * v;
-    let h = rotational * omega;
+pub fn kirchhoff_velocity_terms(m: &AddedMassMatrices, v: DVec3, omega: DVec3) -> Wrench {
+    let (p, h) = m.impulse(v, omega);
     Wrench::new(-omega.cross(p), -v.cross(p) - omega.cross(h))
+}
+
+/// Kirchhoff's whole force and moment of the fluid on a body (`docs/physics.md` section 2.1), body
+/// frame, from its velocity `(v, omega)` and the rates of change `(dv, domega)` of those body-frame
+/// components: `F = -d/dt P - omega x P`, `T = -d/dt L - omega x L - v x P`, with
+/// `d/dt (P, L) = M (dv, domega)`.
+#[must_use]
+pub fn kirchhoff_wrench(m: &AddedMassMatrices, v: DVec3, omega: DVec3, dv: DVec3, domega: DVec3) -> Wrench {
+    let (dp, dh) = m.impulse(dv, domega);
+    let mut w = kirchhoff_velocity_terms(m, v, omega);
+    w.force -= dp;
+    w.torque -= dh;
+    w
 }
 
 #[cfg(test)]
@@ -389,7 +422,7 @@ mod tests {
         // and -v x (M11 v) yaws the body away from the flow (positive z torque for v = (1, 1, 0)
         // with m_y > m_x means -(m_y - m_x) about z).
         let m = prolate_spheroid(1000.0, 0.25, 0.05);
-        let w = kirchhoff_velocity_terms(m.translational, m.rotational, DVec3::new(1.0, 1.0, 0.0), DVec3::ZERO);
+        let w = kirchhoff_velocity_terms(&m, DVec3::new(1.0, 1.0, 0.0), DVec3::ZERO);
         let expected = -(m.translational.y - m.translational.x);
         assert!((w.torque.z - expected).abs() < 1e-12);
         assert!(w.force.length() == 0.0);

@@ -183,7 +183,7 @@ impl Builder {
                 // Table 1's translational coefficients; rotational from the ellipsoid integrals.
                 let rotational = added_mass::ellipsoid(self.rho, shape.enclosing_ellipsoid()).rotational;
                 (
-                    AddedMassMatrices { translational: v(m), rotational },
+                    AddedMassMatrices::diagonal(v(m), rotational),
                     "given (paper 004, Table 1); rotational by the ellipsoid integrals",
                 )
             }
@@ -207,10 +207,7 @@ impl Builder {
         let half = span_axis.abs() * 0.5 * length + chord_axis.abs() * 0.5 * f.chord + normal.abs() * 0.5 * f.thickness;
         let shape = Shape::Box { half_extents: half };
         let root = -span_axis * 0.5 * length;
-        let added = AddedMassMatrices {
-            translational: normal.abs() * f.added_mass * length / f.length,
-            rotational: DVec3::ZERO,
-        };
+        let added = AddedMassMatrices::diagonal(normal.abs() * f.added_mass * length / f.length, DVec3::ZERO);
         let fin = BladeFin::new(
             &Planform::Rectangle { span: length, chord: f.chord },
             root,

@@ -5,6 +5,7 @@ use crate::components::JointKind;
 use crate::error::SpawnError;
 use bevy_ecs::prelude::{Component, Entity, Resource};
 use glam::{DQuat, DVec3, Vec3};
+use nekton_hydro::AddedMassMatrices;
 use rapier3d::prelude::{
     FixedJointBuilder, GenericJoint, GenericJointBuilder, IntegrationParameters, JointAxesMask, MassProperties,
     PhysicsWorld, Pose, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SphericalJointBuilder,
@@ -88,8 +89,9 @@ impl PhysicsBridge {
 
     /// Completes a robot: clears the default angular damping rapier gives every multibody joint
     /// (0.1 N m s/rad, far more than a small swimmer's joints have), and registers the links
-    /// whose added mass has an anisotropic rest (body-frame diagonal) for the implicit treatment.
-    pub fn finish_robot(&mut self, root: RigidBodyHandle, links: Vec<(RigidBodyHandle, Entity, DVec3)>) {
+    /// whose added mass has a part rapier's mass properties cannot carry (its anisotropic rest and
+    /// coupling, `AddedMassMatrices::rest`) for the implicit treatment.
+    pub fn finish_robot(&mut self, root: RigidBodyHandle, links: Vec<(RigidBodyHandle, Entity, AddedMassMatrices)>) {
         let PhysicsWorld { bodies, multibody_joints, .. } = &mut self.world;
         if let Some(link) = multibody_joints.rigid_body_link(root).copied()
             && let Some(multibody) = multibody_joints.get_multibody_mut(link.multibody)

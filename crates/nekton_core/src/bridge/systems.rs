@@ -4,7 +4,7 @@ use super::bodies::{LinkBody, PhysicsBridge};
 use crate::components::{Link, LinkState, Robot};
 use crate::error::{Divergence, DivergenceReason};
 use crate::forces::LinkWrench;
-use crate::water::SimClock;
+use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
 
 /// The first divergence seen, if any: the engine stops on it.
@@ -25,19 +25,19 @@ pub(crate) fn push_wrenches(mut bridge: ResMut<PhysicsBridge>, links: Query<(&Li
 
 /// Step: rapier advances the world by one timestep, the implicit added mass corrects it; the
 /// clock counts it.
-pub(crate) fn step_physics(mut bridge: ResMut<PhysicsBridge>, mut clock: ResMut<SimClock>) {
+pub(crate) fn step_physics(mut bridge: ResMut<PhysicsBridge>, mut clock: ResMut<SimClock>, water: Res<Water>) {
     let bridge = &mut *bridge;
-    bridge.implicit_added_mass.prepare(&mut bridge.world, clock.dt);
+    bridge.implicit_added_mass.prepare(&mut bridge.world, clock.dt, water.current);
     bridge.world.step();
     bridge.implicit_added_mass.correct(&mut bridge.world, clock.dt);
     clock.step += 1;
 }
 
-/// Sync: the added-mass force the implicit correction applied is recorded on each link.
+/// Sync: the added-mass wrench the implicit correction applied is recorded on each link.
 pub(crate) fn record_added_mass(bridge: Res<PhysicsBridge>, mut wrenches: Query<&mut LinkWrench>) {
-    for &(entity, force) in &bridge.implicit_added_mass.applied {
+    for &(entity, force, torque) in &bridge.implicit_added_mass.applied {
         if let Ok(mut wrench) = wrenches.get_mut(entity) {
-            wrench.add(crate::forces::ForceModelId::ADDED_MASS, nekton_hydro::Wrench::new(force, glam::DVec3::ZERO));
+            wrench.add(crate::forces::ForceModelId::ADDED_MASS, nekton_hydro::Wrench::new(force, torque));
         }
     }
 }

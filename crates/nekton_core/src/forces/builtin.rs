@@ -8,7 +8,6 @@ use super::table::{ForceModelInfo, ModelParameters, Parameter};
 use crate::components::JointServo;
 use crate::prescribed::PrescribedLink;
 use bevy_ecs::world::EntityRef;
-use glam::DVec3;
 use nekton_hydro::fin::CoefficientLaw;
 
 /// The built-in models, in id order ([`ForceModelId::WEIGHT`](super::ForceModelId::WEIGHT) first).
@@ -80,10 +79,10 @@ fn added_mass_application(entity: &EntityRef<'_>) -> Vec<Parameter> {
     let Some(added) = entity.get::<AddedMass>() else { return Vec::new() };
     let how = if entity.contains::<PrescribedLink>() {
         "the whole Kirchhoff force, from the prescribed motion"
-    } else if added.matrices.anisotropic_rest() == DVec3::ZERO {
+    } else if added.matrices.rest() == nekton_hydro::AddedMassMatrices::ZERO {
         "isotropic: all of it in rapier's mass properties"
     } else {
-        "isotropic part in rapier's mass properties, anisotropic rest implicit in joint space (impulse form), Munk moment explicit"
+        "isotropic part in rapier's mass properties, anisotropic rest (and force-moment coupling) implicit in joint space (impulse form), Munk moment explicit"
     };
     vec![Parameter::text("applied as", how)]
 }

@@ -272,7 +272,7 @@ fn register_bodies(world: &mut World, spec: &RobotSpec, links: &[Entity], prescr
         links
             .iter()
             .zip(&spec.links)
-            .map(|(&e, l)| (world.get::<LinkBody>(e).expect("just spawned").0, e, l.added_mass.anisotropic_rest()))
+            .map(|(&e, l)| (world.get::<LinkBody>(e).expect("just spawned").0, e, l.added_mass))
             .collect()
     };
     world.resource_mut::<PhysicsBridge>().finish_robot(root, rests);

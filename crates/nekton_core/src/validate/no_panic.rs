@@ -48,7 +48,7 @@ fn link() -> impl Strategy<Value = LinkSpec> {
             LinkSpec::new("l", shape, mass)
                 .with_inertia(inertia)
                 .with_volume(volume)
-                .with_added_mass(AddedMassMatrices { translational: added, rotational: added * 1e-3 }, "random")
+                .with_added_mass(AddedMassMatrices::diagonal(added, added * 1e-3), "random")
                 .with_drag(vec![DragLaw::Quadratic(QuadraticDrag { linear: drag, angular: DVec3::ZERO })])
         },
     )

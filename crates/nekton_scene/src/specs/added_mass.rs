@@ -144,7 +144,7 @@ impl AddedMassSpec {
                 if t.min_element() < 0.0 || r.min_element() < 0.0 {
                     return Err(c.error("added_mass", "expected added-mass diagonals >= 0"));
                 }
-                (AddedMassMatrices { translational: t, rotational: r }, "given in the scene".to_owned())
+                (AddedMassMatrices::diagonal(t, r), "given in the scene".to_owned())
             }
         })
     }

@@ -1,0 +1,52 @@
+//! rapier's own joint-space matrix of a multibody, rebuilt in f64 for the added-mass solve.
+
+use glam::{DMat3, DQuat};
+use rapier3d::na::DMatrix;
+use rapier3d::prelude::{Multibody, RigidBody, RigidBodySet};
+
+/// The world-frame inertia tensor rapier holds for a body, `R_I diag(I) R_I^T` with `R_I` its
+/// principal axes in the world.
+pub(super) fn world_inertia(rb: &RigidBody) -> DMat3 {
+    let props = rb.mass_properties().local_mprops;
+    let rotation: DQuat = (rb.rotation() * props.principal_inertia_local_frame).as_dquat().normalize();
+    let r = DMat3::from_quat(rotation);
+    r * DMat3::from_diagonal(props.principal_inertia().as_dvec3()) * r.transpose()
+}
+
+/// rapier's matrix `M~ = sum_i (m_i J_v,i^T J_v,i + J_w,i^T I_w,i J_w,i) + dt D + dt^2 K` of a
+/// multibody at its current pose: the links' masses and inertias through their Jacobians, and the
+/// servos' implicit damping and stiffness on their diagonal entries.
+pub(super) fn assemble_mass(mb: &Multibody, bodies: &RigidBodySet, dt: f64, out: &mut DMatrix<f64>) {
+    let n = mb.ndofs();
+    out.fill(0.0);
+    for id in 0..mb.num_links() {
+        let link = mb.link(id).expect("link ids are dense");
+        let rb = &bodies[link.rigid_body_handle()];
+        let j = mb.body_jacobian(id);
+        if j.ncols() != n {
+            continue;
+        }
+        let inertia = world_inertia(rb);
+        let mass = f64::from(rb.mass_properties().local_mprops.mass());
+        let jv = |r: usize, c: usize| f64::from(j[(r, c)]);
+        let jw = |r: usize, c: usize| f64::from(j[(r + 3, c)]);
+        for a in 0..n {
+            let iw: [f64; 3] = std::array::from_fn(|r| (0..3).map(|k| inertia.col(k)[r] * jw(k, a)).sum());
+            for b in 0..n {
+                let linear = (0..3).map(|k| jv(k, b) * jv(k, a)).sum::<f64>();
+                let angular = (0..3).map(|k| jw(k, b) * iw[k]).sum::<f64>();
+                out[(b, a)] += mass * linear + angular;
+            }
+        }
+    }
+    for i in 0..n {
+        out[(i, i)] += dt * f64::from(mb.damping()[i]);
+    }
+    for id in 0..mb.num_links() {
+        let link = mb.link(id).expect("link ids are dense");
+        if link.joint().ndofs() == 1 {
+            let (stiffness, _) = link.joint().spring(3);
+            out[(link.assembly_id(), link.assembly_id())] += dt * dt * f64::from(stiffness);
+        }
+    }
+}

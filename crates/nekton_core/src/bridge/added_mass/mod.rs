@@ -1,0 +1,411 @@
+//! The anisotropic added mass, implicit in joint space and in impulse form (`docs/physics.md`
+//! section 2.8).
+//!
+//! rapier holds one scalar mass per body, so each link's mass properties carry only the isotropic
+//! part `m_iso` of its added mass and the diagonal added inertia, which rapier then treats exactly,
+//! Coriolis terms included. The rest, `dM_i = M11_i - m_iso,i I` (a body-frame diagonal), carries
+//! a fluid impulse `p_i = A_i v_i`, `A_i = R_i dM_i R_i^T`, `v_i` the velocity of the link's centre
+//! of mass; Kirchhoff's force of the fluid on the link is `F_i = -dp_i/dt` and his moment
+//! `-v_i x p_i` (the Munk moment, explicit in the Hydro set). The force is taken as the impulse's
+//! change over the step,
+//!
+//! ```text
+//! F_i = -(A_i+ v_i+ - p_i) / dt,      p_i = A_i v_i at the start of the step,
+//! ```
+//!
+//! with `A_i+` at the end-of-step orientation and `v_i+ = J_i+ qd+` the end-of-step velocity,
+//! which makes it implicit. In joint space, with `M~ = M + dt D + dt^2 K` rapier's matrix (the
+//! links' masses and inertias through their Jacobians, and the servos' implicit damping and
+//! stiffness), rapier's step gives `qd0` from `M~ (qd0 - qd) = dt (f + g)`, `g = sum_i J_i^T F~_i`
+//! the generalized force of the forces `F~_i` applied before the step (the last step's, a
+//! prediction). The wanted step is `M~ (qd+ - qd) = dt f + sum_i J_i^T (p_i - A_i+ J_i qd+)`, so
+//!
+//! ```text
+//! (M~ + A) (qd+ - qd0) = b - A qd0 - dt g,    A = sum_i J_i^T A_i+ J_i,  b = sum_i J_i^T p_i,
+//! ```
+//!
+//! with `M~`, `b`, `g` and the left Jacobian of `A` at the start-of-step pose (as rapier's step maps
+//! every force) and the right one at the end (the end-of-step velocity); `A` is not symmetric, so
+//! the solve is an LU decomposition. The correction is kept out of the robot's active contacts
+//! (their normal speeds unchanged, [`project_out_of_contacts`]). Every other force (servos, drag, contacts) is in
+//! `qd0`; the prediction cancels out of `qd+` and only keeps rapier's own position update close
+//! (for a multibody the positions are not shifted: with the prediction the change is a residual).
+//! A free body (a single-link robot) is the case `J = I`, and its position is shifted by
+//! `dt (v+ - v0)`.
+//!
+//! A link whose added mass has a force-moment coupling `M12` (a tapered link's strips,
+//! `nekton_hydro::reactive::lateral_strip_added_mass`) carries the whole impulse of its rest,
+//! `(P, L) = A6 (v, omega)` with `A6 = [[R dM R^T, R M12 R^T], [R M12^T R^T, 0]]`, through the
+//! six rows of its Jacobian: the force `-dP/dt` and the torque `-dL/dt` are both implicit, and
+//! Kirchhoff's `-v x P` stays explicit with the Munk moment. A free body with a coupling has its
+//! angular velocity and orientation corrected too. Velocities are relative to the water's current.
+//!
+//! Why the impulse form: the force then needs no acceleration, so there is no velocity-product
+//! term `Jdot qd` to get wrong on a child link; the robot's linear impulse plus the fluid's is
+//! conserved by construction in ideal fluid (a force is the impulse it removes); and the explicit
+//! velocity terms of the earlier acceleration form (`-omega x (dM v) + dM (omega x v)`), whose
+//! explicit Euler step made a free body in ideal fluid gain energy at first order in dt, are part
+//! of the impulse's change. The scheme agrees with the exact implicit solve to O(dt): rapier's own
+//! matrix also carries a dt-scaled Coriolis term and its Jacobians are the start-of-step ones.
+
+mod contacts;
+mod mass_matrix;
+
+use bevy_ecs::prelude::Entity;
+use contacts::{contact_points, project_out_of_contacts};
+use glam::{DMat3, DQuat, DVec3};
+use mass_matrix::{assemble_mass, world_inertia};
+use nekton_hydro::AddedMassMatrices;
+use rapier3d::na::{DMatrix, DVector, Matrix6, Matrix6xX, Vector6};
+use rapier3d::prelude::{MultibodyIndex, PhysicsWorld, RigidBodyHandle};
+
+/// A link whose added mass has a part rapier's mass properties cannot carry.
+#[derive(Debug)]
+struct RestedLink {
+    handle: RigidBodyHandle,
+    entity: Entity,
+    /// `dM`, body-frame diagonal, kg.
+    rest: DVec3,
+    /// `M12`, body frame, kg m.
+    coupling: DMat3,
+    /// The rows of the link's velocity the rest involves: 3 (linear) without a coupling, 6 with.
+    rows: usize,
+    /// The rest's fluid impulse at the start of the step, world frame: `(P, L)`, N s and N m s.
+    impulse: Vector6<f64>,
+    /// The wrench applied with rapier's step (the last step's), world frame: force N, torque N m.
+    predicted: Vector6<f64>,
+    /// The first `rows` rows of its Jacobian at the start of the step, row-major (a multibody's
+    /// link).
+    start_rows: Vec<f64>,
+}
+
+impl RestedLink {
+    /// `[[R dM R^T, R M12 R^T], [R M12^T R^T, 0]]`, world frame, at this orientation.
+    fn matrix(&self, rotation: DQuat) -> Matrix6<f64> {
+        let r = DMat3::from_quat(rotation);
+        let a = r * DMat3::from_diagonal(self.rest) * r.transpose();
+        let c = r * self.coupling * r.transpose();
+        let mut m = Matrix6::zeros();
+        for col in 0..3 {
+            for row in 0..3 {
+                m[(row, col)] = a.col(col)[row];
+                m[(row, col + 3)] = c.col(col)[row];
+                m[(col + 3, row)] = c.col(col)[row];
+            }
+        }
+        m
+    }
+
+    /// The wrench `-(A+ (xi+ - u) - p) / dt` of the impulse's change over the step.
+    fn wrench(&self, a: &Matrix6<f64>, velocity: &Vector6<f64>, current: &Vector6<f64>, dt: f64) -> Vector6<f64> {
+        -(a * (velocity - current) - self.impulse) / dt
+    }
+}
+
+/// One robot whose links carry a rest.
+#[derive(Debug)]
+struct Group {
+    /// The robot's root body (its multibody is found through it).
+    root: RigidBodyHandle,
+    links: Vec<RestedLink>,
+    /// `g = sum_i J_i^T F~_i` of the predicted wrenches at the start-of-step pose (a multibody).
+    predicted: DVector<f64>,
+    /// rapier's matrix `M~` at the start-of-step pose (a multibody).
+    mass: DMatrix<f64>,
+}
+
+/// The links whose added mass has a rest, by robot.
+#[derive(Debug, Default)]
+pub(crate) struct ImplicitAddedMass {
+    groups: Vec<Group>,
+    /// The water's current as a world-frame velocity `(u, 0)`: the impulse is that of the velocity
+    /// relative to the water.
+    current: Vector6<f64>,
+    /// Added-mass force and torque recorded on each link this step, world frame, N and N m.
+    pub(crate) applied: Vec<(Entity, DVec3, DVec3)>,
+    work: Workspace,
+}
+
+/// The first `rows` rows of a link's Jacobian times `qd`, as `(v, omega)`.
+fn jacobian_velocity(j: &Matrix6xX<f32>, rows: usize, qd: impl Fn(usize) -> f64) -> Vector6<f64> {
+    Vector6::from_fn(|r, _| if r < rows { (0..j.ncols()).map(|c| f64::from(j[(r, c)]) * qd(c)).sum() } else { 0.0 })
+}
+
+fn split(w: &Vector6<f64>) -> (DVec3, DVec3) {
+    (DVec3::new(w[0], w[1], w[2]), DVec3::new(w[3], w[4], w[5]))
+}
+
+fn joined(linear: DVec3, angular: DVec3) -> Vector6<f64> {
+    Vector6::new(linear.x, linear.y, linear.z, angular.x, angular.y, angular.z)
+}
+
+impl ImplicitAddedMass {
+    /// Registers a robot: its root body and each link's added mass (only the part rapier's mass
+    /// properties cannot carry, [`AddedMassMatrices::rest`], is kept).
+    pub(crate) fn register(
+        &mut self,
+        root: RigidBodyHandle,
+        links: impl IntoIterator<Item = (RigidBodyHandle, Entity, AddedMassMatrices)>,
+    ) {
+        let links: Vec<RestedLink> = links
+            .into_iter()
+            .map(|(handle, entity, matrices)| (handle, entity, matrices.rest()))
+            .filter(|(_, _, rest)| *rest != AddedMassMatrices::ZERO)
+            .map(|(handle, entity, rest)| RestedLink {
+                handle,
+                entity,
+                rest: rest.translational,
+                coupling: rest.coupling,
+                rows: if rest.coupling == DMat3::ZERO { 3 } else { 6 },
+                impulse: Vector6::zeros(),
+                predicted: Vector6::zeros(),
+                start_rows: Vec::new(),
+            })
+            .collect();
+        if !links.is_empty() {
+            self.groups.push(Group { root, links, predicted: DVector::zeros(0), mass: DMatrix::zeros(0, 0) });
+        }
+    }
+
+    /// Before rapier's step: every rested link's fluid impulse at the start of the step, and the
+    /// predicted wrench applied to it (on top of the wrench totals already pushed).
+    pub(crate) fn prepare(&mut self, world: &mut PhysicsWorld, dt: f64, current: DVec3) {
+        self.current = joined(current, DVec3::ZERO);
+        let PhysicsWorld { bodies, multibody_joints, .. } = world;
+        for group in &mut self.groups {
+            let multibody = multibody_joints
+                .rigid_body_link(group.root)
+                .and_then(|link| multibody_joints.get_multibody(link.multibody));
+            match multibody {
+                Some(mb) => {
+                    let qd = mb.generalized_velocity();
+                    let n = mb.ndofs();
+                    if group.predicted.len() != n {
+                        group.predicted = DVector::zeros(n);
+                        group.mass = DMatrix::zeros(n, n);
+                    }
+                    group.predicted.fill(0.0);
+                    assemble_mass(mb, bodies, dt, &mut group.mass);
+                    for link in &mut group.links {
+                        let Some(id) = multibody_joints.rigid_body_link(link.handle).map(|l| l.id) else { continue };
+                        let j = mb.body_jacobian(id);
+                        let rows = link.rows;
+                        link.start_rows.clear();
+                        link.start_rows
+                            .extend((0..rows).flat_map(|r| (0..j.ncols()).map(move |c| f64::from(j[(r, c)]))));
+                        let velocity = jacobian_velocity(j, rows, |c| f64::from(qd[c]));
+                        let rb = &mut bodies[link.handle];
+                        link.impulse = link.matrix(rb.rotation().as_dquat().normalize()) * (velocity - self.current);
+                        apply(rb, &link.predicted);
+                        for c in 0..j.ncols().min(group.predicted.len()) {
+                            group.predicted[c] +=
+                                (0..rows).map(|r| f64::from(j[(r, c)]) * link.predicted[r]).sum::<f64>();
+                        }
+                    }
+                }
+                None => {
+                    for link in &mut group.links {
+                        let rb = &mut bodies[link.handle];
+                        let velocity = joined(rb.linvel().as_dvec3(), rb.angvel().as_dvec3());
+                        link.impulse = link.matrix(rb.rotation().as_dquat().normalize()) * (velocity - self.current);
+                        apply(rb, &link.predicted);
+                    }
+                }
+            }
+        }
+    }
+
+    /// After rapier's step: every group's velocity (and a free body's pose) corrected, and the
+    /// added-mass wrench recorded and kept as the next step's prediction.
+    pub(crate) fn correct(&mut self, world: &mut PhysicsWorld, dt: f64) {
+        self.applied.clear();
+        for g in 0..self.groups.len() {
+            match world.multibody_joints.rigid_body_link(self.groups[g].root).copied() {
+                Some(link) => self.correct_multibody(world, g, link.multibody, dt),
+                None => self.correct_free_body(world, g, dt),
+            }
+        }
+    }
+
+    /// `(M_r + A+) xi+ = M_r xi0 + p + A+ u - dt F~` with `M_r = diag(m I, I_w)` rapier's mass and
+    /// inertia (the first `rows` rows: a body without a coupling keeps rapier's angular velocity),
+    /// the change kept out of the body's contacts ([`project_out_of_contacts`]); its pose is
+    /// shifted by the change times `dt`.
+    fn correct_free_body(&mut self, world: &mut PhysicsWorld, g: usize, dt: f64) {
+        for link in &mut self.groups[g].links {
+            let contacts = contact_points(world, &[link.handle]);
+            let rb = &mut world.bodies[link.handle];
+            let rows = link.rows;
+            let rotation = rb.rotation().as_dquat().normalize();
+            let a = link.matrix(rotation);
+            let v0 = joined(rb.linvel().as_dvec3(), rb.angvel().as_dvec3());
+            let inertia = world_inertia(rb);
+            let mass = f64::from(rb.mass());
+            let k = DMatrix::from_fn(rows, rows, |r, c| {
+                let own = if r < 3 && c < 3 {
+                    if r == c { mass } else { 0.0 }
+                } else if r >= 3 && c >= 3 {
+                    inertia.col(c - 3)[r - 3]
+                } else {
+                    0.0
+                };
+                own + a[(r, c)]
+            });
+            let rhs = link.impulse + a * (self.current - v0) - dt * link.predicted;
+            let lu = k.lu();
+            let Some(mut change) = lu.solve(&DVector::from_fn(rows, |r, _| rhs[r])) else { continue };
+            let normals: Vec<DVector<f64>> = contacts
+                .iter()
+                .map(|c| {
+                    let turn = (c.point - rb.translation().as_dvec3()).cross(c.normal);
+                    DVector::from_fn(rows, |r, _| if r < 3 { c.normal[r] } else { turn[r - 3] })
+                })
+                .collect();
+            project_out_of_contacts(&mut change, &normals, |x| lu.solve(x).unwrap_or_else(|| x.clone()));
+            let change = Vector6::from_fn(|r, _| if r < rows { change[r] } else { 0.0 });
+            let velocity = v0 + change;
+            let (linear, angular) = split(&velocity);
+            let (shift, turn) = split(&(change * dt));
+            rb.set_linvel(linear.as_vec3(), false);
+            rb.set_translation((rb.translation().as_dvec3() + shift).as_vec3(), false);
+            if rows == 6 {
+                rb.set_angvel(angular.as_vec3(), false);
+                rb.set_rotation((DQuat::from_scaled_axis(turn) * rotation).normalize().as_quat(), false);
+            }
+            let wrench = link.wrench(&a, &velocity, &self.current, dt);
+            // A contact may have taken part of the impulse in one blow: no prediction from it.
+            link.predicted = if contacts.is_empty() { wrench } else { Vector6::zeros() };
+            let (force, torque) = split(&wrench);
+            self.applied.push((link.entity, force, torque));
+        }
+    }
+
+    /// `(M~ + A) (qd+ - qd0) = b - A qd0 - dt g`, `A = sum J_i^T A_i+ J_i+`,
+    /// `b = sum J_i^T (p_i + A_i+ u)`, with `M~`, `g` and the left Jacobians at the start-of-step
+    /// pose, as rapier's step maps every force, and the right one at the end (the end-of-step
+    /// velocity), the change kept out of the robot's contacts.
+    fn correct_multibody(&mut self, world: &mut PhysicsWorld, g: usize, index: MultibodyIndex, dt: f64) {
+        let (handles, contacts) = {
+            let Some(mb) = world.multibody_joints.get_multibody(index) else { return };
+            let handles: Vec<RigidBodyHandle> =
+                (0..mb.num_links()).map(|id| mb.link(id).expect("link ids are dense").rigid_body_handle()).collect();
+            let contacts = contact_points(world, &handles);
+            (handles, contacts)
+        };
+        let PhysicsWorld { bodies, multibody_joints, .. } = world;
+        let Some(mb) = multibody_joints.get_multibody_mut(index) else { return };
+        let n = mb.ndofs();
+        let group = &mut self.groups[g];
+        if n == 0 || group.predicted.len() != n || group.mass.nrows() != n {
+            return;
+        }
+        let work = &mut self.work;
+        work.resize(n);
+        for (k, link) in group.links.iter().enumerate() {
+            let Some(id) = handles.iter().position(|&h| h == link.handle) else { continue };
+            let j = mb.body_jacobian(id);
+            let rows = link.rows;
+            if j.ncols() != n || link.start_rows.len() != rows * n {
+                return;
+            }
+            let a = link.matrix(bodies[link.handle].rotation().as_dquat().normalize());
+            // The impulse's change is mapped to joint space through the midpoint Jacobian:
+            // `J_m^T (p+ - p)` is zero when `p+` is `p` turned with the link, as on a hinge
+            // turning at a constant rate, where `J^T p` is conserved.
+            let left = |r: usize, c: usize| 0.5 * (link.start_rows[r * n + c] + f64::from(j[(r, c)]));
+            for col in 0..n {
+                let ajc: [f64; 6] =
+                    std::array::from_fn(|r| (0..rows).map(|m| a[(r, m)] * f64::from(j[(m, col)])).sum());
+                for row in 0..n {
+                    work.added[(row, col)] += (0..rows).map(|r| left(r, row) * ajc[r]).sum::<f64>();
+                }
+            }
+            let carried = link.impulse + a * self.current;
+            for row in 0..n {
+                work.impulse[row] += (0..rows).map(|r| left(r, row) * carried[r]).sum::<f64>();
+            }
+            work.rested.push((k, id, a));
+        }
+        {
+            let velocity = mb.generalized_velocity();
+            for i in 0..n {
+                work.velocity[i] = f64::from(velocity[i]);
+            }
+        }
+        work.added.mul_to(&work.velocity, &mut work.rhs);
+        for i in 0..n {
+            work.rhs[i] = work.impulse[i] - work.rhs[i] - dt * group.predicted[i];
+        }
+        work.mass.copy_from(&group.mass);
+        work.mass += &work.added;
+        let lu = work.mass.clone().lu();
+        let Some(mut change) = lu.solve(&work.rhs) else { return };
+        let rows: Vec<DVector<f64>> = contacts
+            .iter()
+            .filter_map(|c| {
+                let id = handles.iter().position(|&h| h == c.handle)?;
+                let j = mb.body_jacobian(id);
+                let lever = c.point - bodies[c.handle].translation().as_dvec3();
+                let turn = lever.cross(c.normal);
+                Some(DVector::from_fn(n, |col, _| {
+                    (0..3).map(|r| c.normal[r] * f64::from(j[(r, col)]) + turn[r] * f64::from(j[(r + 3, col)])).sum()
+                }))
+            })
+            .collect();
+        project_out_of_contacts(&mut change, &rows, |x| lu.solve(x).unwrap_or_else(|| x.clone()));
+        {
+            let mut velocity = mb.generalized_velocity_mut();
+            for i in 0..n {
+                work.velocity[i] += change[i];
+                velocity[i] = work.velocity[i] as f32;
+            }
+        }
+        for &(k, id, a) in &work.rested {
+            let link = &mut group.links[k];
+            let velocity = jacobian_velocity(mb.body_jacobian(id), link.rows, |c| work.velocity[c]);
+            let wrench = link.wrench(&a, &velocity, &self.current, dt);
+            // A contact may have taken part of the robot's impulse in one blow, through every joint:
+            // no prediction from this step.
+            link.predicted = if contacts.is_empty() { wrench } else { Vector6::zeros() };
+            let (force, torque) = split(&wrench);
+            self.applied.push((link.entity, force, torque));
+        }
+    }
+}
+
+/// Adds a predicted wrench to a body's forces.
+fn apply(rb: &mut rapier3d::prelude::RigidBody, wrench: &Vector6<f64>) {
+    let (force, torque) = split(wrench);
+    rb.add_force(force.as_vec3(), false);
+    if torque != DVec3::ZERO {
+        rb.add_torque(torque.as_vec3(), false);
+    }
+}
+
+/// Reused buffers of the joint-space solve.
+#[derive(Debug, Default)]
+struct Workspace {
+    mass: DMatrix<f64>,
+    added: DMatrix<f64>,
+    impulse: DVector<f64>,
+    velocity: DVector<f64>,
+    rhs: DVector<f64>,
+    /// (index among the group's links, multibody link id, `A+`).
+    rested: Vec<(usize, usize, Matrix6<f64>)>,
+}
+
+impl Workspace {
+    fn resize(&mut self, n: usize) {
+        if self.mass.nrows() != n {
+            self.mass = DMatrix::zeros(n, n);
+            self.added = DMatrix::zeros(n, n);
+            self.impulse = DVector::zeros(n);
+            self.velocity = DVector::zeros(n);
+            self.rhs = DVector::zeros(n);
+        } else {
+            self.added.fill(0.0);
+            self.impulse.fill(0.0);
+        }
+        self.rested.clear();
+    }
+}
