@@ -10,6 +10,7 @@ mod bad_input;
 
 mod closed_form;
 mod convergence;
+mod fin_rotation;
 mod ideal_fluid;
 mod metrics;
 mod mixed_pool;

@@ -7,6 +7,16 @@
 //! `-v_hat` and its lift `1/2 rho C_L |v_j|^2 dA` along `e_L = -sign(v_hat . n) n_perp / |n_perp|`,
 //! `n_perp = n - (n . v_hat) v_hat`, so that the normal force always opposes the normal velocity;
 //! broadside (`|n_perp| -> 0`) the lift is zero.
+//!
+//! The chord is resolved too (`docs/physics.md` section 3.3): along a strip's chord, at offset `x`
+//! from its mid-chord, the normal velocity is `v_n + omega_s x` (`omega_s` the rotation about the
+//! span) while the chordwise velocity is the same everywhere, so a fin turning about its span
+//! (feathering, a flipper's pitch) meets the water with its leading and trailing halves moving
+//! opposite ways. Each strip's chord is cut where its normal velocity changes sign, and each piece
+//! is integrated by 3-point Gauss-Legendre quadrature (exact for a quintic): each Gauss point is an
+//! element with its own velocity, angle of attack, lift and drag, at its own place on the chord.
+//! A plate turning about its mid-chord in still water then feels exactly
+//! `tau = -rho C_N b c^4 omega |omega| / 64`.
 
 use crate::kinematics::BodyVelocity;
 use crate::wrench::Wrench;
@@ -238,30 +248,63 @@ impl BladeFin {
 
     /// The fin's lift and drag, each summed over the strips as a wrench about the link's centre of
     /// mass, body frame, for body-frame velocity `v` relative to the water (the module's
-    /// equations: drag along `-v_hat`, lift along `e_L`).
+    /// equations: drag along `-v_hat`, lift along `e_L`), each strip's chord resolved by
+    /// [`Self::chord_elements`].
     #[must_use]
     pub fn forces(&self, density: f64, v: &BodyVelocity) -> FinForces {
         let mut total = FinForces { lift: Wrench::ZERO, drag: Wrench::ZERO };
         for strip in &self.strips {
-            let mut vj = v.at_point(strip.centre);
-            vj -= self.span_axis * vj.dot(self.span_axis);
-            let speed2 = vj.length_squared();
-            if speed2 < 1e-18 {
-                continue;
-            }
-            let v_hat = vj / speed2.sqrt();
-            let normal_component = v_hat.dot(self.normal);
-            let alpha = normal_component.abs().clamp(0.0, 1.0).asin().min(FRAC_PI_2);
-            let (cl, cd) = self.law.coefficients(alpha);
-            let q = 0.5 * density * speed2 * strip.area;
-            total.drag += Wrench::force_at(-cd * q * v_hat, strip.centre);
-            let n_perp = self.normal - normal_component * v_hat;
-            if n_perp.length() > 1e-9 {
-                let lift = -normal_component.signum() * cl * q * n_perp.normalize();
-                total.lift += Wrench::force_at(lift, strip.centre);
-            }
+            self.chord_elements(strip, v, |point, area| self.add_element(density, v, point, area, &mut total));
         }
         total
+    }
+
+    /// The quadrature elements `(point, area)` of a strip's chord for body velocity `v`: the chord
+    /// `[-c/2, c/2]` about the strip's centre along `normal x span_axis`, cut where the normal
+    /// velocity `v_n + omega_s x` changes sign (the integrand's kink), each piece by 3-point
+    /// Gauss-Legendre (nodes `0, +-sqrt(3/5)`, weights `8/9, 5/9` on `[-1, 1]`).
+    fn chord_elements(&self, strip: &BladeStrip, v: &BodyVelocity, mut element: impl FnMut(DVec3, f64)) {
+        const NODES: [(f64, f64); 3] =
+            [(-0.774_596_669_241_483_4, 5.0 / 9.0), (0.0, 8.0 / 9.0), (0.774_596_669_241_483_4, 5.0 / 9.0)];
+        let chord_axis = self.normal.cross(self.span_axis);
+        let half = 0.5 * strip.area / strip.width;
+        let normal_speed = v.at_point(strip.centre).dot(self.normal);
+        let slope = v.angular.dot(self.span_axis);
+        let kink = if slope != 0.0 { -normal_speed / slope } else { f64::INFINITY };
+        let mut pieces = [(-half, half), (0.0, 0.0)];
+        if kink.abs() < half {
+            pieces = [(-half, kink), (kink, half)];
+        }
+        for (lo, hi) in pieces {
+            let (mid, radius) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+            if radius <= 0.0 {
+                continue;
+            }
+            for (node, weight) in NODES {
+                element(strip.centre + chord_axis * (mid + radius * node), strip.width * weight * radius);
+            }
+        }
+    }
+
+    /// Adds one element's lift and drag (area `area` at `point`, body frame) to `total`.
+    fn add_element(&self, density: f64, v: &BodyVelocity, point: DVec3, area: f64, total: &mut FinForces) {
+        let mut vj = v.at_point(point);
+        vj -= self.span_axis * vj.dot(self.span_axis);
+        let speed2 = vj.length_squared();
+        if speed2 < 1e-18 {
+            return;
+        }
+        let v_hat = vj / speed2.sqrt();
+        let normal_component = v_hat.dot(self.normal);
+        let alpha = normal_component.abs().clamp(0.0, 1.0).asin().min(FRAC_PI_2);
+        let (cl, cd) = self.law.coefficients(alpha);
+        let q = 0.5 * density * speed2 * area;
+        total.drag += Wrench::force_at(-cd * q * v_hat, point);
+        let n_perp = self.normal - normal_component * v_hat;
+        if n_perp.length() > 1e-9 {
+            let lift = -normal_component.signum() * cl * q * n_perp.normalize();
+            total.lift += Wrench::force_at(lift, point);
+        }
     }
 }
 
@@ -332,6 +375,38 @@ mod tests {
         let w = f.wrench(1000.0, &BodyVelocity { linear: DVec3::ZERO, angular: DVec3::new(0.0, 0.0, 2.0) });
         let exact = 0.5 * 1000.0 * 2.0 * 4.0 * 0.05 * (1e-3 / 3.0 - 1e-3 / 1200.0);
         assert!((w.force.x - exact).abs() < 1e-9, "{} vs {exact}", w.force.x);
+    }
+
+    #[test]
+    fn a_plate_turning_about_its_mid_chord_feels_the_drag_moment_of_its_halves() {
+        // Span 0.1 along y, chord 0.05 along z (normal x), turning at 2 rad/s about the span:
+        // the element at z moves along x at 2 z (alpha = 90 deg, C_D = C_N = 2), so
+        // tau_y = -1/2 rho C_N b w|w| integral z^2 |z| dz = -rho C_N b c^4 w|w| / 64
+        // = -1000 2 0.1 0.05^4 4 / 64 = -7.8125e-5 N m; the two halves' forces cancel.
+        let f = fin(CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 });
+        let w = f.wrench(1000.0, &BodyVelocity { linear: DVec3::ZERO, angular: DVec3::new(0.0, 2.0, 0.0) });
+        assert!((w.torque.y + 7.8125e-5).abs() < 1e-15, "{:?}", w.torque);
+        assert!(w.force.length() < 1e-15 && w.torque.x.abs() < 1e-15 && w.torque.z.abs() < 1e-15, "{w:?}");
+        // Turning the other way reverses it.
+        let back = f.wrench(1000.0, &BodyVelocity { linear: DVec3::ZERO, angular: DVec3::new(0.0, -2.0, 0.0) });
+        assert!((back.torque.y - 7.8125e-5).abs() < 1e-15, "{:?}", back.torque);
+    }
+
+    #[test]
+    fn a_plate_moving_along_its_chord_while_it_turns_meets_the_water_at_each_elements_angle() {
+        // The plate above, moving at 0.08 m/s along its chord (z) while turning at 2 rad/s about
+        // its span: the element at z sees (2 z, 0, 0.08), speed 2 sqrt(0.04^2 + z^2), and, with no
+        // drag at zero incidence, a force normal to the plate, -1/2 rho C_N |v| v_n per area.
+        // tau_y = -1/2 rho C_N b w|w| integral z^2 sqrt(R^2 + z^2) dz (R = 0.04), with
+        // integral_0^X = X (2 X^2 + R^2) sqrt(X^2 + R^2) / 8 - R^4 asinh(X / R) / 8
+        // = 2.3126099e-7 m^4 at X = 0.025: tau_y = -1000 0.1 4 2 2.3126099e-7 = -1.8500879e-4 N m.
+        // 3-point Gauss on each half errs by 2.5e-6 relative (worked with the same formula).
+        let f = fin(CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.0 });
+        let v = BodyVelocity { linear: DVec3::new(0.0, 0.0, 0.08), angular: DVec3::new(0.0, 2.0, 0.0) };
+        let w = f.wrench(1000.0, &v);
+        assert!((w.torque.y / -1.850_087_9e-4 - 1.0).abs() < 1e-5, "{:?}", w.torque);
+        assert!(w.force.length() < 1e-12, "the halves cancel: {:?}", w.force);
+        // A single element at the mid-chord would see alpha = 0 and no force at all.
     }
 
     #[test]
