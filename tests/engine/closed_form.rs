@@ -92,19 +92,19 @@ fn a4_lamb_factors_through_inspect() {
 
 #[test]
 fn a5_spheroid_matrix_by_lamb_and_by_the_integrals() {
-    // docs/validation.md A5: m11 = 0.1548, m22 = m33 = 2.3412 kg, I55 = I66 = 0.02382 kg m^2, I44 = 0;
-    // the routes agree to 1e-4 relative. The literals carry 4 or 5 digits: each is checked to
-    // half a unit of its last digit.
+    // docs/validation.md A5: Lamb's values for the spheroid, m11 = 0.154779 kg, m22 = m33 =
+    // 2.341169 kg, I55 = I66 = 0.0238187 kg m^2, I44 = 0, each within 1e-4 relative by both routes;
+    // the routes agree to 1e-4 relative.
     let e = engine("scenes/a5_spheroid_added_mass.ron");
     let reports = e.link_reports();
     let lamb = link(&reports, "lamb").added_mass;
     let integrals = link(&reports, "integrals").added_mass;
-    for m in [lamb, integrals] {
-        assert!((m.translational.x - 0.1548).abs() <= 0.00005, "A5 m11 {}", m.translational.x);
-        assert!((m.translational.y - 2.3412).abs() <= 0.00005, "A5 m22 {}", m.translational.y);
-        assert!((m.translational.z - 2.3412).abs() <= 0.00005, "A5 m33 {}", m.translational.z);
-        assert!((m.rotational.y - 0.02382).abs() <= 0.000005, "A5 I55 {}", m.rotational.y);
-        assert!((m.rotational.z - 0.02382).abs() <= 0.000005, "A5 I66 {}", m.rotational.z);
+    for (route, m) in [("Lamb", lamb), ("integrals", integrals)] {
+        assert_close(&format!("A5 m11 ({route})"), m.translational.x, 0.154_779, 1e-4);
+        assert_close(&format!("A5 m22 ({route})"), m.translational.y, 2.341_169, 1e-4);
+        assert_close(&format!("A5 m33 ({route})"), m.translational.z, 2.341_169, 1e-4);
+        assert_close(&format!("A5 I55 ({route})"), m.rotational.y, 0.023_818_7, 1e-4);
+        assert_close(&format!("A5 I66 ({route})"), m.rotational.z, 0.023_818_7, 1e-4);
         assert_eq!(m.rotational.x, 0.0, "A5 I44");
     }
     for i in 0..3 {

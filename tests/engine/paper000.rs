@@ -20,8 +20,9 @@ fn swim_at(f: f64) -> RobotSummary {
 #[test]
 fn c1_b1_b2_steady_speed_against_tail_beat_frequency() {
     // C1 (paper 000, Table 3, after link optimisation): 0.17 / 0.25 / 0.32 m/s at 0.5 / 1.0 /
-    // 1.5 Hz; band +-50 % at 1.0 Hz, the others reported. B1: St in [0.2, 0.4] when A/L is in
-    // [0.1, 0.3]. B2: speed rises monotonically with frequency.
+    // 1.5 Hz; band +-50 % at 1.0 Hz, the others reported. B1: the fish swims with A/L in
+    // [0.1, 0.3] (the case's precondition, asserted first so that B1 is checked at every
+    // frequency), and then St is in [0.2, 0.4]. B2: speed rises monotonically with frequency.
     let paper = [(0.5, Some(0.17)), (0.75, None), (1.0, Some(0.25)), (1.25, None), (1.5, Some(0.32))];
     let mut speeds = Vec::new();
     for (f, expected) in paper {
@@ -36,9 +37,8 @@ fn c1_b1_b2_steady_speed_against_tail_beat_frequency() {
             None => println!("B2 f = {f} Hz: U = {:.4} m/s; St = {st:.3}, A/L = {al:.3}", s.forward_speed),
         }
         assert!(s.cycles >= 5, "whole cycles counted: {}", s.cycles);
-        if (0.1..=0.3).contains(&al) {
-            assert!((0.2..=0.4).contains(&st), "B1 at {f} Hz: St = {st} with A/L = {al}");
-        }
+        assert!((0.1..=0.3).contains(&al), "B1's precondition at {f} Hz: A/L = {al} outside [0.1, 0.3]");
+        assert!((0.2..=0.4).contains(&st), "B1 at {f} Hz: St = {st} with A/L = {al}");
         speeds.push(s.forward_speed);
     }
     assert!(relative_error(speeds[2], 0.25) <= 0.5, "C1 at 1.0 Hz: {} m/s against 0.25 m/s +- 50 %", speeds[2]);

@@ -227,12 +227,13 @@ pub fn rectangular_plate_factor(aspect_ratio: f64) -> f64 {
 }
 
 /// Flat plate by strip theory (chord `c` along x, span `b` along z, normal y), scaled by the
-/// aspect-ratio factor `k`: normal added mass `M_a = k pi rho c^2 b / 4`; none in the plate's
-/// plane. Rotation: about the span axis z each strip adds `pi rho c^4 / 128` per unit span (a 2D
-/// plate turning about its mid-chord, Newman 4.13), so `k pi rho c^4 b / 128`; about the chord
-/// axis x the strips' normal added mass at lever z gives `k pi rho c^2 b^3 / 48`; none about the
-/// normal. [`flat_plate_oriented`] gives the same plate with its normal and span along other body
-/// axes.
+/// aspect-ratio factor `k`. The strips run across the longer side `l = max(c, b)`, each a 2D plate
+/// of the shorter side `s = min(c, b)`: normal added mass `M_a = k pi rho s^2 l / 4` (for `c <= b`
+/// the familiar `k pi rho c^2 b / 4`); none in the plate's plane. Rotation: about the axis along
+/// `l` each strip adds `pi rho s^4 / 128` per unit length (a 2D plate turning about its middle,
+/// Newman 4.13), so `k pi rho s^4 l / 128`; about the axis along `s` the strips' normal added mass
+/// at lever up to `l / 2` gives `k pi rho s^2 l^3 / 48`; none about the normal.
+/// [`flat_plate_oriented`] gives the same plate with its normal and span along other body axes.
 #[must_use]
 pub fn flat_plate(density: f64, chord: f64, span: f64, k: f64) -> AddedMassMatrices {
     flat_plate_oriented(density, chord, span, k, Axis::Y, Axis::Z).expect("y and z are different axes")
@@ -260,9 +261,11 @@ impl Axis {
 }
 
 /// [`flat_plate`]'s strip-theory matrices for a plate whose normal lies along the body axis
-/// `normal` and whose span along `span` (the chord along the third axis): `k pi rho c^2 b / 4` on
-/// the normal axis; `k pi rho c^2 b^3 / 48` about the chord axis, `k pi rho c^4 b / 128` about the
-/// span axis, none about the normal. `None` when `normal` and `span` are the same axis.
+/// `normal` and whose span along `span` (the chord along the third axis): with `s = min(c, b)`
+/// and `l = max(c, b)`, `k pi rho s^2 l / 4` on the normal axis, `k pi rho s^4 l / 128` about the
+/// axis along `l`, `k pi rho s^2 l^3 / 48` about the axis along `s`, none about the normal (for
+/// `c <= b`: `k pi rho c^2 b / 4`, `c^4 b / 128` about the span, `c^2 b^3 / 48` about the chord).
+/// `None` when `normal` and `span` are the same axis.
 #[must_use]
 pub fn flat_plate_oriented(
     density: f64,
@@ -276,12 +279,17 @@ pub fn flat_plate_oriented(
         return None;
     }
     let chord_axis = 3 - normal.index() - span_axis.index();
-    let c = chord;
+    // The strips run across the longer side: (short, long) and the axes along each.
+    let (short, long, short_axis, long_axis) = if chord <= span {
+        (chord, span, chord_axis, span_axis.index())
+    } else {
+        (span, chord, span_axis.index(), chord_axis)
+    };
     let mut translational = DVec3::ZERO;
-    translational[normal.index()] = k * PI * density * c * c * span / 4.0;
+    translational[normal.index()] = k * PI * density * short * short * long / 4.0;
     let mut rotational = DVec3::ZERO;
-    rotational[chord_axis] = k * PI * density * c * c * span.powi(3) / 48.0;
-    rotational[span_axis.index()] = k * PI * density * c.powi(4) * span / 128.0;
+    rotational[short_axis] = k * PI * density * short * short * long.powi(3) / 48.0;
+    rotational[long_axis] = k * PI * density * short.powi(4) * long / 128.0;
     Some(AddedMassMatrices::diagonal(translational, rotational))
 }
 
@@ -365,8 +373,8 @@ mod tests {
         // docs/validation.md A5: a = 0.25, b = c = 0.05.
         let lamb = prolate_spheroid(1000.0, 0.25, 0.05);
         let general = ellipsoid(1000.0, DVec3::new(0.25, 0.05, 0.05));
-        assert!(rel(lamb.translational.x, 0.1548) < 3e-4 && rel(lamb.translational.y, 2.3412) < 1e-4);
-        assert!(rel(lamb.rotational.y, 0.02382) < 3e-4 && lamb.rotational.x == 0.0);
+        assert!(rel(lamb.translational.x, 0.154_779) < 1e-4 && rel(lamb.translational.y, 2.341_169) < 1e-4);
+        assert!(rel(lamb.rotational.y, 0.023_818_7) < 1e-4 && lamb.rotational.x == 0.0);
         for i in 0..3 {
             assert!(rel(general.translational[i], lamb.translational[i]) < 1e-9, "axis {i}");
         }
@@ -414,6 +422,22 @@ mod tests {
         assert!((m.rotational.y - 3.769_91e-6).abs() < 1e-11);
         assert_eq!(m.rotational.z, 0.0);
         assert_eq!(flat_plate_oriented(1000.0, 0.04, 0.06, 1.0, Axis::X, Axis::X), None);
+    }
+
+    #[test]
+    fn a_plate_longer_in_chord_than_in_span_is_cut_across_its_chord() {
+        // Chord 0.5 m along x, span 0.1 m along z, k = 1: the strips run along the chord, each a
+        // 2D plate of width 0.1: M_a = pi 1000 0.1^2 0.5 / 4 = 3.926991 kg (chord^2 would give
+        // 5 times that); about the chord axis x pi 1000 0.1^4 0.5 / 128 = 1.227185e-3 kg m^2;
+        // about the span axis z pi 1000 0.1^2 0.5^3 / 48 = 8.181231e-2 kg m^2. The same plate
+        // turned (chord and span swapped) has the same numbers on the swapped axes.
+        let m = flat_plate(1000.0, 0.5, 0.1, 1.0);
+        assert!(rel(m.translational.y, 3.926_991) < 1e-6, "{}", m.translational.y);
+        assert!(rel(m.rotational.x, 1.227_185e-3) < 1e-6, "{}", m.rotational.x);
+        assert!(rel(m.rotational.z, 8.181_231e-2) < 1e-6, "{}", m.rotational.z);
+        let turned = flat_plate(1000.0, 0.1, 0.5, 1.0);
+        assert_eq!(turned.translational, m.translational);
+        assert_eq!((turned.rotational.x, turned.rotational.z), (m.rotational.z, m.rotational.x));
     }
 
     #[test]

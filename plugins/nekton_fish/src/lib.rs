@@ -29,7 +29,14 @@
 //! - the caudal fin: a vertical flat plate (chord along the body, span vertical) on a yaw joint
 //!   with a servo, with plate added mass (strip theory, Brennen's factor), quadratic drag
 //!   (`fin_normal` across it, `fin_in_plane` along it), and Lighthill's trailing-edge force at its
-//!   tip with `m = pi/4 rho span^2`;
+//!   tip with `m = pi/4 rho span^2`. The two use different added masses on purpose: the plate's
+//!   (`k pi rho s^2 l / 4`, `s`, `l` the shorter and longer of chord and span) is the fin's own
+//!   acceleration reaction, and a caudal fin taller than it is long (span 0.08 m against chord
+//!   0.03 m in paper 000's scene) is not slender along the body, so strip theory across its chord
+//!   with Brennen's finite-span factor is the better estimate; for a fin longer than tall it is
+//!   `k pi/4 rho span^2 chord`, Lighthill's sections up to `k`. The trailing-edge force is the
+//!   momentum the wake carries off at the tail's edge, whose section depth is the span, so
+//!   Lighthill's `pi/4 rho s^2` of that edge is the one his theory uses (docs/physics.md 4.3);
 //! - optionally a pair of pectoral fins on the head (`pectoral_fins`): horizontal plates on
 //!   servoed pitch joints (after the body's joints in the joint order, so that a body-wave gait
 //!   holds them at zero), with flat-plate blade elements (`cn_max`, default 1.2) and plate added
