@@ -107,7 +107,7 @@ fn a_cpg_locks_its_joints_into_a_tail_ward_wave_and_swims() {
     // swims head first.
     let text = std::fs::read_to_string(crate::support::root().join("scenes/p003_anguilliform.ron")).expect("shipped");
     let text = text.replace(
-        "gait: PhaseLag(amplitude_deg: 50.0, frequency: 1.0, phase_lag_deg: 90.0, envelope: EelLike)",
+        "gait: PhaseLag(amplitude_deg: 60.0, frequency: 1.0, phase_lag_deg: 90.0, envelope: EelLike)",
         "gait: Cpg(frequency: 1.0, amplitude_deg: 30.0, phase_lag_deg: 90.0)",
     );
     assert!(text.contains("Cpg("));

@@ -11,8 +11,10 @@ pub enum Envelope {
     /// Lateral undulation: `g(i) = 1` on every joint.
     #[default]
     Lateral,
-    /// Eel-like: `g(i) = i / (n + 1)`, rising toward the tail (head-first numbering; Kelasidi
-    /// writes `(n - i)/(n + 1)` with tail-first numbering).
+    /// Eel-like: `g(i) = i / (n + 2)` for joint `i` of `n` from the head, rising toward the tail.
+    /// Kelasidi et al. write `(n_l - i')/(n_l + 1)` with the links numbered from the tail and
+    /// `n_l = n + 1` the number of links; renumbered from the head (`i = n_l - i'`) that is
+    /// `i / (n_l + 1) = i / (n + 2)`.
     EelLike,
 }
 
@@ -43,7 +45,7 @@ impl PhaseLagWave {
     pub fn command(&self, i: usize, n: usize, t: f64) -> JointCommand {
         let g = match self.envelope {
             Envelope::Lateral => 1.0,
-            Envelope::EelLike => i as f64 / (n as f64 + 1.0),
+            Envelope::EelLike => i as f64 / (n as f64 + 2.0),
         };
         let w = TAU * self.frequency;
         let phase = w * t - (i as f64 - 1.0) * self.phase_lag;
@@ -91,8 +93,10 @@ mod tests {
     #[test]
     fn eel_envelope_grows_toward_the_tail() {
         let w = PhaseLagWave { envelope: Envelope::EelLike, phase_lag: 0.0, ..wave() };
+        // Four joints, five links: Kelasidi's (5 - i')/6 for i' = 4..1 from the tail, i.e.
+        // 1/6 .. 4/6 from the head.
         let t = 0.25; // sin = 1
-        assert!((w.command(1, 4, t).angle - 0.3 / 5.0).abs() < 1e-12);
-        assert!((w.command(4, 4, t).angle - 0.3 * 4.0 / 5.0).abs() < 1e-12);
+        assert!((w.command(1, 4, t).angle - 0.3 / 6.0).abs() < 1e-12);
+        assert!((w.command(4, 4, t).angle - 0.3 * 4.0 / 6.0).abs() < 1e-12);
     }
 }
