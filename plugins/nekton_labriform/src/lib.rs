@@ -18,7 +18,15 @@
 //!   is planar and neutral), with the added mass paper 002 uses (Lamb's factors on the body's own
 //!   mass and I_z, its eqs. 27-29), quadratic drag (`axial_cd` on the frontal area, `normal_cd`
 //!   on the side areas), the paper's yaw moment `M_D = -C_M r |r|` (`yaw_damping` = C_M), and its
-//!   centre of buoyancy `buoyancy_offset` above its centre of mass;
+//!   centre of buoyancy `buoyancy_offset` above its centre of mass. Paper 002's eq. 6 writes
+//!   `M_D = -C_M w_Fin^2 sgn(w_Fin)` with a fin's rate, but its eq. 19 adds `M_D` to the body's
+//!   yaw moment `M_bz` beside the body's own drag and lift (`F_D`, `F_L` of eq. 6 are the body's:
+//!   they use the body's speed `|V_b|` and sideslip), and with Table II's `C_M = 1.52e-3` a fin's
+//!   rate makes no physical sense: the scene's power stroke turns a fin at up to 16.6 rad/s
+//!   (100 deg at 1.515 Hz with R_F = 3), where `C_M w^2 = 0.42 N m`, 35 times the blade
+//!   elements' own drag moment about the shoulder (1/2 rho 3.4 w^2 c r^4/4 = 0.0122 N m) and more
+//!   than the servo's 0.3 N m. So `w_Fin` is read as the body's yaw rate `r`, the moment as the
+//!   body's yaw damping (the fins' own resistance to turning is their blade elements');
 //! - two fins, `fin_left` and `fin_right` (in that joint order: a mirrored gait turns the right
 //!   one the other way), each a thin vertical plate whose span points out of the body's side from
 //!   its root at `mount` (y mirrored for the right fin), on a servoed joint about the body's
