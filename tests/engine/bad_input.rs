@@ -6,7 +6,7 @@ use nekton::scene::SceneError;
 use std::process::Command;
 
 /// A valid three-link scene; every test breaks one thing in it. Line numbers start at 1 on `(`.
-const BASE: &str = r#"(
+pub(crate) const BASE: &str = r#"(
     version: 1,
     dt: 0.001,
     duration: 1.0,
@@ -30,13 +30,13 @@ const BASE: &str = r#"(
 )
 "#;
 
-fn broken(from: &str, to: &str) -> String {
+pub(crate) fn broken(from: &str, to: &str) -> String {
     assert!(BASE.contains(from), "the base scene contains {from}");
     BASE.replacen(from, to, 1)
 }
 
 /// Loads the text, expecting an error; returns (line, col, field, message).
-fn error_of(text: &str) -> (usize, usize, String, String) {
+pub(crate) fn error_of(text: &str) -> (usize, usize, String, String) {
     let error = scene_text("bad.ron", text).map(|_| ()).expect_err("the scene is rejected");
     let shown = error.to_string();
     assert!(shown.starts_with("bad.ron:"), "the message names the file: {shown}");
@@ -139,7 +139,7 @@ fn syntax_error_is_located() {
     assert_eq!((line, col), (4, 5), "the missing comma shows at the next field");
 }
 
-fn nekton(args: &[&str]) -> (Option<i32>, String, String) {
+pub(crate) fn nekton(args: &[&str]) -> (Option<i32>, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_nekton")).args(args).output().expect("the binary runs");
     (
         out.status.code(),

@@ -15,6 +15,7 @@ mod ideal_fluid;
 mod metrics;
 mod mixed_pool;
 mod mujoco_fluid;
+mod names;
 mod paper000;
 mod paper001;
 mod paper002;

@@ -11,6 +11,16 @@ pub enum SpawnError {
     /// Two robots share a name.
     #[error("a robot named `{0}` already exists")]
     DuplicateRobot(String),
+    /// Two robots whose output files would collide ([`rules::robot_names_collide`](crate::rules::robot_names_collide)).
+    #[error("robot `{name}` cannot share a pool with robot `{other}`: {why}")]
+    RobotNamesCollide {
+        /// The robot being added.
+        name: String,
+        /// The robot already there.
+        other: String,
+        /// Which files would collide.
+        why: String,
+    },
     /// The spec is not valid ([`RobotSpec::validate`](crate::RobotSpec::validate)): every error
     /// found, at least one.
     #[error("{}", invalid_text(.0))]

@@ -6,6 +6,7 @@
 
 use crate::recorder::{RecordError, Recorder};
 use nekton_core::bevy_ecs::prelude::Entity;
+use nekton_core::rules::{CYCLES_FILE, FORCES_FILE, JOINTS_FILE};
 use nekton_core::{Engine, ForceModelId, Link, LinkModels, LinkWrench, Robot, RobotReport};
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -78,7 +79,7 @@ impl CsvRecorder {
         for report in engine.robot_reports() {
             let mut robot = CsvFile::create(dir.join(format!("{}.csv", report.name)))?;
             robot.write(|w| writeln!(w, "{ROBOT_COLUMNS}"))?;
-            let mut joint = CsvFile::create(dir.join(format!("{}_joints.csv", report.name)))?;
+            let mut joint = CsvFile::create(dir.join(format!("{}{JOINTS_FILE}.csv", report.name)))?;
             let mut header = String::from("step,time");
             for j in &report.joints {
                 header.push_str(&format!(",{0}_angle,{0}_target,{0}_torque,{0}_power", j.name));
@@ -103,7 +104,7 @@ impl CsvRecorder {
     /// settling (none for a robot without a gait).
     fn write_cycles(&self, engine: &Engine) -> Result<(), RecordError> {
         for (name, cycles) in engine.cycles() {
-            let mut file = CsvFile::create(self.dir.join(format!("{name}_cycles.csv")))?;
+            let mut file = CsvFile::create(self.dir.join(format!("{name}{CYCLES_FILE}.csv")))?;
             file.write(|w| {
                 writeln!(w, "{CYCLE_COLUMNS}")?;
                 for c in cycles {
@@ -181,7 +182,7 @@ fn forces_file(dir: &Path, engine: &Engine, robot: Entity) -> Result<ForcesFile,
     let Some(robot) = world.get::<Robot>(robot) else {
         return Err(RecordError::Other("a robot entity without its robot".into()));
     };
-    let mut file = CsvFile::create(dir.join(format!("{}_forces.csv", robot.name)))?;
+    let mut file = CsvFile::create(dir.join(format!("{}{FORCES_FILE}.csv", robot.name)))?;
     let table = engine.force_models();
     let mut header = String::from("step,time");
     let mut links = Vec::new();

@@ -104,6 +104,13 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     if world.query::<&Robot>().iter(world).any(|r| r.name == spec.name) {
         return Err(SpawnError::DuplicateRobot(spec.name));
     }
+    let collision = world
+        .query::<&Robot>()
+        .iter(world)
+        .find_map(|r| crate::rules::robot_names_collide(&spec.name, &r.name).map(|why| (r.name.clone(), why)));
+    if let Some((other, why)) = collision {
+        return Err(SpawnError::RobotNamesCollide { name: spec.name, other, why });
+    }
     expand_two_axis_joints(&mut spec);
     let spawn_order = world.query::<&Robot>().iter(world).count();
     let poses = rest_poses(&spec);

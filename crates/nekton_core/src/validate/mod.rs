@@ -49,6 +49,9 @@ pub enum Problem {
     NoLinks,
     /// An empty name.
     EmptyName,
+    /// A name with a character or length that a file name, entity path or CSV column cannot take
+    /// ([`rules::name`]).
+    UnsafeName(String),
     /// A link index out of range.
     NoSuchLink {
         /// The index given.
@@ -137,6 +140,13 @@ impl fmt::Display for Problem {
             Problem::NotUnitRotation => write!(f, "expected a unit quaternion"),
             Problem::NoLinks => write!(f, "expected at least one link"),
             Problem::EmptyName => write!(f, "expected a non-empty name"),
+            Problem::UnsafeName(name) => write!(
+                f,
+                "expected 1 to {} letters, digits, `_`, `-` or `.`, starting with a letter or digit (the name becomes a \
+                 file name, an entity path and a CSV column), got `{}`",
+                rules::MAX_NAME_LENGTH,
+                name.escape_debug()
+            ),
             Problem::NoSuchLink { index, count } => {
                 write!(f, "refers to link {index}, but the robot has {count} links")
             }

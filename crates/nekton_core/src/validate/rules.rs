@@ -12,6 +12,60 @@ use nekton_hydro::Shape;
 /// f32, whose spacing at 10 km is 1 mm: beyond it a link's position cannot resolve its own size.
 pub const MAX_COORDINATE: f64 = 1.0e4;
 
+/// Longest name of a robot, link or joint, in bytes.
+pub const MAX_NAME_LENGTH: usize = 64;
+
+/// The suffix of a robot's joint file, `<robot>_joints.csv`.
+pub const JOINTS_FILE: &str = "_joints";
+/// The suffix of a robot's cycle table, `<robot>_cycles.csv`.
+pub const CYCLES_FILE: &str = "_cycles";
+/// The suffix of a robot's per-model wrench file, `<robot>_forces.csv`.
+pub const FORCES_FILE: &str = "_forces";
+/// What a run appends to a robot's name for the files it writes beside `<robot>.csv` (the CSV
+/// recorder of `nekton_run` names its files with these).
+pub const ROBOT_FILE_SUFFIXES: [&str; 3] = [JOINTS_FILE, CYCLES_FILE, FORCES_FILE];
+
+/// A name given to a robot, link or joint: 1 to [`MAX_NAME_LENGTH`] ASCII letters, digits, `_`,
+/// `-` or `.`, the first a letter or digit. Names become file names (`<robot>.csv`), Rerun entity
+/// paths (`world/<robot>/<link>`) and CSV columns, so a `/` or `\`, a leading `.` (`..`), a `,`,
+/// a quote or a space would make a path outside the output folder, another entity or a broken
+/// column. The names the engine makes itself (`mount`, a two-axis joint's `<name>.1`, `<name>.2`,
+/// `<name>.stage`, which plugins use too) are held unique with the given ones by the validator.
+///
+/// # Errors
+/// [`Problem::EmptyName`] or [`Problem::UnsafeName`].
+pub fn name(name: &str) -> Result<(), Problem> {
+    let mut chars = name.chars();
+    let Some(first) = chars.next() else { return Err(Problem::EmptyName) };
+    let allowed = |c: char| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.');
+    if name.len() > MAX_NAME_LENGTH || !first.is_ascii_alphanumeric() || !chars.all(allowed) {
+        return Err(Problem::UnsafeName(name.to_owned()));
+    }
+    Ok(())
+}
+
+/// Why two robots' names cannot share a run's output folder: the same name once case is ignored
+/// (a case-insensitive file system keeps one `<robot>.csv`), or one's name is the other's plus one
+/// of [`ROBOT_FILE_SUFFIXES`] (robot `a_joints`'s `a_joints.csv` is robot `a`'s joint file). `None`
+/// when they can.
+#[must_use]
+pub fn robot_names_collide(a: &str, b: &str) -> Option<String> {
+    let (la, lb) = (a.to_ascii_lowercase(), b.to_ascii_lowercase());
+    if la == lb {
+        return Some(format!("`{a}` and `{b}` differ only in case, and would write the same files"));
+    }
+    for (short, long, short_name, long_name) in [(&la, &lb, a, b), (&lb, &la, b, a)] {
+        for suffix in ROBOT_FILE_SUFFIXES {
+            if *long == format!("{short}{suffix}") {
+                return Some(format!(
+                    "robot `{long_name}`'s {long_name}.csv would be robot `{short_name}`'s {suffix} file"
+                ));
+            }
+        }
+    }
+    None
+}
+
 /// A finite number.
 ///
 /// # Errors
@@ -157,6 +211,30 @@ pub fn shape(shape: &Shape) -> Result<(), (&'static str, Problem)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn names_are_safe_as_file_names_entity_paths_and_columns() {
+        for good in ["fish000", "fin_left", "j1", "A-2", "x", "head_yaw.stage", &"n".repeat(MAX_NAME_LENGTH)] {
+            assert_eq!(name(good), Ok(()), "{good}");
+        }
+        assert_eq!(name(""), Err(Problem::EmptyName));
+        for bad in
+            ["../x", "..", ".x", "a/b", "_x", "-x", "a b", "a,b", "a\"b", "é", "a\\b", &"n".repeat(MAX_NAME_LENGTH + 1)]
+        {
+            assert_eq!(name(bad), Err(Problem::UnsafeName(bad.to_owned())), "{bad}");
+        }
+    }
+
+    #[test]
+    fn robot_names_collide_when_their_files_would() {
+        assert!(robot_names_collide("fish", "Fish").is_some());
+        assert!(robot_names_collide("fish", "fish_joints").is_some());
+        assert!(robot_names_collide("fish_cycles", "fish").is_some());
+        assert!(robot_names_collide("FISH_forces", "fish").is_some());
+        assert_eq!(robot_names_collide("fish", "fish_b"), None);
+        assert_eq!(robot_names_collide("fish", "fish_joints2"), None);
+        assert_eq!(robot_names_collide("a", "b"), None);
+    }
 
     #[test]
     fn numbers_must_be_what_their_quantity_allows() {

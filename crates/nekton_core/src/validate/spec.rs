@@ -83,9 +83,7 @@ impl RobotSpec {
 
     fn check_robot(&self, report: &mut Report<'_>) {
         let place = SpecPlace::Robot;
-        if self.name.is_empty() {
-            report.add(&place, "name", Problem::EmptyName);
-        }
+        report.check(&place, "name", rules::name(&self.name));
         if self.links.is_empty() {
             report.add(&place, "links", Problem::NoLinks);
         }
@@ -100,9 +98,7 @@ impl RobotSpec {
     fn check_joint(&self, index: usize, report: &mut Report<'_>) -> bool {
         let joint: &JointSpec = &self.joints[index];
         let place = joint_place(self, index);
-        if joint.name.is_empty() {
-            report.add(&place, "name", Problem::EmptyName);
-        }
+        report.check(&place, "name", rules::name(&joint.name));
         let count = self.links.len();
         let mut valid = true;
         for (field, link) in [("parent", joint.parent), ("child", joint.child)] {
@@ -272,9 +268,7 @@ impl RobotSpec {
 
 /// One link's values.
 fn check_link(link: &LinkSpec, place: &SpecPlace, report: &mut Report<'_>) {
-    if link.name.is_empty() {
-        report.add(place, "name", Problem::EmptyName);
-    }
+    report.check(place, "name", rules::name(&link.name));
     if let Err((field, problem)) = rules::shape(&link.shape) {
         report.add(place, format!("shape.{field}"), problem);
     }

@@ -40,6 +40,11 @@ pub(super) fn read(
     if let Some((_, at)) = earlier.iter().find(|(name, _)| *name == entry.name) {
         return Err(c.error("name", format!("a robot named `{}` is already defined at {at}", entry.name)));
     }
+    for (other, at) in earlier {
+        if let Some(why) = nekton_core::rules::robot_names_collide(&entry.name, other) {
+            return Err(c.error("name", format!("{why}: rename one (robot `{other}` is defined at {at})")));
+        }
+    }
     let registry = scene.registry;
     let Some(morphology) = registry.get(&entry.morphology) else {
         return Err(c.error(
