@@ -12,6 +12,7 @@ mod closed_form;
 mod convergence;
 mod fin_rotation;
 mod ideal_fluid;
+mod limits;
 mod metrics;
 mod mixed_pool;
 mod mujoco_fluid;

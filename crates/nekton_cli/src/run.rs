@@ -102,6 +102,10 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         None => args.sink().map(|_| VIEWING_HZ),
     };
     let dt = scene.settings.dt;
+    if args.duration.is_some() {
+        nekton_core::rules::run_steps(duration, dt)
+            .map_err(|problem| bad(anyhow::anyhow!("--duration {duration}: {problem}")))?;
+    }
     let record_every = record_every(record_hz, dt);
     let mut engine = scene.build_engine().map_err(|e| bad(e.into()))?;
     let mut csv = match &args.csv {

@@ -151,6 +151,9 @@ impl Engine {
                 return Err(EngineError::NotPositive { what, value });
             }
         }
+        crate::rules::time_step(settings.dt).map_err(|problem| EngineError::Setting { what: "dt", problem })?;
+        crate::rules::solver_iterations(settings.solver_iterations)
+            .map_err(|problem| EngineError::Setting { what: "solver iterations", problem })?;
         let mut world = World::new();
         world.insert_resource(settings.water);
         world.insert_resource(SimClock { dt: settings.dt, step: 0 });

@@ -118,4 +118,12 @@ pub enum EngineError {
         /// The value.
         value: f64,
     },
+    /// A setting outside what the engine can run ([`rules`](crate::rules)).
+    #[error("{what}: {problem}")]
+    Setting {
+        /// The setting.
+        what: &'static str,
+        /// What is wrong with it.
+        problem: crate::Problem,
+    },
 }

@@ -138,9 +138,7 @@ impl Morphology for Labriform {
         for (field, value) in [("span", f.span), ("area", f.area), ("mass", f.mass), ("thickness", f.thickness)] {
             c.positive(&format!("fin.{field}"), value)?;
         }
-        if f.strips == 0 {
-            return Err(c.error("fin.strips", "expected at least one strip"));
-        }
+        c.rule("fin.strips", nekton_core::rules::strips(f.strips))?;
         let rho = ctx.water.density;
 
         let (a, r) = (0.5 * b.length, 0.5 * b.width);

@@ -47,6 +47,42 @@ pub enum Problem {
     NotUnitRotation,
     /// A robot without links.
     NoLinks,
+    /// A count outside what the engine can run.
+    CountOutOfRange {
+        /// The count given.
+        value: usize,
+        /// Fewest allowed.
+        min: usize,
+        /// Most allowed.
+        max: usize,
+        /// What is counted.
+        what: &'static str,
+    },
+    /// A number outside its allowed range.
+    OutOfRange {
+        /// The number given.
+        value: f64,
+        /// Smallest allowed.
+        min: f64,
+        /// Largest allowed.
+        max: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
+    /// A run shorter than one step.
+    ShorterThanStep {
+        /// The duration, s.
+        duration: f64,
+        /// The step, s.
+        dt: f64,
+    },
+    /// A run of more than [`rules::MAX_STEPS`] steps.
+    TooManySteps {
+        /// The duration, s.
+        duration: f64,
+        /// The step, s.
+        dt: f64,
+    },
     /// An empty name.
     EmptyName,
     /// A name with a character or length that a file name, entity path or CSV column cannot take
@@ -109,20 +145,27 @@ pub enum Problem {
 }
 
 fn vector(v: DVec3) -> String {
-    format!("({}, {}, {})", v.x, v.y, v.z)
+    format!("({}, {}, {})", number(v.x), number(v.y), number(v.z))
+}
+
+/// A number as a reader wants it: plain between 1e-4 and 1e9, in exponent form outside (so that
+/// 1e-170 is not printed with 170 zeros).
+fn number(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1.0e-4..1.0e9).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") }
 }
 
 impl fmt::Display for Problem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Problem::NotFinite(v) => write!(f, "expected a finite number, got {v}"),
-            Problem::NotPositive(v) => write!(f, "expected a positive finite number, got {v}"),
-            Problem::Negative(v) => write!(f, "expected a finite number >= 0, got {v}"),
+            Problem::NotPositive(v) => write!(f, "expected a positive finite number, got {}", number(*v)),
+            Problem::Negative(v) => write!(f, "expected a finite number >= 0, got {}", number(*v)),
             Problem::OutsideF32(v) => write!(
                 f,
-                "expected a number that rapier's f32 holds (from {:e} to {:e}), got {v}",
+                "expected a number that rapier's f32 holds (from {:e} to {:e}), got {}",
                 f32::MIN_POSITIVE,
-                f32::MAX
+                f32::MAX,
+                number(*v)
             ),
             Problem::NotFiniteVector(v) => write!(f, "expected three finite numbers, got {}", vector(*v)),
             Problem::NegativeVector(v) => write!(f, "expected three numbers >= 0, got {}", vector(*v)),
@@ -139,6 +182,28 @@ impl fmt::Display for Problem {
             }
             Problem::NotUnitRotation => write!(f, "expected a unit quaternion"),
             Problem::NoLinks => write!(f, "expected at least one link"),
+            Problem::CountOutOfRange { value, min, max, what } => {
+                write!(f, "expected {min} to {max} {what}, got {value}")
+            }
+            Problem::OutOfRange { value, min, max, unit } => {
+                write!(f, "expected a number from {} to {} {unit}, got {}", number(*min), number(*max), number(*value))
+            }
+            Problem::ShorterThanStep { duration, dt } => {
+                write!(
+                    f,
+                    "expected a duration of at least one step (dt = {} s), got {} s",
+                    number(*dt),
+                    number(*duration)
+                )
+            }
+            Problem::TooManySteps { duration, dt } => write!(
+                f,
+                "expected at most {} steps, got {} s / {} s = {} steps",
+                number(rules::MAX_STEPS),
+                number(*duration),
+                number(*dt),
+                number((duration / dt).round())
+            ),
             Problem::EmptyName => write!(f, "expected a non-empty name"),
             Problem::UnsafeName(name) => write!(
                 f,

@@ -12,6 +12,28 @@ use nekton_hydro::Shape;
 /// f32, whose spacing at 10 km is 1 mm: beyond it a link's position cannot resolve its own size.
 pub const MAX_COORDINATE: f64 = 1.0e4;
 
+/// Most strips of one blade-element fin: each costs 3 to 6 coefficient-law evaluations per step,
+/// and 1000 already resolve a fin's span far below any coefficient's uncertainty.
+pub const MAX_STRIPS: usize = 1000;
+
+/// Most vertices of a fin's polygon outline (each strip crosses every edge).
+pub const MAX_POLYGON_POINTS: usize = 1000;
+
+/// Shortest time step, s: rapier holds it in f32, and below a microsecond a run of a few seconds
+/// takes millions of steps for no gain at the speeds of swimming robots.
+pub const MIN_DT: f64 = 1.0e-6;
+
+/// Longest time step, s: explicit forces (drag, fins, the Munk moment) need steps far below the
+/// robots' time scales (a tail beat of 0.2 s and more).
+pub const MAX_DT: f64 = 0.1;
+
+/// Most solver iterations per step (rapier's `num_solver_iterations`): a step's cost grows with
+/// them, and the engine's multibodies need one.
+pub const MAX_SOLVER_ITERATIONS: usize = 100;
+
+/// Most steps in one run (`duration / dt`): at the engine's speed about a day of one core.
+pub const MAX_STEPS: f64 = 1.0e9;
+
 /// Longest name of a robot, link or joint, in bytes.
 pub const MAX_NAME_LENGTH: usize = 64;
 
@@ -64,6 +86,59 @@ pub fn robot_names_collide(a: &str, b: &str) -> Option<String> {
         }
     }
     None
+}
+
+/// A count within `min..=max` (`what` names the things counted in the error).
+///
+/// # Errors
+/// [`Problem::CountOutOfRange`].
+pub fn count(value: usize, min: usize, max: usize, what: &'static str) -> Result<usize, Problem> {
+    if (min..=max).contains(&value) { Ok(value) } else { Err(Problem::CountOutOfRange { value, min, max, what }) }
+}
+
+/// The strips of one fin: 1 to [`MAX_STRIPS`].
+///
+/// # Errors
+/// [`Problem::CountOutOfRange`].
+pub fn strips(value: usize) -> Result<usize, Problem> {
+    count(value, 1, MAX_STRIPS, "strips")
+}
+
+/// Solver iterations per step: 1 to [`MAX_SOLVER_ITERATIONS`].
+///
+/// # Errors
+/// [`Problem::CountOutOfRange`].
+pub fn solver_iterations(value: usize) -> Result<usize, Problem> {
+    count(value, 1, MAX_SOLVER_ITERATIONS, "solver iterations")
+}
+
+/// A time step in [`MIN_DT`, `MAX_DT`], s.
+///
+/// # Errors
+/// [`Problem::OutOfRange`].
+pub fn time_step(dt: f64) -> Result<f64, Problem> {
+    if dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt) {
+        Ok(dt)
+    } else {
+        Err(Problem::OutOfRange { value: dt, min: MIN_DT, max: MAX_DT, unit: "s" })
+    }
+}
+
+/// A run's duration for time step `dt`: positive, at least one step, and at most [`MAX_STEPS`]
+/// steps. Returns the number of steps, `duration / dt` rounded.
+///
+/// # Errors
+/// [`Problem::NotPositive`], [`Problem::ShorterThanStep`] or [`Problem::TooManySteps`].
+pub fn run_steps(duration: f64, dt: f64) -> Result<u64, Problem> {
+    positive(duration)?;
+    let steps = (duration / dt).round();
+    if steps < 1.0 {
+        return Err(Problem::ShorterThanStep { duration, dt });
+    }
+    if steps > MAX_STEPS {
+        return Err(Problem::TooManySteps { duration, dt });
+    }
+    Ok(steps as u64)
 }
 
 /// A finite number.

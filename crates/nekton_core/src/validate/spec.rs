@@ -269,6 +269,9 @@ impl RobotSpec {
 /// One link's values.
 fn check_link(link: &LinkSpec, place: &SpecPlace, report: &mut Report<'_>) {
     report.check(place, "name", rules::name(&link.name));
+    if let Some(fin) = &link.fin {
+        report.check(place, "fin.strips", rules::strips(fin.strips.len()));
+    }
     if let Err((field, problem)) = rules::shape(&link.shape) {
         report.add(place, format!("shape.{field}"), problem);
     }

@@ -4,7 +4,7 @@
 use super::file::SceneFile;
 use crate::checker::Checker;
 use crate::error::SceneError;
-use nekton_core::{EngineSettings, PoolSpec, Water};
+use nekton_core::{EngineSettings, PoolSpec, Water, rules};
 
 /// What the scene sets besides its robots.
 pub(super) struct Settings {
@@ -32,16 +32,20 @@ pub(super) fn read(file: &SceneFile<'_>, top: &Checker<'_>, water: &Checker<'_>)
         }
         None => None,
     };
+    let dt = top.rule("dt", rules::time_step(file.dt)).map_err(SceneError::unprefixed)?;
     let engine = EngineSettings {
-        dt: field(top.positive("dt", file.dt))?,
+        dt,
         water,
-        solver_iterations: file.solver.iterations.max(1),
+        solver_iterations: top
+            .rule("solver.iterations", rules::solver_iterations(file.solver.iterations))
+            .map_err(SceneError::unprefixed)?,
         max_speed: field(top.positive("solver", file.solver.max_speed))?,
         max_angular_speed: field(top.positive("solver", file.solver.max_angular_speed))?,
         pool,
         contacts: file.contacts.unwrap_or(pool.is_some()),
     };
     let duration = field(top.positive("duration", file.duration))?;
+    top.rule("duration", rules::run_steps(duration, dt)).map_err(SceneError::unprefixed)?;
     let record_hz = match file.record_hz {
         Some(hz) => Some(field(top.positive("record_hz", hz))?),
         None => None,

@@ -2,6 +2,7 @@
 
 use crate::checker::{Checker, Vec3Spec};
 use crate::error::SceneError;
+use nekton_core::rules;
 use serde::Deserialize;
 
 /// A blade-element fin on a link, as written in a scene.
@@ -110,15 +111,14 @@ pub fn build_fin(spec: &FinSpec, c: &Checker<'_>) -> Result<nekton_hydro::fin::B
             tip_chord: c.non_negative("fin", *tip_chord)?,
         },
         PlanformSpec::Polygon { points } => {
-            if points.len() < 3 || points.iter().any(|p| !(p.0.is_finite() && p.1.is_finite())) {
-                return Err(c.error("fin", "expected a polygon of at least three finite points"));
+            c.rule("fin.planform", rules::count(points.len(), 3, rules::MAX_POLYGON_POINTS, "polygon points"))?;
+            if points.iter().any(|p| !(p.0.is_finite() && p.1.is_finite())) {
+                return Err(c.error("fin", "expected a polygon of finite points"));
             }
             Planform::Polygon(points.clone())
         }
     };
-    if spec.strips == 0 {
-        return Err(c.error("fin", "expected at least one strip"));
-    }
+    c.rule("fin.strips", rules::strips(spec.strips))?;
     let area = planform.area(spec.strips.max(100));
     if area.is_nan() || area <= 1e-12 {
         return Err(c.error("fin", format!("the fin has zero area ({area} m^2): expected a positive span and chord")));

@@ -1,0 +1,97 @@
+//! Issue 14, counts and the step: every count the engine loops over is bounded by a named limit,
+//! the time step is one rapier's f32 and the robots' time scales allow, and a run is at least one
+//! step and at most `rules::MAX_STEPS`; refused at the field (line:col read off `bad_input::BASE`
+//! by hand), exit 2, before anything is built. Each of these used to hang, abort or run nothing.
+
+use crate::bad_input::{BASE, broken, error_of, nekton};
+use crate::support::root;
+use nekton::core::{Engine, EngineError, EngineSettings};
+
+#[test]
+fn a_time_step_rapier_cannot_hold_or_the_forces_cannot_follow_is_refused() {
+    // 1e-50 became 0 in rapier's f32 and the run never advanced; 0.2 s is beyond MAX_DT.
+    for (dt, shown) in [("1e-50", "got 1e-50"), ("0.2", "got 0.2"), ("0.0000005", "got 5e-7")] {
+        let (line, col, field, message) = error_of(&broken("dt: 0.001", &format!("dt: {dt}")));
+        assert_eq!((line, col, field.as_str()), (3, 5, "dt"), "{dt}");
+        assert!(message.contains("expected a number from 1e-6 to 0.1 s") && message.contains(shown), "{message}");
+    }
+}
+
+#[test]
+fn a_run_shorter_than_a_step_or_longer_than_the_step_limit_is_refused() {
+    // dt 0.05 s for 0.01 s: zero steps (it used to run nothing and exit 0).
+    let text = broken("dt: 0.001", "dt: 0.05").replacen("duration: 1.0", "duration: 0.01", 1);
+    let (line, col, field, message) = error_of(&text);
+    assert_eq!((line, col, field.as_str()), (4, 5, "duration"));
+    assert!(message.contains("at least one step (dt = 0.05 s), got 0.01 s"), "{message}");
+    // 1e4 s at 1e-6 s: 1e10 steps.
+    let text = broken("dt: 0.001", "dt: 0.000001").replacen("duration: 1.0", "duration: 10000.0", 1);
+    let (line, _, field, message) = error_of(&text);
+    assert_eq!((line, field.as_str()), (4, "duration"));
+    assert!(message.contains("expected at most 1e9 steps") && message.contains("= 1e10 steps"), "{message}");
+    // The same limit on --duration, before anything runs.
+    let scene = root().join("scenes/a4_lamb_factors.ron");
+    let (code, _, err) = nekton(&["run", &scene.to_string_lossy(), "--duration", "1e7", "--quiet"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("--duration 10000000: expected at most 1e9 steps"), "{err}");
+}
+
+#[test]
+fn solver_iterations_are_bounded_and_zero_is_not_silently_one() {
+    // 1e9 iterations made one step that never ended (Ctrl-C is read between steps); 0 became 1.
+    for (iterations, shown) in [("1000000000", "got 1000000000"), ("0", "got 0")] {
+        let text = broken("dt: 0.001,", &format!("dt: 0.001,\n    solver: (iterations: {iterations}),"));
+        let (line, _, field, message) = error_of(&text);
+        assert_eq!((line, field.as_str()), (4, "solver.iterations"), "{iterations}");
+        assert!(message.contains("expected 1 to 100 solver iterations") && message.contains(shown), "{message}");
+    }
+    // Through the library, too.
+    let settings = EngineSettings { solver_iterations: 1_000_000_000, ..EngineSettings::default() };
+    match Engine::new(settings) {
+        Err(EngineError::Setting { what: "solver iterations", .. }) => {}
+        other => panic!("expected the setting refused, got {:?}", other.map(|_| "an engine")),
+    }
+    let settings = EngineSettings { dt: 1e-50, ..EngineSettings::default() };
+    assert!(matches!(Engine::new(settings), Err(EngineError::Setting { what: "dt", .. })));
+}
+
+#[test]
+fn a_fin_with_more_strips_than_the_limit_is_refused_before_it_is_built() {
+    // 1e11 strips looped, then asked for terabytes; the chain's fin and the labriform plugin's.
+    let fin = "mass: 0.01, fin: (planform: Rectangle(span: 0.05, chord: 0.05), span_axis: (0.0, 1.0, 0.0), \
+               normal: (0.0, 0.0, 1.0), law: FlatPlate(cn_max: 2.0), strips: 100000000000)),";
+    let text = broken("mass: 0.01),", fin);
+    let (line, _, field, message) = error_of(&text);
+    assert_eq!(line, 13, "the tail link");
+    assert_eq!(field, "robots[fish].params.links[2].fin.strips");
+    assert!(message.contains("expected 1 to 1000 strips, got 100000000000"), "{message}");
+
+    let rower = std::fs::read_to_string(root().join("scenes/p002_labriform_rower.ron")).expect("shipped");
+    let rower = rower.replacen("strips: 10", "strips: 1000000000", 1);
+    let (_, _, field, message) = error_of(&rower);
+    assert_eq!(field, "robots[rower].params.fin.strips");
+    assert!(message.contains("expected 1 to 1000 strips, got 1000000000"), "{message}");
+
+    // A polygon outline of more points than the limit.
+    let points: Vec<String> = (0..1001).map(|i| format!("({}, {})", i as f64 * 1e-4, (i % 2) as f64 * 0.01)).collect();
+    let fin = format!(
+        "mass: 0.01, fin: (planform: Polygon(points: [{}]), span_axis: (0.0, 1.0, 0.0), normal: (0.0, 0.0, 1.0), \
+         law: FlatPlate(cn_max: 2.0))),",
+        points.join(", ")
+    );
+    let (_, _, field, message) = error_of(&broken("mass: 0.01),", &fin));
+    assert_eq!(field, "robots[fish].params.links[2].fin.planform");
+    assert!(message.contains("expected 3 to 1000 polygon points, got 1001"), "{message}");
+}
+
+#[test]
+fn tiny_and_huge_numbers_are_shown_in_exponent_form() {
+    // A semi-axis of 1e-170 (which hung the added-mass quadrature) is refused as below f32's
+    // range, and the message shows it as 1e-170, not as 170 zeros.
+    let text = broken("Sphere(radius: 0.05)", "Sphere(radius: 1e-170)");
+    let (_, _, _, message) = error_of(&text);
+    assert!(message.ends_with("got 1e-170"), "{message}");
+    let (_, _, _, message) = error_of(&broken("mass: 0.5", "mass: -1e300"));
+    assert!(message.ends_with("got -1e300"), "{message}");
+    assert!(BASE.contains("mass: 0.5"));
+}
