@@ -22,6 +22,7 @@ mod paper001;
 mod paper002;
 mod paper003;
 mod paper004;
+mod plugin_params;
 mod plugins;
 mod reactive;
 mod readme;

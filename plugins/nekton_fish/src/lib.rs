@@ -164,6 +164,10 @@ impl Morphology for Fish {
             {
                 c.positive(&format!("pectoral_fins.{field}"), value)?;
             }
+            c.rule(
+                "pectoral_fins.mount",
+                nekton_core::rules::coordinate(DVec3::new(pec.mount.0, pec.mount.1, pec.mount.2)),
+            )?;
             pec.add_to(&mut links, &mut joints, (rho, p.caudal_fin.thickness, p.drag.fin_in_plane), servo);
         }
         Ok(RobotBody::new(links, joints))

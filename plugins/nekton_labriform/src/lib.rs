@@ -134,7 +134,17 @@ impl Morphology for Labriform {
         ] {
             c.positive(&format!("body.{field}"), value)?;
         }
+        // Lamb's prolate-spheroid factors need a body longer than wide (its eccentricity is real).
+        if b.width >= b.length {
+            return Err(c.error(
+                "body.width",
+                format!("expected a width below the length {} m (a prolate spheroid), got {} m", b.length, b.width),
+            ));
+        }
+        c.non_negative("body.yaw_damping", b.yaw_damping)?;
+        c.finite("body.buoyancy_offset", b.buoyancy_offset)?;
         let f = &p.fin;
+        c.rule("fin.mount", nekton_core::rules::coordinate(DVec3::new(f.mount.0, f.mount.1, f.mount.2)))?;
         for (field, value) in [("span", f.span), ("area", f.area), ("mass", f.mass), ("thickness", f.thickness)] {
             c.positive(&format!("fin.{field}"), value)?;
         }
@@ -149,7 +159,7 @@ impl Morphology for Labriform {
             DVec3::new(b.axial_cd, b.normal_cd, b.normal_cd),
             body_shape.projected_areas(),
         );
-        drag.angular = DVec3::new(0.0, 0.0, b.yaw_damping.max(0.0));
+        drag.angular = DVec3::new(0.0, 0.0, b.yaw_damping);
         let body = LinkSpec::new("body", body_shape, b.mass)
             .neutral_in(rho)
             .with_buoyancy_offset(DVec3::new(0.0, 0.0, b.buoyancy_offset))

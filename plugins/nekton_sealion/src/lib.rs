@@ -18,7 +18,7 @@
 
 use glam::DVec3;
 use nekton_core::gait::PdGains;
-use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
+use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec, rules};
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
 use nekton_hydro::{AddedMassMatrices, Shape, added_mass};
@@ -241,24 +241,32 @@ impl Morphology for Sealion {
         let c = ctx.checker(params);
         let bad = |key: &str, what: &str| c.error(key, format!("expected {what}"));
         for (key, s) in [("main_body", &p.main_body), ("head", &p.head), ("pelvis", &p.pelvis)] {
-            let r = v(s.semi_axes);
-            if !(r.is_finite() && r.min_element() > 0.0 && s.mass.is_finite() && s.mass > 0.0 && v(s.cd).is_finite()) {
-                return Err(bad(key, "positive semi-axes and mass, finite drag coefficients"));
+            c.rule(&format!("{key}.semi_axes"), rules::f32_positive_vector(v(s.semi_axes)))?;
+            c.rule(&format!("{key}.mass"), rules::f32_positive(s.mass))?;
+            c.rule(&format!("{key}.cd"), rules::non_negative_vector(v(s.cd)))?;
+            if let Some(added) = s.added_mass {
+                c.rule(&format!("{key}.added_mass"), rules::non_negative_vector(v(added)))?;
             }
         }
         for (key, f) in [("foreflipper", &p.foreflipper), ("hind_flipper", &p.hind_flipper)] {
-            if ![f.length, f.chord, f.thickness, f.mass].iter().all(|x| x.is_finite() && *x > 0.0)
-                || f.added_mass.is_nan()
-                || f.added_mass < 0.0
+            for (field, value) in
+                [("length", f.length), ("chord", f.chord), ("thickness", f.thickness), ("mass", f.mass)]
             {
-                return Err(bad(key, "a positive length, chord, thickness and mass, and an added mass >= 0"));
+                c.rule(&format!("{key}.{field}"), rules::f32_positive(value))?;
             }
-            if let Some(s) = f.segmented
-                && !(s.upper_length > 0.0 && s.upper_length < f.length && s.upper_mass > 0.0 && s.upper_mass < f.mass)
-            {
-                return Err(bad(key, "an upper segment shorter and lighter than the whole flipper"));
+            for (field, value) in [("added_mass", f.added_mass), ("cd_normal", f.cd_normal), ("cd_plane", f.cd_plane)] {
+                c.non_negative(&format!("{key}.{field}"), value)?;
+            }
+            c.rule(&format!("{key}.mount"), rules::coordinate(v(f.mount)))?;
+            if let Some(s) = f.segmented {
+                c.non_negative(&format!("{key}.segmented.hinge_stiffness"), s.hinge_stiffness)?;
+                c.non_negative(&format!("{key}.segmented.hinge_damping"), s.hinge_damping)?;
+                if !(s.upper_length > 0.0 && s.upper_length < f.length && s.upper_mass > 0.0 && s.upper_mass < f.mass) {
+                    return Err(bad(key, "an upper segment shorter and lighter than the whole flipper"));
+                }
             }
         }
+        c.finite("buoyancy_offset", p.buoyancy_offset)?;
         let mut b =
             Builder { rho: ctx.water.density, offset: p.buoyancy_offset, links: Vec::new(), joints: Vec::new() };
         let body = b.segment("main_body", &p.main_body, "general-ellipsoid integrals");

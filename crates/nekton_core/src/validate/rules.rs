@@ -16,6 +16,10 @@ pub const MAX_COORDINATE: f64 = 1.0e4;
 /// and 1000 already resolve a fin's span far below any coefficient's uncertainty.
 pub const MAX_STRIPS: usize = 1000;
 
+/// Most links of one robot: the added-mass solve is dense in the robot's joints (its cost grows
+/// with their cube), and a fish, an eel or a sea lion has tens.
+pub const MAX_LINKS: usize = 1000;
+
 /// Most vertices of a fin's polygon outline (each strip crosses every edge).
 pub const MAX_POLYGON_POINTS: usize = 1000;
 

@@ -86,6 +86,8 @@ impl RobotSpec {
         report.check(&place, "name", rules::name(&self.name));
         if self.links.is_empty() {
             report.add(&place, "links", Problem::NoLinks);
+        } else {
+            report.check(&place, "links", rules::count(self.links.len(), 1, rules::MAX_LINKS, "links"));
         }
         report.check(&place, "position", rules::coordinate(self.position));
         let q = self.rotation;

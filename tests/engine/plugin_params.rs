@@ -1,0 +1,83 @@
+//! Issue 14, plugins' parameters: every number a plugin reads is checked where it is written, with
+//! the located error, before the robot is built. Each case used to run (exit 0 or "diverged")
+//! with the value silently used, clamped or turned into NaN.
+
+use crate::bad_input::error_of;
+use crate::support::root;
+
+/// A shipped scene with one value changed; (field, message) of the error it gives.
+fn broken_scene(path: &str, from: &str, to: &str) -> (String, String) {
+    let text = std::fs::read_to_string(root().join(path)).expect("shipped");
+    assert!(text.contains(from), "{path} contains {from}");
+    let (_, _, field, message) = error_of(&text.replacen(from, to, 1));
+    (field, message)
+}
+
+#[test]
+fn the_rowers_parameters_are_checked_at_their_field() {
+    let rower = "scenes/p002_labriform_rower.ron";
+    // NaN yaw damping was clamped to 0 by max(0.0), a negative one too.
+    for (value, shown) in [("NaN", "got NaN"), ("-1.0", "got -1")] {
+        let (field, message) = broken_scene(rower, "yaw_damping: 1.52e-3", &format!("yaw_damping: {value}"));
+        assert_eq!(field, "robots[rower].params.body.yaw_damping");
+        assert!(message.contains("expected a finite number >= 0") && message.contains(shown), "{message}");
+    }
+    let (field, message) = broken_scene(rower, "mount: (0.04, 0.03, 0.0)", "mount: (NaN, 0.03, 0.0)");
+    assert_eq!(field, "robots[rower].params.fin.mount");
+    assert!(message.contains("expected three finite numbers"), "{message}");
+    // Lamb's prolate factors of a body wider than long are NaN.
+    let (field, message) = broken_scene(rower, "width: 0.06", "width: 0.3");
+    assert_eq!(field, "robots[rower].params.body.width");
+    assert!(message.contains("expected a width below the length 0.185 m"), "{message}");
+}
+
+#[test]
+fn the_sea_lions_parameters_are_checked_at_their_field() {
+    let seal = "scenes/p004_sealion.ron";
+    for (from, to, field, expected) in [
+        (
+            "cd_normal: 1.28, cd_plane: 0.08, mount: (0.1",
+            "cd_normal: -1.28, cd_plane: 0.08, mount: (0.1",
+            "foreflipper.cd_normal",
+            "expected a finite number >= 0, got -1.28",
+        ),
+        (
+            "mount: (0.1, 0.115, -0.03)",
+            "mount: (NaN, 0.115, -0.03)",
+            "foreflipper.mount",
+            "expected three finite numbers",
+        ),
+        ("added_mass: 0.725", "added_mass: NaN", "hind_flipper.added_mass", "got NaN"),
+        (
+            "cd: (0.2, 0.6, 0.6),\n",
+            "cd: (-0.2, 0.6, 0.6),\n",
+            "main_body.cd",
+            "expected three numbers >= 0, got (-0.2, 0.6, 0.6)",
+        ),
+        ("buoyancy_offset: 0.002", "buoyancy_offset: inf", "buoyancy_offset", "expected a finite number, got inf"),
+    ] {
+        let (got, message) = broken_scene(seal, from, to);
+        assert_eq!(got, format!("robots[seamour].params.{field}"));
+        assert!(message.contains(expected), "{field}: {message}");
+    }
+    // The passive hinge's gains of a segmented flipper (the flow-tank rig).
+    let (field, message) =
+        broken_scene("tests/scenes/sealion_flow_tank.ron", "hinge_stiffness: 1e-5", "hinge_stiffness: NaN");
+    assert_eq!(field, "robots[rig].params.foreflipper.segmented.hinge_stiffness");
+    assert!(message.contains("got NaN"), "{message}");
+}
+
+#[test]
+fn the_fishs_pectoral_mount_and_its_link_count_are_checked() {
+    let (field, message) =
+        broken_scene("scenes/p001_bcf_fish.ron", "mount: (0.05, 0.03, 0.0)", "mount: (0.05, inf, 0.0)");
+    assert_eq!(field, "robots[fish001].params.pectoral_fins.mount");
+    assert!(message.contains("expected three finite numbers"), "{message}");
+    // 1001 more segments before the scene's two: head, 1003 segments and the caudal fin, 1005
+    // links, beyond MAX_LINKS.
+    let segment = "(length: 0.01, mass: 0.01, width: 0.01, depth: 0.01), ".repeat(1001);
+    let (field, message) =
+        broken_scene("scenes/p000_three_link_fish.ron", "segments: [", &format!("segments: [{segment}"));
+    assert!(field.starts_with("robots[fish000]"), "{field}");
+    assert!(message.contains("expected 1 to 1000 links, got 1005"), "{message}");
+}
