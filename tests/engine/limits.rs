@@ -95,3 +95,26 @@ fn tiny_and_huge_numbers_are_shown_in_exponent_form() {
     assert!(message.ends_with("got -1e300"), "{message}");
     assert!(BASE.contains("mass: 0.5"));
 }
+
+#[test]
+fn a_gait_or_metric_period_of_fewer_than_ten_steps_is_refused() {
+    let fish = std::fs::read_to_string(root().join("scenes/p000_three_link_fish.ron")).expect("shipped");
+    // 200 Hz at dt 1 ms: 5 steps a period.
+    let text = fish.replacen("frequency: 1.0, fitting", "frequency: 200.0, fitting", 1);
+    let (_, _, field, message) = error_of(&text);
+    assert_eq!(field, "robots[fish000].gait");
+    assert!(message.contains("expected a period of at least 10 steps (dt = 0.001 s), got 0.005 s"), "{message}");
+    // The switch's first gait counts too (p003_combined switches from 1 Hz to 1 Hz).
+    let combined = std::fs::read_to_string(root().join("scenes/p003_combined.ron")).expect("shipped");
+    let from = "from: PhaseLag(amplitude_deg: 60.0, frequency: 1.0,";
+    assert!(combined.contains(from));
+    let (_, _, field, message) =
+        error_of(&combined.replacen(from, "from: PhaseLag(amplitude_deg: 60.0, frequency: 500.0,", 1));
+    assert_eq!(field, "robots[combined].gait");
+    assert!(message.contains("got 0.002 s"), "{message}");
+    // A metric cycle of 5 ms.
+    let text = fish.replacen("metrics: (settling: 20.0)", "metrics: (settling: 20.0, period: 0.005)", 1);
+    let (_, _, field, message) = error_of(&text);
+    assert_eq!(field, "robots[fish000].metrics.period");
+    assert!(message.contains("got 0.005 s"), "{message}");
+}

@@ -104,6 +104,22 @@ impl Gait {
         }
     }
 
+    /// The shortest period among the gait's parts (a switch: of the gaits on both sides; tables:
+    /// of every periodic track), s; `None` if no part is periodic.
+    #[must_use]
+    pub fn shortest_period(&self) -> Option<f64> {
+        let shorter = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        match self {
+            Gait::Weighted(gait, _) => gait.shortest_period(),
+            Gait::Tables(tracks) => tracks.iter().filter_map(|t| t.period).reduce(f64::min),
+            Gait::Switch { from, to, .. } => shorter(from.shortest_period(), to.shortest_period()),
+            other => other.period(),
+        }
+    }
+
     /// The commands of `n` joints at time `t`; called once per step of `dt` (stateful gaits
     /// advance here).
     pub fn commands(&mut self, n: usize, t: f64, dt: f64) -> Vec<JointCommand> {

@@ -11,6 +11,14 @@ pub enum SpawnError {
     /// Two robots share a name.
     #[error("a robot named `{0}` already exists")]
     DuplicateRobot(String),
+    /// A value that does not fit the engine's time step.
+    #[error("{what}: {problem}")]
+    Setting {
+        /// The value.
+        what: &'static str,
+        /// What is wrong with it.
+        problem: crate::Problem,
+    },
     /// Two robots whose output files would collide ([`rules::robot_names_collide`](crate::rules::robot_names_collide)).
     #[error("robot `{name}` cannot share a pool with robot `{other}`: {why}")]
     RobotNamesCollide {

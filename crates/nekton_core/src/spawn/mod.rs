@@ -104,6 +104,16 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     if world.query::<&Robot>().iter(world).any(|r| r.name == spec.name) {
         return Err(SpawnError::DuplicateRobot(spec.name));
     }
+    let dt = world.resource::<crate::water::SimClock>().dt;
+    let periods = [
+        ("gait", spec.gait.as_ref().and_then(Gait::shortest_period)),
+        ("metrics.period", spec.metrics.and_then(|m| m.period)),
+    ];
+    for (what, period) in periods {
+        if let Some(period) = period {
+            crate::rules::period_in_steps(period, dt).map_err(|problem| SpawnError::Setting { what, problem })?;
+        }
+    }
     let collision = world
         .query::<&Robot>()
         .iter(world)

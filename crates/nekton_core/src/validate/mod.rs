@@ -76,6 +76,13 @@ pub enum Problem {
         /// The step, s.
         dt: f64,
     },
+    /// A period shorter than [`rules::MIN_STEPS_PER_PERIOD`] steps.
+    PeriodTooShort {
+        /// The period, s.
+        period: f64,
+        /// The step, s.
+        dt: f64,
+    },
     /// A run of more than [`rules::MAX_STEPS`] steps.
     TooManySteps {
         /// The duration, s.
@@ -196,6 +203,13 @@ impl fmt::Display for Problem {
                     number(*duration)
                 )
             }
+            Problem::PeriodTooShort { period, dt } => write!(
+                f,
+                "expected a period of at least {} steps (dt = {} s), got {} s",
+                rules::MIN_STEPS_PER_PERIOD,
+                number(*dt),
+                number(*period)
+            ),
             Problem::TooManySteps { duration, dt } => write!(
                 f,
                 "expected at most {} steps, got {} s / {} s = {} steps",

@@ -35,6 +35,10 @@ pub const MAX_DT: f64 = 0.1;
 /// them, and the engine's multibodies need one.
 pub const MAX_SOLVER_ITERATIONS: usize = 100;
 
+/// Fewest steps in a gait's period or a metric's cycle: below it a servo tracks a few samples of
+/// the stroke, not the stroke.
+pub const MIN_STEPS_PER_PERIOD: f64 = 10.0;
+
 /// Most steps in one run (`duration / dt`): at the engine's speed about a day of one core.
 pub const MAX_STEPS: f64 = 1.0e9;
 
@@ -143,6 +147,14 @@ pub fn run_steps(duration: f64, dt: f64) -> Result<u64, Problem> {
         return Err(Problem::TooManySteps { duration, dt });
     }
     Ok(steps as u64)
+}
+
+/// A period (a gait's, a metric's cycle) of at least [`MIN_STEPS_PER_PERIOD`] steps of `dt`.
+///
+/// # Errors
+/// [`Problem::PeriodTooShort`].
+pub fn period_in_steps(period: f64, dt: f64) -> Result<f64, Problem> {
+    if period >= MIN_STEPS_PER_PERIOD * dt { Ok(period) } else { Err(Problem::PeriodTooShort { period, dt }) }
 }
 
 /// A finite number.

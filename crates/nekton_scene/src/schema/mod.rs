@@ -99,7 +99,13 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     if file.robots.is_empty() {
         return Err(top.error("robots", "expected at least one robot").unprefixed());
     }
-    let scene = SceneContext { source: &source, registry, water: settings.engine.water, pool: settings.engine.pool };
+    let scene = SceneContext {
+        source: &source,
+        registry,
+        water: settings.engine.water,
+        pool: settings.engine.pool,
+        dt: settings.engine.dt,
+    };
     let mut robots: Vec<RobotSpec> = Vec::new();
     let mut read: Vec<(String, Location)> = Vec::new();
     for raw in &file.robots {

@@ -22,6 +22,8 @@ pub(super) struct SceneContext<'s> {
     pub registry: &'s Registry,
     pub water: Water,
     pub pool: Option<PoolSpec>,
+    /// The time step, s.
+    pub dt: f64,
 }
 
 /// The robot written in `raw`, checked against the robots read before it (name, location).
@@ -71,7 +73,15 @@ pub(super) fn read(
         joints: body.joints.clone(),
         gait,
         loads: read_loads(&entry, &body, &c)?,
-        metrics: entry.metrics.map(|m| MetricSpec { settling: m.settling, period: m.period }),
+        metrics: match entry.metrics {
+            Some(m) => {
+                if let Some(period) = m.period {
+                    c.rule("metrics.period", nekton_core::rules::period_in_steps(period, scene.dt))?;
+                }
+                Some(MetricSpec { settling: m.settling, period: m.period })
+            }
+            None => None,
+        },
         deployment,
     };
     let robot = RobotSource { source, entry: raw, path: &path, params: entry.params };
@@ -226,6 +236,9 @@ fn read_gait(
         }
         None => None,
     };
+    if let Some(period) = parsed.gait.shortest_period() {
+        c.rule("gait", nekton_core::rules::period_in_steps(period, scene.dt))?;
+    }
     Ok((Some(parsed.gait), deployment))
 }
 
