@@ -76,6 +76,13 @@ pub enum Problem {
         /// The step, s.
         dt: f64,
     },
+    /// A shape more slender than [`rules::MAX_ASPECT_RATIO`].
+    TooSlender {
+        /// Its longest half-extent over its shortest.
+        ratio: f64,
+    },
+    /// Principal moments of inertia no body has: one larger than the sum of the other two.
+    InertiaTriangle(DVec3),
     /// A period shorter than [`rules::MIN_STEPS_PER_PERIOD`] steps.
     PeriodTooShort {
         /// The period, s.
@@ -203,6 +210,18 @@ impl fmt::Display for Problem {
                     number(*duration)
                 )
             }
+            Problem::TooSlender { ratio } => write!(
+                f,
+                "expected a shape whose longest half-extent is at most {} times its shortest, got {} times",
+                number(rules::MAX_ASPECT_RATIO),
+                number(*ratio)
+            ),
+            Problem::InertiaTriangle(i) => write!(
+                f,
+                "expected principal moments of inertia none of which exceeds the sum of the other two (a real \
+                 body's), got {}",
+                vector(*i)
+            ),
             Problem::PeriodTooShort { period, dt } => write!(
                 f,
                 "expected a period of at least {} steps (dt = {} s), got {} s",

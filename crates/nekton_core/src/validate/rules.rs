@@ -20,6 +20,11 @@ pub const MAX_STRIPS: usize = 1000;
 /// with their cube), and a fish, an eel or a sea lion has tens.
 pub const MAX_LINKS: usize = 1000;
 
+/// Largest ratio of a shape's longest half-extent to its shortest: the added-mass integrals of an
+/// ellipsoid of 1000 m by 1 um overflow, and a link 1e4 times longer than thick is a line, not a
+/// body (a 1 m eel 0.1 mm thick stays inside).
+pub const MAX_ASPECT_RATIO: f64 = 1.0e4;
+
 /// Most vertices of a fin's polygon outline (each strip crosses every edge).
 pub const MAX_POLYGON_POINTS: usize = 1000;
 
@@ -276,6 +281,39 @@ pub fn wave(wave: &BodyWave) -> Result<(), (&'static str, Problem)> {
 /// # Errors
 /// The field (`radius`, `semi_axes`, ...) and its problem.
 pub fn shape(shape: &Shape) -> Result<(), (&'static str, Problem)> {
+    sizes(shape)?;
+    let h = shape.half_extents();
+    let ratio = h.max_element() / h.min_element();
+    if ratio > MAX_ASPECT_RATIO {
+        let field = match shape {
+            Shape::Sphere { .. } => "radius",
+            Shape::Ellipsoid { .. } => "semi_axes",
+            Shape::Box { .. } => "half_extents",
+            Shape::Cylinder { .. } | Shape::Capsule { .. } => "radius",
+            Shape::Plate { .. } => "thickness",
+        };
+        return Err((field, Problem::TooSlender { ratio }));
+    }
+    Ok(())
+}
+
+/// Principal moments of inertia of a real body: each held by f32, and none larger than the sum of
+/// the other two (the triangle inequality `I_x <= I_y + I_z` and its permutations, equality for a
+/// flat body, with a relative slack of 1e-6 for rounding).
+///
+/// # Errors
+/// What [`f32_positive_vector`] refuses, or [`Problem::InertiaTriangle`].
+pub fn inertia(i: DVec3) -> Result<DVec3, Problem> {
+    f32_positive_vector(i)?;
+    let sum = i.x + i.y + i.z;
+    if i.max_element() > (sum - i.max_element()) * (1.0 + 1e-6) {
+        return Err(Problem::InertiaTriangle(i));
+    }
+    Ok(i)
+}
+
+/// Each size of a shape positive and held by f32 (a capsule at least as long as its caps).
+fn sizes(shape: &Shape) -> Result<(), (&'static str, Problem)> {
     let scalar = |field, value| f32_positive(value).map(|_| ()).map_err(|p| (field, p));
     let vector = |field, value| f32_positive_vector(value).map(|_| ()).map_err(|p| (field, p));
     match *shape {

@@ -278,7 +278,7 @@ fn check_link(link: &LinkSpec, place: &SpecPlace, report: &mut Report<'_>) {
         report.add(place, format!("shape.{field}"), problem);
     }
     report.check(place, "mass", rules::f32_positive(link.mass));
-    report.check(place, "inertia", rules::f32_positive_vector(link.inertia));
+    report.check(place, "inertia", rules::inertia(link.inertia));
     report.check(place, "volume", rules::non_negative(link.volume));
     report.check(place, "buoyancy_offset", rules::coordinate(link.buoyancy_offset));
     report.check(place, "added_mass", rules::non_negative_vector(link.added_mass.translational));
