@@ -11,6 +11,7 @@ mod bad_input;
 mod closed_form;
 mod convergence;
 mod fin_rotation;
+mod fuzz;
 mod geometry;
 mod ideal_fluid;
 mod limits;

@@ -81,3 +81,15 @@ fn the_fishs_pectoral_mount_and_its_link_count_are_checked() {
     assert!(field.starts_with("robots[fish000]"), "{field}");
     assert!(message.contains("expected 1 to 1000 links, got 1005"), "{message}");
 }
+
+#[test]
+fn a_fish_section_too_thin_for_f32_is_refused_before_its_added_mass_is_integrated() {
+    // Found by the fuzzer (tests/engine/fuzz.rs, seed 7, case 352): a head 1e-300 m deep made the
+    // ellipsoid's quadrature run for ever (its panel count was infinite) before any check.
+    let (field, message) = broken_scene("scenes/p000_three_link_fish.ron", "depth: 0.08)", "depth: 1e-300)");
+    assert_eq!(field, "robots[fish000].params.head");
+    assert!(
+        message.contains("expected a number that rapier's f32 holds") && message.contains("got 5e-301"),
+        "{message}"
+    );
+}

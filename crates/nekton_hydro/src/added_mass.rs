@@ -136,7 +136,9 @@ pub fn prolate_spheroid(density: f64, a: f64, b: f64) -> AddedMassMatrices {
 /// composite 8-point Gauss-Legendre on panels of width 1/4 from `s_lo = 1e-10 r_min^2` to
 /// `s_hi = 1e8 r_max^2`, plus both tails in closed form (below `s_lo` the integrand is its value
 /// at 0; above `s_hi` it is `s^(-5/2)`, to first order). Relative error below 1e-12 for axis
-/// ratios up to 1000 (checked by `kappas_sum_to_two`).
+/// ratios up to 1000 (checked by `kappas_sum_to_two`). Semi-axes whose squares leave f64's range
+/// (below about 1e-154 or above 1e154) give NaN, never a loop without end: the engine refuses such
+/// shapes before it asks (`docs/physics.md` 2.4).
 #[must_use]
 pub fn ellipsoid_kappa(r: DVec3) -> DVec3 {
     let r2 = r * r;
@@ -147,7 +149,11 @@ pub fn ellipsoid_kappa(r: DVec3) -> DVec3 {
         DVec3::ONE / (d * root)
     };
     let (s_lo, s_hi) = (1e-10 * r2.min_element(), 1e8 * r2.max_element());
+    if !(s_lo > 0.0 && s_hi.is_finite()) {
+        return DVec3::NAN;
+    }
     let (u_lo, u_hi) = (s_lo.ln(), s_hi.ln());
+    // At most ln(1e18 (r_max/r_min)^2) * 4 panels: about 4000 for the f64 extremes.
     let panels = ((u_hi - u_lo) * 4.0).ceil() as usize;
     let body = gauss_legendre(|u| integrand(u.exp()) * u.exp(), u_lo, u_hi, panels);
     let below = integrand(0.0) * s_lo;
@@ -422,6 +428,13 @@ mod tests {
         assert!((m.rotational.y - 3.769_91e-6).abs() < 1e-11);
         assert_eq!(m.rotational.z, 0.0);
         assert_eq!(flat_plate_oriented(1000.0, 0.04, 0.06, 1.0, Axis::X, Axis::X), None);
+    }
+
+    #[test]
+    fn semi_axes_outside_f64s_squares_give_nan_at_once() {
+        assert!(ellipsoid_kappa(DVec3::new(0.1, 0.02, 5e-301)).is_nan());
+        assert!(ellipsoid_kappa(DVec3::new(1e200, 1.0, 1.0)).is_nan());
+        assert!(ellipsoid(1000.0, DVec3::new(0.1, 0.02, 5e-301)).translational.is_nan());
     }
 
     #[test]

@@ -188,6 +188,10 @@ impl FishParams {
             for (field, value) in [("length", s.length), ("mass", s.mass), ("width", s.width), ("depth", s.depth)] {
                 c.positive(&format!("{path}.{field}"), value)?;
             }
+            // The section's ellipsoid, as the engine holds it (sizes in f32, not too slender),
+            // before its added-mass integrals are taken.
+            let shape = Shape::Ellipsoid { semi_axes: DVec3::new(s.length, s.width, s.depth) * 0.5 };
+            c.rule(path, nekton_core::rules::shape(&shape).map_err(|(_, problem)| problem))?;
         }
         let fin = self.caudal_fin;
         for (field, value) in

@@ -141,6 +141,8 @@ impl Morphology for Labriform {
                 format!("expected a width below the length {} m (a prolate spheroid), got {} m", b.length, b.width),
             ));
         }
+        let body_shape = Shape::Ellipsoid { semi_axes: DVec3::new(0.5 * b.length, 0.5 * b.width, 0.5 * b.width) };
+        c.rule("body", nekton_core::rules::shape(&body_shape).map_err(|(_, problem)| problem))?;
         c.non_negative("body.yaw_damping", b.yaw_damping)?;
         c.finite("body.buoyancy_offset", b.buoyancy_offset)?;
         let f = &p.fin;

@@ -241,7 +241,8 @@ impl Morphology for Sealion {
         let c = ctx.checker(params);
         let bad = |key: &str, what: &str| c.error(key, format!("expected {what}"));
         for (key, s) in [("main_body", &p.main_body), ("head", &p.head), ("pelvis", &p.pelvis)] {
-            c.rule(&format!("{key}.semi_axes"), rules::f32_positive_vector(v(s.semi_axes)))?;
+            let shape = Shape::Ellipsoid { semi_axes: v(s.semi_axes) };
+            c.rule(&format!("{key}.semi_axes"), rules::shape(&shape).map_err(|(_, problem)| problem))?;
             c.rule(&format!("{key}.mass"), rules::f32_positive(s.mass))?;
             c.rule(&format!("{key}.cd"), rules::non_negative_vector(v(s.cd)))?;
             if let Some(added) = s.added_mass {
