@@ -41,3 +41,46 @@ fn principal_inertias_no_body_has_are_refused() {
     // A flat body's equality (I_z = I_x + I_y) is allowed.
     crate::support::scene_text("ok.ron", &broken("mass: 0.5)", "mass: 0.5, inertia: (0.1, 0.2, 0.3))")).expect("flat");
 }
+
+/// The base scene in a 2 x 1 x 1 m pool with walls and a lid, its head (a sphere of 0.05 m) at
+/// `position`; the error of building its engine.
+fn pooled(position: &str) -> String {
+    let text = broken("duration: 1.0,", "duration: 1.0,\n    pool: (size: (2.0, 1.0, 1.0), walls: true, lid: true),")
+        .replacen(
+            "morphology: \"chain\",",
+            &format!("morphology: \"chain\",\n            pose: (position: {position}),"),
+            1,
+        );
+    engine_error(&text)
+}
+
+/// The error of building the engine of a scene that reads, or "" if it builds.
+fn engine_error(text: &str) -> String {
+    let scene = crate::support::scene_text("pool.ron", text).expect("the scene reads");
+    match scene.build_engine() {
+        Ok(_) => String::new(),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn a_robot_starting_through_the_pools_floor_walls_or_lid_is_refused() {
+    // Found by the fuzzer (seed 13, case 14136): mixed_pool's `combined` chain moved to z = 0
+    // left the floor at 3e5 m/s in its first step.
+    let pool = std::fs::read_to_string(crate::support::root().join("scenes/mixed_pool.ron")).expect("shipped");
+    let text = pool.replacen(
+        "pose: (position: (1.0, -0.3, 0.25), yaw_deg: 90.0)",
+        "pose: (position: (1.0, -0.3, 0.0), yaw_deg: 90.0)",
+        1,
+    );
+    let message = engine_error(&text);
+    assert!(message.contains("robots[combined]"), "{message}");
+    assert!(message.contains("link `head` starts 0.0160 m through the floor of the pool"), "{message}");
+    // The head, r = 0.05 m: 0.02 m into the floor, the +x wall and the lid, one at a time.
+    assert!(pooled("(0.0, 0.0, 0.03)").contains("link `head` starts 0.0200 m through the floor"));
+    assert!(pooled("(0.97, 0.0, 0.5)").contains("link `head` starts 0.0200 m through the wall at +x"));
+    assert!(pooled("(0.0, 0.47, 0.5)").contains("link `head` starts 0.0200 m through the wall at +y"));
+    assert!(pooled("(0.0, 0.0, 0.97)").contains("link `head` starts 0.0200 m through the lid"));
+    // Resting on the floor is allowed.
+    assert_eq!(pooled("(0.0, 0.0, 0.05)"), "");
+}

@@ -19,6 +19,20 @@ pub enum SpawnError {
         /// What is wrong with it.
         problem: crate::Problem,
     },
+    /// A link that starts through a face of the pool (with contacts on).
+    #[error(
+        "robot `{robot}`, link `{link}` starts {depth:.4} m through {face} of the pool: move the robot (its pose) into the water"
+    )]
+    OutsidePool {
+        /// The robot.
+        robot: String,
+        /// The link.
+        link: String,
+        /// Which face.
+        face: &'static str,
+        /// How far through it, m.
+        depth: f64,
+    },
     /// Two robots whose output files would collide ([`rules::robot_names_collide`](crate::rules::robot_names_collide)).
     #[error("robot `{name}` cannot share a pool with robot `{other}`: {why}")]
     RobotNamesCollide {

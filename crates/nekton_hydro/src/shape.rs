@@ -140,6 +140,19 @@ impl Shape {
         }
     }
 
+    /// How far the shape reaches from its centre along the unit direction `d` (body frame): its
+    /// support function, `max p . d` over its points, m.
+    #[must_use]
+    pub fn reach(&self, d: DVec3) -> f64 {
+        match *self {
+            Shape::Sphere { radius } => radius,
+            Shape::Ellipsoid { semi_axes } => (semi_axes * d).length(),
+            Shape::Cylinder { radius, length } => 0.5 * length * d.x.abs() + radius * d.y.hypot(d.z),
+            Shape::Capsule { radius, length } => (0.5 * length - radius) * d.x.abs() + radius,
+            Shape::Box { .. } | Shape::Plate { .. } => self.half_extents().dot(d.abs()),
+        }
+    }
+
     /// Length along body x, m.
     #[must_use]
     pub fn length(&self) -> f64 {
@@ -150,6 +163,18 @@ impl Shape {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_shape_reaches_its_support_along_a_direction() {
+        // Capsule 0.2 m long, r = 0.02: its tip along x, its side across.
+        let capsule = Shape::Capsule { radius: 0.02, length: 0.2 };
+        assert!((capsule.reach(DVec3::X) - 0.1).abs() < 1e-15 && (capsule.reach(DVec3::NEG_Z) - 0.02).abs() < 1e-15);
+        // Ellipsoid (0.3, 0.4, 0.1) along (1, 1, 0)/sqrt 2: sqrt((0.09 + 0.16) / 2) = 0.3535534.
+        let d = DVec3::new(1.0, 1.0, 0.0).normalize();
+        assert!((Shape::Ellipsoid { semi_axes: DVec3::new(0.3, 0.4, 0.1) }.reach(d) - 0.353_553_4).abs() < 1e-7);
+        // Box (0.1, 0.2, 0.3) along the same: (0.1 + 0.2) / sqrt 2 = 0.2121320.
+        assert!((Shape::Box { half_extents: DVec3::new(0.1, 0.2, 0.3) }.reach(d) - 0.212_132_0).abs() < 1e-7);
+    }
 
     #[test]
     fn volumes_by_hand() {

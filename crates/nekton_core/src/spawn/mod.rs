@@ -2,12 +2,13 @@
 //! [`spawn_robot`] validates the spec, lays the links out at rest, then builds the links (bodies
 //! and force-model components), the mount, the joints, and the robot's own entity.
 
+mod in_pool;
 mod layout;
 mod spec;
 
 pub use spec::{DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
 
-use crate::bridge::{BodySpec, LinkBody, PhysicsBridge};
+use crate::bridge::{BodySpec, LinkBody, PhysicsBridge, PoolSpec};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 use crate::control::{Deployable, Deployment, Gait, RobotGait};
 use crate::error::SpawnError;
@@ -124,6 +125,11 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     expand_two_axis_joints(&mut spec);
     let spawn_order = world.query::<&Robot>().iter(world).count();
     let poses = rest_poses(&spec);
+    if world.resource::<crate::engine::Contacts>().0
+        && let Some(pool) = world.get_resource::<PoolSpec>()
+    {
+        in_pool::check_inside_pool(&spec, &poses, pool)?;
+    }
     let prescribed = prescribed_motion(&spec, &poses);
     let robot = world.spawn_empty().id();
     let links = spawn_links(world, &spec, &poses, prescribed, &extras, robot);
