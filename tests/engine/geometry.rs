@@ -67,11 +67,10 @@ fn engine_error(text: &str) -> String {
 fn a_robot_starting_through_the_pools_floor_walls_or_lid_is_refused() {
     // Found by the fuzzer (seed 13, case 14136): mixed_pool's `combined` chain moved to z = 0
     // left the floor at 3e5 m/s in its first step.
-    let pool = std::fs::read_to_string(crate::support::root().join("scenes/mixed_pool.ron")).expect("shipped");
-    let text = pool.replacen(
+    let text = crate::support::edited(
+        "scenes/mixed_pool.ron",
         "pose: (position: (1.0, -0.3, 0.25), yaw_deg: 90.0)",
         "pose: (position: (1.0, -0.3, 0.0), yaw_deg: 90.0)",
-        1,
     );
     let message = engine_error(&text);
     assert!(message.contains("robots[combined]"), "{message}");

@@ -4,7 +4,7 @@
 //! by hand), exit 2, before anything is built. Each of these used to hang, abort or run nothing.
 
 use crate::bad_input::{BASE, broken, error_of, nekton};
-use crate::support::root;
+use crate::support::{edited, root};
 use nekton::core::{Engine, EngineError, EngineSettings};
 
 #[test]
@@ -66,8 +66,7 @@ fn a_fin_with_more_strips_than_the_limit_is_refused_before_it_is_built() {
     assert_eq!(field, "robots[fish].params.links[2].fin.strips");
     assert!(message.contains("expected 1 to 1000 strips, got 100000000000"), "{message}");
 
-    let rower = std::fs::read_to_string(root().join("scenes/p002_labriform_rower.ron")).expect("shipped");
-    let rower = rower.replacen("strips: 10", "strips: 1000000000", 1);
+    let rower = edited("scenes/p002_labriform_rower.ron", "strips: 10", "strips: 1000000000");
     let (_, _, field, message) = error_of(&rower);
     assert_eq!(field, "robots[rower].params.fin.strips");
     assert!(message.contains("expected 1 to 1000 strips, got 1000000000"), "{message}");
@@ -98,22 +97,22 @@ fn tiny_and_huge_numbers_are_shown_in_exponent_form() {
 
 #[test]
 fn a_gait_or_metric_period_of_fewer_than_ten_steps_is_refused() {
-    let fish = std::fs::read_to_string(root().join("scenes/p000_three_link_fish.ron")).expect("shipped");
+    let fish = "scenes/p000_three_link_fish.ron";
     // 200 Hz at dt 1 ms: 5 steps a period.
-    let text = fish.replacen("frequency: 1.0, fitting", "frequency: 200.0, fitting", 1);
+    let text = edited(fish, "frequency: 1.0, fitting", "frequency: 200.0, fitting");
     let (_, _, field, message) = error_of(&text);
     assert_eq!(field, "robots[fish000].gait");
     assert!(message.contains("expected a period of at least 10 steps (dt = 0.001 s), got 0.005 s"), "{message}");
     // The switch's first gait counts too (p003_combined switches from 1 Hz to 1 Hz).
-    let combined = std::fs::read_to_string(root().join("scenes/p003_combined.ron")).expect("shipped");
-    let from = "from: PhaseLag(amplitude_deg: 60.0, frequency: 1.0,";
-    assert!(combined.contains(from));
-    let (_, _, field, message) =
-        error_of(&combined.replacen(from, "from: PhaseLag(amplitude_deg: 60.0, frequency: 500.0,", 1));
+    let (_, _, field, message) = error_of(&edited(
+        "scenes/p003_combined.ron",
+        "from: PhaseLag(amplitude_deg: 60.0, frequency: 1.0,",
+        "from: PhaseLag(amplitude_deg: 60.0, frequency: 500.0,",
+    ));
     assert_eq!(field, "robots[combined].gait");
     assert!(message.contains("got 0.002 s"), "{message}");
     // A metric cycle of 5 ms.
-    let text = fish.replacen("metrics: (settling: 20.0)", "metrics: (settling: 20.0, period: 0.005)", 1);
+    let text = edited(fish, "metrics: (settling: 20.0)", "metrics: (settling: 20.0, period: 0.005)");
     let (_, _, field, message) = error_of(&text);
     assert_eq!(field, "robots[fish000].metrics.period");
     assert!(message.contains("got 0.005 s"), "{message}");

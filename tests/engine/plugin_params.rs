@@ -3,13 +3,11 @@
 //! with the value silently used, clamped or turned into NaN.
 
 use crate::bad_input::error_of;
-use crate::support::root;
+use crate::support::edited;
 
 /// A shipped scene with one value changed; (field, message) of the error it gives.
 fn broken_scene(path: &str, from: &str, to: &str) -> (String, String) {
-    let text = std::fs::read_to_string(root().join(path)).expect("shipped");
-    assert!(text.contains(from), "{path} contains {from}");
-    let (_, _, field, message) = error_of(&text.replacen(from, to, 1));
+    let (_, _, field, message) = error_of(&edited(path, from, to));
     (field, message)
 }
 

@@ -20,6 +20,18 @@ pub fn scene_text(name: &str, text: &str) -> Result<LoadedScene, SceneError> {
     load_scene_str(SceneSource::new(name, text), &nekton::registry())
 }
 
+/// A repository file's text.
+pub fn text(path: &str) -> String {
+    std::fs::read_to_string(root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// A repository file's text with the first `from` replaced by `to` (which must be there).
+pub fn edited(path: &str, from: &str, to: &str) -> String {
+    let text = text(path);
+    assert!(text.contains(from), "{path} contains {from}");
+    text.replacen(from, to, 1)
+}
+
 /// An engine for a scene file.
 pub fn engine(path: &str) -> Engine {
     scene(path).build_engine().unwrap_or_else(|e| panic!("{path} should build: {e}"))
