@@ -235,3 +235,32 @@ fn a_plugin_built_link_is_named_by_its_name() {
     assert!(error.starts_with(&format!("fish.ron:{line}:17: robots[fish000].links[head].buoyancy_offset:")), "{error}");
     assert!(error.contains("within 10000 m"), "{error}");
 }
+
+#[test]
+fn every_error_of_a_scene_is_reported_at_once() {
+    // Issue 14: two errors in one robot that its validator finds (an unsafe name, an inertia no
+    // body has) and one in a second robot (an unsafe name of its own). A robot with errors is not
+    // compared with the robots after it (its name may be the error).
+    let text = broken("name: \"head\"", "name: \"head/x\"")
+        .replacen("parent: \"head\"", "parent: \"head/x\"", 1)
+        .replacen("mass: 0.1)", "mass: 0.1, inertia: (1.0, 0.1, 0.1))", 1);
+    let end = text.find("    ],\n)").expect("end of robots");
+    let second = BASE[BASE.find("        (\n            name").expect("block")..BASE.find("    ],\n)").expect("end")]
+        .replacen("name: \"fish\"", "name: \"x/y\"", 1);
+    let text = format!("{}{}{}", &text[..end], second, &text[end..]);
+    let error = scene_text("bad.ron", &text).map(|_| ()).expect_err("rejected");
+    let shown = error.to_string();
+    let lines: Vec<&str> = shown.lines().collect();
+    assert_eq!(lines.len(), 3, "{shown}");
+    assert!(lines[0].starts_with("bad.ron:11:22: robots[fish].params.links[0].name"), "{shown}");
+    assert!(lines[1].starts_with("error: bad.ron:12:") && lines[1].contains("links[1].inertia"), "{shown}");
+    assert!(lines[2].starts_with("error: bad.ron:22:13: robots[x/y].name"), "{shown}");
+    assert_eq!(error.location().map(|l| (l.line, l.col)), Some((11, 22)), "the first error's place");
+    // The binary prints each with `error: ` and exits 2.
+    let path = std::env::temp_dir().join(format!("nekton-many-{}.ron", std::process::id()));
+    std::fs::write(&path, &text).expect("written");
+    let (code, _, err) = nekton(&["check", &path.to_string_lossy()]);
+    assert_eq!(code, Some(2));
+    assert_eq!(err.lines().filter(|l| l.starts_with("error: ")).count(), 3, "{err}");
+    std::fs::remove_file(&path).ok();
+}

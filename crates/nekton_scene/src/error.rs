@@ -50,6 +50,10 @@ pub enum SceneError {
         /// What was expected and what was found.
         message: String,
     },
+    /// Several errors, in file order: every robot's, and every value a robot's validator refused
+    /// (shown one per line, each line after the first with its own `error: `).
+    #[error("{}", .0.iter().map(ToString::to_string).collect::<Vec<_>>().join("\nerror: "))]
+    Many(Vec<SceneError>),
 }
 
 impl SceneError {
@@ -59,6 +63,23 @@ impl SceneError {
         match self {
             SceneError::Io { .. } => None,
             SceneError::Syntax { location, .. } | SceneError::Invalid { location, .. } => Some(location),
+            SceneError::Many(errors) => errors.first().and_then(SceneError::location),
+        }
+    }
+
+    /// One error for `errors`: the error itself when there is one, [`SceneError::Many`] when
+    /// there are more (`errors` must not be empty).
+    #[must_use]
+    pub fn from_all(mut errors: Vec<SceneError>) -> Self {
+        if errors.len() == 1 { errors.remove(0) } else { SceneError::Many(errors) }
+    }
+
+    /// The errors this stands for: itself, or each of [`SceneError::Many`]'s.
+    #[must_use]
+    pub fn into_all(self) -> Vec<SceneError> {
+        match self {
+            SceneError::Many(errors) => errors,
+            other => vec![other],
         }
     }
 }

@@ -277,8 +277,12 @@ fn check_link(link: &LinkSpec, place: &SpecPlace, report: &mut Report<'_>) {
     if let Err((field, problem)) = rules::shape(&link.shape) {
         report.add(place, format!("shape.{field}"), problem);
     }
+    let mass_ok = rules::f32_positive(link.mass).is_ok();
     report.check(place, "mass", rules::f32_positive(link.mass));
-    report.check(place, "inertia", rules::inertia(link.inertia));
+    // An inertia worked out from a bad mass is bad too: only the mass is reported then.
+    if mass_ok {
+        report.check(place, "inertia", rules::inertia(link.inertia));
+    }
     report.check(place, "volume", rules::non_negative(link.volume));
     report.check(place, "buoyancy_offset", rules::coordinate(link.buoyancy_offset));
     report.check(place, "added_mass", rules::non_negative_vector(link.added_mass.translational));

@@ -108,10 +108,19 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     };
     let mut robots: Vec<RobotSpec> = Vec::new();
     let mut read: Vec<(String, Location)> = Vec::new();
+    // Every robot is read, so that one check reports every robot's errors.
+    let mut errors: Vec<SceneError> = Vec::new();
     for raw in &file.robots {
-        let spec = robot::read(raw, &scene, &read)?;
-        read.push((spec.name.clone(), source.location_of(raw)));
-        robots.push(spec);
+        match robot::read(raw, &scene, &read) {
+            Ok(spec) => {
+                read.push((spec.name.clone(), source.location_of(raw)));
+                robots.push(spec);
+            }
+            Err(e) => errors.extend(e.into_all()),
+        }
+    }
+    if !errors.is_empty() {
+        return Err(SceneError::from_all(errors));
     }
     Ok(LoadedScene {
         source: source.clone(),

@@ -86,7 +86,7 @@ pub(super) fn read(
     };
     let robot = RobotSource { source, entry: raw, path: &path, params: entry.params };
     if let Err(errors) = spec.validate() {
-        return Err(locate(&errors[0], &robot, &body));
+        return Err(SceneError::from_all(errors.iter().map(|e| locate(e, &robot, &body)).collect()));
     }
     if let Some(pool) = &scene.pool
         && !pool.contains(position)
