@@ -117,3 +117,22 @@ fn a_gait_or_metric_period_of_fewer_than_ten_steps_is_refused() {
     assert_eq!(field, "robots[fish000].metrics.period");
     assert!(message.contains("got 0.005 s"), "{message}");
 }
+
+#[test]
+fn a_recording_faster_than_the_step_or_larger_than_the_sample_limit_is_refused() {
+    // 5 kHz at dt 1 ms used to be every step, silently.
+    let (line, col, field, message) = error_of(&broken("duration: 1.0,", "duration: 1.0,\n    record_hz: 5000.0,"));
+    assert_eq!((line, col, field.as_str()), (5, 5, "record_hz"));
+    assert!(message.contains("expected at most one sample a step (1000 Hz at dt = 0.001 s), got 5000 Hz"), "{message}");
+    let scene = root().join("scenes/a4_lamb_factors.ron");
+    let scene = scene.to_string_lossy();
+    let (code, _, err) = nekton(&["run", &scene, "--record-hz", "5000", "--quiet"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("--record-hz 5000: expected at most one sample a step"), "{err}");
+    // 1e5 s at 1 ms, every step into a CSV: 1e8 + 1 samples (it would be some 20 GB a robot).
+    let out = std::env::temp_dir().join(format!("nekton-samples-{}", std::process::id()));
+    let (code, _, err) = nekton(&["run", &scene, "--duration", "100000", "--csv", &out.to_string_lossy(), "--quiet"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("expected at most 100000000 recorded samples, got 100000001"), "{err}");
+    assert!(!out.exists(), "nothing written");
+}

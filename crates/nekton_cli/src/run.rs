@@ -94,19 +94,23 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         Some(d) => d,
         None => scene.duration,
     };
-    let record_hz = match args.record_hz.or(scene.record_hz) {
-        Some(hz) if !(hz.is_finite() && hz > 0.0) => {
-            return Err(bad(anyhow::anyhow!("--record-hz must be a positive rate, got {hz}")));
-        }
-        Some(hz) => Some(hz),
-        None => args.sink().map(|_| VIEWING_HZ),
-    };
     let dt = scene.settings.dt;
+    if let Some(hz) = args.record_hz {
+        nekton_core::rules::record_rate(hz, dt)
+            .map_err(|problem| bad(anyhow::anyhow!("--record-hz {hz}: {problem}")))?;
+    }
+    // The viewer's default rate, at most one sample a step.
+    let record_hz = args.record_hz.or(scene.record_hz).or_else(|| args.sink().map(|_| VIEWING_HZ.min(1.0 / dt)));
     if args.duration.is_some() {
         nekton_core::rules::run_steps(duration, dt)
             .map_err(|problem| bad(anyhow::anyhow!("--duration {duration}: {problem}")))?;
     }
     let record_every = record_every(record_hz, dt);
+    if args.csv.is_some() || args.sink().is_some() {
+        let steps = (duration / dt).round() as u64;
+        nekton_core::rules::recorded_samples(steps, record_every)
+            .map_err(|problem| bad(anyhow::anyhow!("recording {duration} s: {problem}")))?;
+    }
     let mut engine = scene.build_engine().map_err(|e| bad(e.into()))?;
     let mut csv = match &args.csv {
         Some(dir) => Some(CsvRecorder::create(dir, &engine, args.forces).map_err(|e| (e.into(), EXIT_BAD_INPUT))?),

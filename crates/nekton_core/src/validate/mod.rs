@@ -83,6 +83,18 @@ pub enum Problem {
     },
     /// Principal moments of inertia no body has: one larger than the sum of the other two.
     InertiaTriangle(DVec3),
+    /// A recording rate above the step rate `1 / dt`.
+    FasterThanTheStep {
+        /// The rate asked, Hz.
+        hz: f64,
+        /// The step, s.
+        dt: f64,
+    },
+    /// A recording of more than [`rules::MAX_SAMPLES`] samples.
+    TooManySamples {
+        /// The samples it would take.
+        samples: u64,
+    },
     /// A period shorter than [`rules::MIN_STEPS_PER_PERIOD`] steps.
     PeriodTooShort {
         /// The period, s.
@@ -221,6 +233,18 @@ impl fmt::Display for Problem {
                 "expected principal moments of inertia none of which exceeds the sum of the other two (a real \
                  body's), got {}",
                 vector(*i)
+            ),
+            Problem::FasterThanTheStep { hz, dt } => write!(
+                f,
+                "expected at most one sample a step ({} Hz at dt = {} s), got {} Hz",
+                number(1.0 / dt),
+                number(*dt),
+                number(*hz)
+            ),
+            Problem::TooManySamples { samples } => write!(
+                f,
+                "expected at most {} recorded samples, got {samples}: record less often (record_hz, --record-hz) or for less time",
+                number(rules::MAX_SAMPLES)
             ),
             Problem::PeriodTooShort { period, dt } => write!(
                 f,

@@ -47,6 +47,10 @@ pub const MIN_STEPS_PER_PERIOD: f64 = 10.0;
 /// Most steps in one run (`duration / dt`): at the engine's speed about a day of one core.
 pub const MAX_STEPS: f64 = 1.0e9;
 
+/// Most samples one run records (CSV rows per robot, Rerun samples): 1e8 rows of a robot's CSV
+/// are already some 20 GB.
+pub const MAX_SAMPLES: f64 = 1.0e8;
+
 /// Longest name of a robot, link or joint, in bytes.
 pub const MAX_NAME_LENGTH: usize = 64;
 
@@ -160,6 +164,25 @@ pub fn run_steps(duration: f64, dt: f64) -> Result<u64, Problem> {
 /// [`Problem::PeriodTooShort`].
 pub fn period_in_steps(period: f64, dt: f64) -> Result<f64, Problem> {
     if period >= MIN_STEPS_PER_PERIOD * dt { Ok(period) } else { Err(Problem::PeriodTooShort { period, dt }) }
+}
+
+/// A recording rate the step can give: positive and at most one sample a step (`hz dt <= 1`).
+///
+/// # Errors
+/// [`Problem::NotPositive`] or [`Problem::FasterThanTheStep`].
+pub fn record_rate(hz: f64, dt: f64) -> Result<f64, Problem> {
+    positive(hz)?;
+    if hz * dt > 1.0 + 1e-9 { Err(Problem::FasterThanTheStep { hz, dt }) } else { Ok(hz) }
+}
+
+/// The samples a run of `steps` steps records every `every` steps (the first included): at most
+/// [`MAX_SAMPLES`].
+///
+/// # Errors
+/// [`Problem::TooManySamples`].
+pub fn recorded_samples(steps: u64, every: u64) -> Result<u64, Problem> {
+    let samples = steps / every.max(1) + 1;
+    if samples as f64 > MAX_SAMPLES { Err(Problem::TooManySamples { samples }) } else { Ok(samples) }
 }
 
 /// A finite number.

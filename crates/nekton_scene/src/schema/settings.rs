@@ -47,7 +47,7 @@ pub(super) fn read(file: &SceneFile<'_>, top: &Checker<'_>, water: &Checker<'_>)
     let duration = field(top.positive("duration", file.duration))?;
     top.rule("duration", rules::run_steps(duration, dt)).map_err(SceneError::unprefixed)?;
     let record_hz = match file.record_hz {
-        Some(hz) => Some(field(top.positive("record_hz", hz))?),
+        Some(hz) => Some(top.rule("record_hz", rules::record_rate(hz, dt)).map_err(SceneError::unprefixed)?),
         None => None,
     };
     Ok(Settings { engine, duration, record_hz })
