@@ -141,8 +141,8 @@ impl Engine {
     /// An empty pool with the force models and controllers of `extensions` (the built-ins and
     /// the plugins').
     pub fn with_extensions(settings: EngineSettings, extensions: &Extensions) -> Result<Self, EngineError> {
+        crate::rules::time_step(settings.dt).map_err(|problem| EngineError::Setting { what: "dt", problem })?;
         for (what, value) in [
-            ("dt", settings.dt),
             ("water density", settings.water.density),
             ("max speed", settings.max_speed),
             ("max angular speed", settings.max_angular_speed),
@@ -151,7 +151,6 @@ impl Engine {
                 return Err(EngineError::NotPositive { what, value });
             }
         }
-        crate::rules::time_step(settings.dt).map_err(|problem| EngineError::Setting { what: "dt", problem })?;
         crate::rules::solver_iterations(settings.solver_iterations)
             .map_err(|problem| EngineError::Setting { what: "solver iterations", problem })?;
         let mut world = World::new();
