@@ -33,3 +33,4 @@ mod run_library;
 mod scenery;
 mod strip_coupling;
 mod swimmer;
+mod towing;

@@ -76,6 +76,15 @@ pub fn summary_table(summaries: &[RobotSummary], time: f64) -> String {
             s.body_length
         ));
     }
+    for s in summaries {
+        if let Some(tow) = s.tow_force {
+            line(format_args!(
+                "{}: tow force {tow:.4e} N (the carriage's mean force along the heading: > 0 pulls the robot, \
+                 < 0 holds it back, its thrust exceeding its drag)",
+                s.name
+            ));
+        }
+    }
     line(format_args!(
         "U: mean forward speed over whole gait cycles after settling (or distance / time without a gait); \
          St = f A_pp / U; A/L: tail peak-to-peak over body length; P+: mean positive servo power; E+: positive work per metre"

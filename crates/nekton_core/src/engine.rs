@@ -315,6 +315,14 @@ impl Engine {
         })
     }
 
+    /// The carriage of a towed robot (`mount: Towed`): its targets and the force it applied over
+    /// the last step.
+    #[must_use]
+    pub fn carriage(&self, robot: &str) -> Option<crate::towing::Carriage> {
+        let robot = self.find_robot(robot)?;
+        self.world.get::<crate::towing::Carriage>(robot.root).copied()
+    }
+
     fn find_robot(&self, name: &str) -> Option<&Robot> {
         self.robots_in_order().map(|(_, r)| r).find(|r| r.name == name)
     }

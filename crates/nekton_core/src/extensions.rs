@@ -85,6 +85,7 @@ impl Extensions {
         debug_assert_eq!(ext.models.find("fluid"), Some(ForceModelId::FLUID));
         ext.add_control_system(control::drive_gaits);
         ext.add_control_system(control::deploy_links);
+        ext.add_control_system(crate::towing::drive_towing);
         ext.add_hydro_system(hydro::compute_weight);
         ext.add_hydro_system(hydro::compute_buoyancy);
         ext.add_hydro_system(hydro::compute_drag);

@@ -17,6 +17,7 @@ mod measure;
 mod prescribed;
 mod schedule;
 mod spawn;
+mod towing;
 mod validate;
 mod water;
 
@@ -35,6 +36,7 @@ pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSumm
 pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;
 pub use spawn::{DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use towing::{Carriage, CarriageGains, Towing, WaveJoint};
 pub use validate::{Problem, SpecError, SpecPlace, rules};
 pub use water::{SimClock, Water};
 

@@ -7,6 +7,7 @@
 //! `tau qd` and its positive and net work.
 
 use crate::components::{JointState, LinkState, Robot};
+use crate::towing::Carriage;
 use crate::water::SimClock;
 use bevy_ecs::prelude::{Component, Entity, Query, Res};
 use glam::DVec3;
@@ -47,6 +48,8 @@ pub struct CycleRecord {
     pub positive_work: f64,
     /// Net work of the robot's servos over the cycle, J.
     pub net_work: f64,
+    /// Impulse of a towed robot's tow force over the cycle, N s (0 for a robot not towed).
+    pub tow_impulse: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,12 +63,13 @@ struct OpenCycle {
     samples: u64,
     positive_work: f64,
     net_work: f64,
+    tow_impulse: f64,
 }
 
 impl OpenCycle {
     /// A cycle opening at `start` with the root at `position`, the tail at `lateral` across the
-    /// heading, the root's `speed`, and the robot's work so far.
-    fn new(start: f64, position: DVec3, lateral: f64, speed: f64, work: (f64, f64)) -> Self {
+    /// heading, the root's `speed`, and the robot's work and tow impulse so far.
+    fn new(start: f64, position: DVec3, lateral: f64, speed: f64, work: (f64, f64, f64)) -> Self {
         Self {
             start,
             position,
@@ -76,6 +80,7 @@ impl OpenCycle {
             samples: 0,
             positive_work: work.0,
             net_work: work.1,
+            tow_impulse: work.2,
         }
     }
 }
@@ -104,6 +109,8 @@ pub struct RobotMetrics {
     pub positive_work: f64,
     /// Net work of every servo of the robot so far, J.
     pub net_work: f64,
+    /// Impulse of the tow force so far, N s: `Some` for a towed robot.
+    pub tow_impulse: Option<f64>,
     /// Whole cycles after settling.
     pub cycles: Vec<CycleRecord>,
     open: Option<OpenCycle>,
@@ -138,6 +145,7 @@ impl RobotMetrics {
             tail,
             positive_work: 0.0,
             net_work: 0.0,
+            tow_impulse: None,
             cycles: Vec::new(),
             open: None,
         }
@@ -158,7 +166,7 @@ impl RobotMetrics {
         // settling time (at the start position when there is no settling).
         let (first_start, first_position) =
             if self.spec.settling < 0.5 * dt { (0.0, self.start) } else { (t, position) };
-        let work = (self.positive_work, self.net_work);
+        let work = (self.positive_work, self.net_work, self.tow_impulse.unwrap_or(0.0));
         let open = self.open.get_or_insert(OpenCycle::new(first_start, first_position, lateral, speed, work));
         open.tail_min = open.tail_min.min(lateral);
         open.tail_max = open.tail_max.max(lateral);
@@ -184,8 +192,9 @@ impl RobotMetrics {
                 tail_excursion: open.tail_max - open.tail_min,
                 positive_work: self.positive_work - open.positive_work,
                 net_work: self.net_work - open.net_work,
+                tow_impulse: work.2 - open.tow_impulse,
             });
-            self.open = Some(OpenCycle::new(end, position, lateral, speed, (self.positive_work, self.net_work)));
+            self.open = Some(OpenCycle::new(end, position, lateral, speed, work));
         }
     }
 }
@@ -220,6 +229,10 @@ pub struct RobotSummary {
     pub max_speed: f64,
     /// Rest body length, m.
     pub body_length: f64,
+    /// A towed robot's mean tow force over the counted cycles (or the run), N: the carriage's
+    /// force along the heading, positive when it pulls the robot forward (net drag), negative
+    /// when it holds it back (net thrust). `None` for a robot not towed.
+    pub tow_force: Option<f64>,
 }
 
 impl RobotMetrics {
@@ -228,12 +241,14 @@ impl RobotMetrics {
     pub fn summary(&self, robot: &Robot, time: f64) -> RobotSummary {
         let distance = (self.position - self.start).dot(self.heading);
         let n = self.cycles.len();
-        let (forward_speed, span, work, travelled) = if n > 0 {
+        let (forward_speed, span, work, travelled, tow_impulse) = if n > 0 {
             let span: f64 = self.cycles.iter().map(|c| c.end - c.start).sum();
             let surge: f64 = self.cycles.iter().map(|c| c.surge).sum();
-            (surge / span, span, self.cycles.iter().map(|c| c.positive_work).sum::<f64>(), surge)
+            let work = self.cycles.iter().map(|c| c.positive_work).sum::<f64>();
+            let tow = self.tow_impulse.map(|_| self.cycles.iter().map(|c| c.tow_impulse).sum::<f64>());
+            (surge / span, span, work, surge, tow)
         } else {
-            (if time > 0.0 { distance / time } else { 0.0 }, time, self.positive_work, distance)
+            (if time > 0.0 { distance / time } else { 0.0 }, time, self.positive_work, distance, self.tow_impulse)
         };
         let excursion = (n > 0).then(|| self.cycles.iter().map(|c| c.tail_excursion).sum::<f64>() / n as f64);
         let strouhal = match (self.spec.period, excursion) {
@@ -254,6 +269,7 @@ impl RobotMetrics {
             path_length: self.path_length,
             max_speed: self.max_speed,
             body_length: robot.body_length,
+            tow_force: tow_impulse.map(|impulse| if span > 0.0 { impulse / span } else { 0.0 }),
         }
     }
 }
@@ -268,12 +284,14 @@ pub fn accumulate_joint_work(clock: Res<SimClock>, mut joints: Query<(&JointStat
     }
 }
 
-/// Measure: the root's position, path and top speed, the robot's servo work, and its cycles.
+/// Measure: the root's position, path and top speed, the robot's servo work and tow impulse,
+/// and its cycles.
 pub fn accumulate_metrics(
     clock: Res<SimClock>,
     mut robots: Query<(&Robot, &mut RobotMetrics)>,
     links: Query<&LinkState>,
     joints: Query<&JointMetrics>,
+    carriages: Query<&Carriage>,
 ) {
     let (t, dt) = (clock.time(), clock.dt);
     for (robot, mut metrics) in &mut robots {
@@ -285,6 +303,9 @@ pub fn accumulate_metrics(
             .fold((0.0, 0.0), |(p, n), m| (p + m.positive_work, n + m.net_work));
         metrics.positive_work = positive;
         metrics.net_work = net;
+        if let Ok(carriage) = carriages.get(robot.root) {
+            metrics.tow_impulse = Some(metrics.tow_impulse.unwrap_or(0.0) + carriage.tow_force() * dt);
+        }
         let (tail_link, tail_point) = metrics.tail;
         let tail =
             links.get(tail_link).map_or(root.position_f64(), |s| s.position_f64() + s.rotation_f64() * tail_point);

@@ -56,10 +56,7 @@ impl PrescribedMotion {
     pub fn state(&self, xi: f64, t: f64) -> PrescribedState {
         let (heading, lateral, up) = (self.rotation * DVec3::X, self.rotation * DVec3::Y, self.rotation * DVec3::Z);
         let w = self.wave.at(xi, t);
-        let slope2 = 1.0 + w.h_x * w.h_x;
-        let psi = (-w.h_x).atan();
-        let psi_rate = -w.h_xt / slope2;
-        let psi_acceleration = -w.h_xtt / slope2 + 2.0 * w.h_x * w.h_xt * w.h_xt / (slope2 * slope2);
+        let (psi, psi_rate, psi_acceleration) = (w.tangent_angle(), w.tangent_rate(), w.tangent_acceleration());
         PrescribedState {
             position: self.nose + heading * (self.speed * t - xi) + lateral * w.h,
             rotation: DQuat::from_axis_angle(up, psi) * self.rotation,

@@ -51,7 +51,9 @@ pub(crate) fn build_schedule(extensions: &Extensions) -> Schedule {
             .chain(),
     );
     extensions.install(&mut schedule);
-    schedule.add_systems((control::clear_wrenches, bridge::push_servos).chain().in_set(StepSet::Actuate));
+    schedule.add_systems(
+        (control::clear_wrenches, bridge::push_servos, bridge::push_carriages).chain().in_set(StepSet::Actuate),
+    );
     schedule.add_systems(
         (bridge::push_wrenches, bridge::drive_prescribed, bridge::step_physics).chain().in_set(StepSet::Step),
     );
@@ -61,6 +63,7 @@ pub(crate) fn build_schedule(extensions: &Extensions) -> Schedule {
             bridge::write_back_link_states,
             prescribed::write_back_prescribed,
             bridge::write_back_joint_states,
+            bridge::write_back_carriages,
             bridge::log_contacts,
             bridge::detect_divergence,
         )

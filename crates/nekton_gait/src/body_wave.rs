@@ -40,6 +40,29 @@ pub struct WaveState {
     pub h_xtt: f64,
 }
 
+impl WaveState {
+    /// The turn `psi = atan(-dh/dxi)` of the body's tangent from the heading, rad: the angle of a
+    /// link that lies along the wave pointing head-ward (`xi` runs tail-ward, so the slope seen
+    /// from the heading is `-dh/dxi`), positive toward the lateral axis.
+    #[must_use]
+    pub fn tangent_angle(&self) -> f64 {
+        (-self.h_x).atan()
+    }
+
+    /// `d psi / dt = -h_xt / (1 + h_x^2)`, rad/s.
+    #[must_use]
+    pub fn tangent_rate(&self) -> f64 {
+        -self.h_xt / (1.0 + self.h_x * self.h_x)
+    }
+
+    /// `d2 psi / dt2 = -h_xtt / (1 + h_x^2) + 2 h_x h_xt^2 / (1 + h_x^2)^2`, rad/s^2.
+    #[must_use]
+    pub fn tangent_acceleration(&self) -> f64 {
+        let slope2 = 1.0 + self.h_x * self.h_x;
+        -self.h_xtt / slope2 + 2.0 * self.h_x * self.h_xt * self.h_xt / (slope2 * slope2)
+    }
+}
+
 impl BodyWave {
     /// Wavenumber `k`, 1/m.
     #[must_use]

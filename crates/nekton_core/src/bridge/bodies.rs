@@ -167,11 +167,71 @@ impl PhysicsBridge {
             .ok_or_else(|| SpawnError::JointRejected { joint: name.to_owned() })
     }
 
+    /// Sets joints of a multibody in motion: each entry is a joint's child body, its free
+    /// coordinates (from the rest layout, where all are zero) and their rates, in rapier's order
+    /// (linear before angular); the link bodies are moved to match (read them back with
+    /// [`link_state`](Self::link_state)).
+    pub fn set_joint_motion(&mut self, joints: &[(RigidBodyHandle, Vec<f64>, Vec<f64>)]) {
+        let PhysicsWorld { bodies, multibody_joints, .. } = &mut self.world;
+        let mut moved = Vec::new();
+        for (handle, coordinates, rates) in joints {
+            let Some(link) = multibody_joints.rigid_body_link(*handle).copied() else { continue };
+            let Some(multibody) = multibody_joints.get_multibody_mut(link.multibody) else { continue };
+            let Some(dof) = multibody.link(link.id).map(|l| l.assembly_id()) else { continue };
+            let displacement: Vec<f32> = coordinates.iter().map(|&q| q as f32).collect();
+            if let Some(mb_link) = multibody.link_mut(link.id) {
+                mb_link.joint.apply_displacement(&displacement);
+            }
+            let mut velocity = multibody.generalized_velocity_mut();
+            for (i, &rate) in rates.iter().enumerate() {
+                velocity[dof + i] = rate as f32;
+            }
+            if !moved.contains(&link.multibody) {
+                moved.push(link.multibody);
+            }
+        }
+        for handle in moved {
+            if let Some(multibody) = multibody_joints.get_multibody_mut(handle) {
+                multibody.forward_kinematics(bodies, false);
+                multibody.update_rigid_bodies(bodies, true);
+            }
+        }
+    }
+
+    /// A body's pose and velocity as rapier holds them: position, orientation, velocity and
+    /// angular velocity (for a multibody link, its body Jacobian times the generalized velocity).
+    #[must_use]
+    pub fn link_state(&self, handle: RigidBodyHandle) -> Option<(Vec3, glam::Quat, Vec3, Vec3)> {
+        let rb = self.world.bodies.get(handle)?;
+        let (v, w) = link_velocity(&self.world, handle, rb);
+        Some((rb.translation(), *rb.rotation(), v, w))
+    }
+
     /// Mass and principal inertia rapier holds for a body (what the engine built).
     #[must_use]
     pub fn mass_properties(&self, handle: RigidBodyHandle) -> Option<(f64, DVec3)> {
         let body = self.world.bodies.get(handle)?;
         let props = body.mass_properties().local_mprops;
         Some((props.mass() as f64, props.principal_inertia().as_dvec3()))
+    }
+}
+
+/// A body's velocity and angular velocity: for a multibody link `J qd`, its body Jacobian (at the
+/// current pose) times the multibody's generalized velocity, since rapier leaves the link bodies'
+/// own velocities at their start-of-step values after its last substep; otherwise the body's.
+pub(crate) fn link_velocity(
+    world: &PhysicsWorld,
+    handle: RigidBodyHandle,
+    rb: &rapier3d::prelude::RigidBody,
+) -> (Vec3, Vec3) {
+    match world.multibody_joints.rigid_body_link(handle) {
+        Some(link) => {
+            let multibody = world.multibody_joints.get_multibody(link.multibody).expect("the link's multibody");
+            let (j, qd) = (multibody.body_jacobian(link.id), multibody.generalized_velocity());
+            let n = qd.len().min(j.ncols());
+            let row = |r: usize| (0..n).map(|c| j[(r, c)] * qd[c]).sum::<f32>();
+            (Vec3::new(row(0), row(1), row(2)), Vec3::new(row(3), row(4), row(5)))
+        }
+        None => (rb.linvel(), rb.angvel()),
     }
 }

@@ -14,11 +14,13 @@
 
 mod added_mass;
 mod bodies;
+mod carriage;
 mod colliders;
 mod servo;
 mod systems;
 
 pub use bodies::{BodySpec, LinkBody, PhysicsBridge};
+pub(crate) use carriage::{push_carriages, write_back_carriages};
 pub use colliders::{FRICTION, PoolSpec};
 pub(crate) use servo::{push_servos, write_back_joint_states};
 pub use systems::RobotContacts;

@@ -8,8 +8,12 @@
 //! (it does not depend on the state). The torque limit cannot be implicit: when the torque
 //! predicted from the state at the start of the step exceeds it, the servo applies the clamped
 //! torque explicitly for that step, which is exact for a saturated servo (its torque is constant).
-//! The torque reported is the one rapier applied: `K_p (q* - q_1) + K_d (qd* - qd_1) + tau_ff` at
-//! the end-of-step state, or the clamped value. A PID servo's integral term is explicit.
+//! The torque reported is the one the step applied: rapier's backward Euler spring and damping at
+//! the end-of-step rate, `K_p (q* - q_0 - dt qd_1) + K_d (qd* - qd_1) + tau_ff` with `q_0` the
+//! start-of-step angle, or the clamped value. (rapier's own end-of-step angle is `q_0 + dt` times
+//! its rate before the added-mass correction, which also moves the spring's and damping's share:
+//! the correction's matrix holds them, `dt K_d + dt^2 K_p`.) A PID servo's integral term is
+//! explicit.
 
 use super::bodies::{LinkBody, PhysicsBridge};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, LinkState};
@@ -105,6 +109,7 @@ pub(crate) struct JointWriteBack {
 /// wrapped), and the torque each unsaturated servo's implicit part applied.
 pub(crate) fn write_back_joint_states(
     bridge: ResMut<PhysicsBridge>,
+    clock: bevy_ecs::prelude::Res<crate::water::SimClock>,
     mut joints: Query<JointWriteBack>,
     states: Query<&LinkState>,
     mut wrenches: Query<&mut LinkWrench>,
@@ -116,12 +121,14 @@ pub(crate) fn write_back_joint_states(
         let Some(link) = world.multibody_joints.rigid_body_link(body.0).copied() else { continue };
         let Some(multibody) = world.multibody_joints.get_multibody(link.multibody) else { continue };
         let Some(mb_link) = multibody.link(link.id) else { continue };
+        let start = state.angle;
         state.angle = mb_link.joint.coords()[REVOLUTE_AXIS] as f64;
         state.rate = multibody.joint_velocity(mb_link)[0] as f64;
         if let (Some(servo), Some(target)) = (servo, target)
             && !state.saturated
         {
-            let implicit = servo.0.stiffness * (target.angle - state.angle) - servo.0.damping * state.rate;
+            let integrated = start + clock.dt * state.rate;
+            let implicit = servo.0.stiffness * (target.angle - integrated) - servo.0.damping * state.rate;
             state.torque += implicit;
             if let Some(axis) = world_axis(joint, &states) {
                 add_pair(&mut wrenches, child, joint.parent, axis * implicit);

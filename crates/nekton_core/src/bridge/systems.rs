@@ -55,16 +55,7 @@ pub(crate) fn write_back_link_states(
     let world = &bridge.world;
     for (body, mut state) in &mut links {
         let Some(rb) = world.bodies.get(body.0) else { continue };
-        let (v, w) = match world.multibody_joints.rigid_body_link(body.0) {
-            Some(link) => {
-                let multibody = world.multibody_joints.get_multibody(link.multibody).expect("the link's multibody");
-                let (j, qd) = (multibody.body_jacobian(link.id), multibody.generalized_velocity());
-                let n = qd.len().min(j.ncols());
-                let row = |r: usize| (0..n).map(|c| j[(r, c)] * qd[c]).sum::<f32>();
-                (glam::Vec3::new(row(0), row(1), row(2)), glam::Vec3::new(row(3), row(4), row(5)))
-            }
-            None => (rb.linvel(), rb.angvel()),
-        };
+        let (v, w) = super::bodies::link_velocity(world, body.0, rb);
         state.linear_acceleration = (v - state.linear_velocity) * inv_dt;
         state.angular_acceleration = (w - state.angular_velocity) * inv_dt;
         state.position = rb.translation();

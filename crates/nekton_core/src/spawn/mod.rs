@@ -4,6 +4,7 @@
 
 mod in_pool;
 mod layout;
+mod rig;
 mod spec;
 
 pub use spec::{DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
@@ -131,6 +132,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         in_pool::check_inside_pool(&spec, &poses, pool)?;
     }
     let prescribed = prescribed_motion(&spec, &poses);
+    let rig = rig::towing_rig(&spec, &poses, dt);
     let robot = world.spawn_empty().id();
     let links = spawn_links(world, &spec, &poses, prescribed, &extras, robot);
     let mut joints: Vec<Entity> = spawn_mount(world, &spec, robot, links[0])?.into_iter().collect();
@@ -138,8 +140,21 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     if prescribed.is_none() {
         joints.extend(spawn_joints(world, &spec, robot, &links)?);
     }
+    let towing = rig.map(|rig| {
+        world.entity_mut(links[0]).insert(rig.carriage);
+        for (joint, wave_joint) in spec.joints.iter().zip(rig.wave_joints) {
+            if let Some(wave_joint) = wave_joint {
+                world.entity_mut(links[joint.child]).insert(wave_joint);
+            }
+        }
+        rig.towing
+    });
     register_bodies(world, &spec, &links, prescribed.is_some());
-    finish_robot(world, spec, RobotEntities { robot, links, joints }, &poses, prescribed, spawn_order);
+    if let Some(towing) = &towing {
+        start_on_the_rig(world, towing, &links, &spec);
+    }
+    let motion = Motion { prescribed, towing };
+    finish_robot(world, spec, RobotEntities { robot, links, joints }, &poses, motion, spawn_order);
     Ok(robot)
 }
 
@@ -217,7 +232,7 @@ fn joint_components(joint: Joint) -> (Joint, JointState, JointTarget, JointMetri
 /// angle is measured.
 fn spawn_mount(world: &mut World, spec: &RobotSpec, robot: Entity, root: Entity) -> Result<Option<Entity>, SpawnError> {
     let (kind, anchor) = match spec.mount {
-        Mount::Planar => (JointKind::Planar, DVec3::ZERO),
+        Mount::Planar | Mount::Towed { .. } => (JointKind::Planar, DVec3::ZERO),
         Mount::Hinge { axis, anchor } => (JointKind::Revolute { axis: axis.normalize() }, anchor),
         _ => return Ok(None),
     };
@@ -301,6 +316,39 @@ fn register_bodies(world: &mut World, spec: &RobotSpec, links: &[Entity], prescr
     world.resource_mut::<PhysicsBridge>().finish_robot(root, rests);
 }
 
+/// A towed robot starts on its rig's motion at t = 0: the carriage at its target coordinates and
+/// rates, and with a wave every joint at the wave's angle and rate (its [`JointState`] too, from
+/// which its servo predicts its first torque); every link's state is then read back from rapier.
+fn start_on_the_rig(world: &mut World, towing: &crate::towing::Towing, links: &[Entity], spec: &RobotSpec) {
+    let (coordinates, rates) = towing.carriage_target(0.0);
+    let body = |world: &World, e: Entity| world.get::<LinkBody>(e).expect("just spawned").0;
+    let mut motion = vec![(body(world, links[0]), coordinates.to_vec(), rates.to_vec())];
+    for joint in &spec.joints {
+        let child = links[joint.child];
+        if let Some(wave_joint) = world.get::<crate::towing::WaveJoint>(child) {
+            let (angle, rate) = towing.joint_target(wave_joint, 0.0);
+            motion.push((body(world, child), vec![angle], vec![rate]));
+            if let Some(mut state) = world.get_mut::<JointState>(child) {
+                (state.angle, state.rate) = (angle, rate);
+            }
+        }
+    }
+    world.resource_mut::<PhysicsBridge>().set_joint_motion(&motion);
+    for &link in links {
+        let handle = body(world, link);
+        let Some((position, rotation, v, w)) = world.resource::<PhysicsBridge>().link_state(handle) else { continue };
+        if let Some(mut state) = world.get_mut::<LinkState>(link) {
+            *state = LinkState { position, rotation, linear_velocity: v, angular_velocity: w, ..LinkState::default() };
+        }
+    }
+}
+
+/// What moves a robot besides its gait: a prescribed motion or a towing rig.
+struct Motion {
+    prescribed: Option<PrescribedMotion>,
+    towing: Option<crate::towing::Towing>,
+}
+
 /// The entities of a robot being spawned.
 struct RobotEntities {
     robot: Entity,
@@ -315,14 +363,14 @@ fn finish_robot(
     spec: RobotSpec,
     entities: RobotEntities,
     poses: &[Pose],
-    prescribed: Option<PrescribedMotion>,
+    motion: Motion,
     order: usize,
 ) {
     let RobotEntities { robot, links, joints } = entities;
     let (length, (tail_link, tail_point)) = body_length(&spec, poses);
     let spacing = servo_spacing(&spec, poses, (tail_link, tail_point));
     let period = match spec.mount {
-        Mount::Prescribed { wave, .. } => Some(1.0 / wave.frequency),
+        Mount::Prescribed { wave, .. } | Mount::Towed { wave: Some(wave), .. } => Some(1.0 / wave.frequency),
         _ => spec.gait.as_ref().and_then(Gait::period),
     };
     let metric_spec = match spec.metrics {
@@ -362,7 +410,10 @@ fn finish_robot(
         fill_body_wave_lengths(&mut gait, &spacing);
         entity.insert(RobotGait(gait));
     }
-    if let Some(motion) = prescribed {
-        entity.insert(motion);
+    if let Some(prescribed) = motion.prescribed {
+        entity.insert(prescribed);
+    }
+    if let Some(towing) = motion.towing {
+        entity.insert(towing);
     }
 }

@@ -35,6 +35,17 @@ pub enum Mount {
         /// The body wave.
         wave: nekton_gait::BodyWave,
     },
+    /// On a towing carriage: the root rides a planar joint to the world whose surge, sway and
+    /// yaw are driven by stiff servos (see `towing.rs`), at `speed` along the initial heading.
+    /// With a `wave`, the carriage also sways and yaws the root with the wave at the root's place
+    /// and every joint's servo follows the wave's relative angle; without one, sway and yaw are
+    /// held and the robot's gait drives its joints. The carriage's force is the tow force.
+    Towed {
+        /// Tow speed, m/s.
+        speed: f64,
+        /// The body wave the rig imposes, if any.
+        wave: Option<nekton_gait::BodyWave>,
+    },
 }
 
 /// One link of a robot spec. Its reference point is its centre of mass.

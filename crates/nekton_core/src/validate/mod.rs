@@ -157,6 +157,19 @@ pub enum Problem {
     },
     /// The two axes of a two-axis joint are parallel.
     ParallelAxes,
+    /// A joint of a robot whose towing rig imposes a wave, and that the wave cannot drive: it
+    /// needs a servo on a revolute joint about the robot's up axis (the wave bends the body in
+    /// the plane of its heading and lateral axes).
+    NotDrivenByTheWave {
+        /// What the joint lacks.
+        lacks: &'static str,
+    },
+    /// A gait on a robot whose joints its mount moves (a prescribed motion or a towing rig's
+    /// wave): the gait would have no effect, or fight the mount.
+    GaitWithMotion {
+        /// The mount.
+        mount: &'static str,
+    },
     /// A fin whose normal is not at right angles to its span.
     NotPerpendicular,
     /// A fin without a strip of positive area.
@@ -283,6 +296,15 @@ impl fmt::Display for Problem {
                 write!(f, "a servo needs a revolute or two-axis joint, and this joint is {kind}")
             }
             Problem::ParallelAxes => write!(f, "the two axes of a two-axis joint must not be parallel"),
+            Problem::NotDrivenByTheWave { lacks } => write!(
+                f,
+                "the towing rig's wave drives every joint, so each needs a servo on a revolute joint about the robot's \
+                 up axis (0, 0, 1) or (0, 0, -1); this one {lacks}"
+            ),
+            Problem::GaitWithMotion { mount } => write!(
+                f,
+                "the {mount} moves this robot's joints, so a gait would have no effect: remove the gait (or the mount's wave)"
+            ),
             Problem::NotPerpendicular => write!(f, "expected the fin's normal at right angles to its span axis"),
             Problem::EmptyFin => write!(f, "the fin has no strip of positive area"),
             Problem::Unordered { start, end } => write!(f, "expected a start before the end, got {start} and {end}"),

@@ -179,7 +179,7 @@ impl RobotSpec {
     fn check_names(&self, report: &mut Report<'_>) {
         let mut links: HashMap<&str, String> = HashMap::new();
         let mut joints: HashMap<String, String> = HashMap::new();
-        if matches!(self.mount, Mount::Hinge { .. } | Mount::Planar) {
+        if matches!(self.mount, Mount::Hinge { .. } | Mount::Planar | Mount::Towed { .. }) {
             joints.insert("mount".to_owned(), "the mount joint of a mounted robot".to_owned());
         }
         for (index, link) in self.links.iter().enumerate() {
@@ -231,8 +231,47 @@ impl RobotSpec {
                 if let Err((field, problem)) = rules::wave(wave) {
                     report.add(&place, format!("wave.{field}"), problem);
                 }
+                if self.gait.is_some() {
+                    report.add(&SpecPlace::Robot, "gait", Problem::GaitWithMotion { mount: "prescribed motion" });
+                }
+            }
+            Mount::Towed { speed, wave } => {
+                report.check(&place, "speed", rules::finite(*speed));
+                if let Some(wave) = wave {
+                    if let Err((field, problem)) = rules::wave(wave) {
+                        report.add(&place, format!("wave.{field}"), problem);
+                    }
+                    if self.gait.is_some() {
+                        report.add(&SpecPlace::Robot, "gait", Problem::GaitWithMotion { mount: "towing rig's wave" });
+                    }
+                    self.check_wave_joints(report);
+                }
             }
             Mount::Free | Mount::Fixed | Mount::Planar => {}
+        }
+    }
+
+    /// Every joint of a robot towed with a wave can follow it: a servo on a revolute joint whose
+    /// axis is the robot's up axis (the links' z axes at rest, where every joint is at zero).
+    fn check_wave_joints(&self, report: &mut Report<'_>) {
+        for (index, joint) in self.joints.iter().enumerate() {
+            let lacks = match joint.kind {
+                JointKind::Revolute { axis } if axis.length() > 0.0 => {
+                    let along_up = axis.normalize().cross(DVec3::Z).length() < 1e-9;
+                    if !along_up {
+                        Some(("kind", "turns about another axis"))
+                    } else if joint.servo.is_none() {
+                        Some(("servo", "has none"))
+                    } else {
+                        None
+                    }
+                }
+                JointKind::Revolute { .. } => None,
+                _ => Some(("kind", "is not revolute")),
+            };
+            if let Some((field, lacks)) = lacks {
+                report.add(&joint_place(self, index), field, Problem::NotDrivenByTheWave { lacks });
+            }
         }
     }
 

@@ -186,6 +186,9 @@ fn read_mount(mount: MountSpec, c: &Checker<'_>) -> Result<Mount, SceneError> {
         MountSpec::Planar => Mount::Planar,
         MountSpec::Hinge { axis, anchor } => Mount::Hinge { axis: c.unit_vec("mount", axis)?, anchor: vec3(anchor) },
         MountSpec::Prescribed { speed, wave } => Mount::Prescribed { speed, wave: wave.check(c, "mount.wave")? },
+        MountSpec::Towed { speed, wave } => {
+            Mount::Towed { speed, wave: wave.map(|w| w.check(c, "mount.wave")).transpose()? }
+        }
     })
 }
 

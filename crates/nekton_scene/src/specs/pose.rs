@@ -65,6 +65,16 @@ pub enum MountSpec {
         /// The body wave.
         wave: WaveSpec,
     },
+    /// `Towed(speed: U)` or `Towed(speed: U, wave: Some((amplitude: H, ..)))`: on a towing
+    /// carriage at `U`; with a wave, the carriage sways and yaws the root with it and every joint's
+    /// servo follows it, without one sway and yaw are held and the gait drives the joints.
+    Towed {
+        /// Tow speed, m/s.
+        speed: f64,
+        /// The body wave the rig imposes.
+        #[serde(default)]
+        wave: Option<WaveSpec>,
+    },
 }
 
 /// A body wave `h = (H + c1 xi + c2 xi^2) sin(k xi - w t)`, xi from the nose.

@@ -15,7 +15,7 @@ pub(super) fn world_inertia(rb: &RigidBody) -> DMat3 {
 
 /// rapier's matrix `M~ = sum_i (m_i J_v,i^T J_v,i + J_w,i^T I_w,i J_w,i) + dt D + dt^2 K` of a
 /// multibody at its current pose: the links' masses and inertias through their Jacobians, and the
-/// servos' implicit damping and stiffness on their diagonal entries.
+/// implicit damping and joint-spring stiffness of servos and carriages on their diagonal entries.
 pub(super) fn assemble_mass(mb: &Multibody, bodies: &RigidBodySet, dt: f64, out: &mut DMatrix<f64>) {
     let n = mb.ndofs();
     out.fill(0.0);
@@ -42,11 +42,16 @@ pub(super) fn assemble_mass(mb: &Multibody, bodies: &RigidBodySet, dt: f64, out:
     for i in 0..n {
         out[(i, i)] += dt * f64::from(mb.damping()[i]);
     }
+    // Each joint's free axes in rapier's order (linear, then angular), as its degrees of freedom.
     for id in 0..mb.num_links() {
         let link = mb.link(id).expect("link ids are dense");
-        if link.joint().ndofs() == 1 {
-            let (stiffness, _) = link.joint().spring(3);
-            out[(link.assembly_id(), link.assembly_id())] += dt * dt * f64::from(stiffness);
+        let locked = link.joint().data.locked_axes.bits();
+        let free = (0..6).filter(|axis| locked & (1 << axis) == 0);
+        for (dof, axis) in (link.assembly_id()..).zip(free) {
+            let (stiffness, _) = link.joint().spring(axis);
+            if stiffness != 0.0 {
+                out[(dof, dof)] += dt * dt * f64::from(stiffness);
+            }
         }
     }
 }
