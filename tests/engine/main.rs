@@ -7,6 +7,7 @@
 mod support;
 
 mod bad_input;
+mod bounds;
 
 mod closed_form;
 mod convergence;

@@ -85,3 +85,16 @@ fn towed_without_a_wave_the_carriage_holds_sway_and_yaw_and_reports_drag() {
     let summary = &e.summaries()[0];
     assert_close("summary tow force", summary.tow_force.expect("towed"), 0.16611, 0.01);
 }
+
+#[test]
+fn a_wave_faster_than_the_step_resolves_is_refused() {
+    // 400 Hz at dt = 1 ms: 2.5 steps a period, below the 10 a servo needs to follow it (the wave
+    // is slow enough for MAX_SPEED: 400 Hz x 0.05 m = 20 m/s). It was only the gait's and the
+    // metrics' periods that were checked.
+    let fast = "mount: Towed(speed: 0.3, wave: Some((amplitude: 0.001, wavelength: 0.05, frequency: 400.0))),";
+    let error = scene_text("towed.ron", &towed(fast, true, true))
+        .and_then(|scene| scene.build_engine().map(|_| ()))
+        .expect_err("refused")
+        .to_string();
+    assert!(error.contains("mount.wave") && error.contains("at least 10 steps"), "{error}");
+}

@@ -142,11 +142,9 @@ impl Engine {
     /// the plugins').
     pub fn with_extensions(settings: EngineSettings, extensions: &Extensions) -> Result<Self, EngineError> {
         crate::rules::time_step(settings.dt).map_err(|problem| EngineError::Setting { what: "dt", problem })?;
-        for (what, value) in [
-            ("water density", settings.water.density),
-            ("max speed", settings.max_speed),
-            ("max angular speed", settings.max_angular_speed),
-        ] {
+        crate::rules::water(&settings.water)
+            .map_err(|(what, problem)| EngineError::Setting { what: water_field(what), problem })?;
+        for (what, value) in [("max speed", settings.max_speed), ("max angular speed", settings.max_angular_speed)] {
             if !(value.is_finite() && value > 0.0) {
                 return Err(EngineError::NotPositive { what, value });
             }
@@ -385,3 +383,13 @@ const _: fn() = || {
     fn send<T: Send>() {}
     send::<Engine>();
 };
+
+/// The setting a water field names, for [`EngineError::Setting`].
+fn water_field(field: &str) -> &'static str {
+    match field {
+        "density" => "water density",
+        "viscosity" => "water viscosity",
+        "current" => "water current",
+        _ => "gravity",
+    }
+}

@@ -64,6 +64,11 @@ impl<'s> Checker<'s> {
         self.rule(key, rules::finite(value))
     }
 
+    /// A gait's angle, degrees: finite and at most [`rules::MAX_ANGLE_DEG`] in size.
+    pub fn angle_deg(&self, key: &str, value: f64) -> Result<f64, SceneError> {
+        self.rule(key, rules::bounded(value, rules::MAX_ANGLE_DEG, "deg"))
+    }
+
     /// Every component finite.
     pub fn finite_vec(&self, key: &str, v: Vec3Spec) -> Result<DVec3, SceneError> {
         self.rule(key, rules::finite_vector(vec3(v)))

@@ -110,6 +110,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     let periods = [
         ("gait", spec.gait.as_ref().and_then(Gait::shortest_period)),
         ("metrics.period", spec.metrics.and_then(|m| m.period)),
+        ("mount.wave", wave_period(&spec)),
     ];
     for (what, period) in periods {
         if let Some(period) = period {
@@ -343,6 +344,14 @@ fn start_on_the_rig(world: &mut World, towing: &crate::towing::Towing, links: &[
     }
 }
 
+/// The period of the wave a robot's mount imposes (a prescribed motion's or a towing rig's), s.
+fn wave_period(spec: &RobotSpec) -> Option<f64> {
+    match spec.mount {
+        Mount::Prescribed { wave, .. } | Mount::Towed { wave: Some(wave), .. } => Some(1.0 / wave.frequency),
+        _ => None,
+    }
+}
+
 /// What moves a robot besides its gait: a prescribed motion or a towing rig.
 struct Motion {
     prescribed: Option<PrescribedMotion>,
@@ -369,10 +378,7 @@ fn finish_robot(
     let RobotEntities { robot, links, joints } = entities;
     let (length, (tail_link, tail_point)) = body_length(&spec, poses);
     let spacing = servo_spacing(&spec, poses, (tail_link, tail_point));
-    let period = match spec.mount {
-        Mount::Prescribed { wave, .. } | Mount::Towed { wave: Some(wave), .. } => Some(1.0 / wave.frequency),
-        _ => spec.gait.as_ref().and_then(Gait::period),
-    };
+    let period = wave_period(&spec).or_else(|| spec.gait.as_ref().and_then(Gait::period));
     let metric_spec = match spec.metrics {
         Some(m) => MetricSpec { settling: m.settling, period: m.period.or(period) },
         None => MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period },

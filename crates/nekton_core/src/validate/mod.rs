@@ -5,6 +5,7 @@
 //! the link, joint or load, and the field; the scene maps them to `file:line:col`. Every rule is
 //! a function of [`rules`], which the scene and plugins call on their own parameters too.
 
+mod bounds;
 #[cfg(test)]
 mod no_panic;
 pub mod rules;
@@ -34,6 +35,15 @@ pub enum Problem {
     NotPositiveVector(DVec3),
     /// Farther from the origin than [`rules::MAX_COORDINATE`].
     TooFar(DVec3),
+    /// Larger in size than its bound (one of `rules::MAX_*`).
+    TooLarge {
+        /// The value (for a vector, its largest component in size).
+        value: f64,
+        /// The bound.
+        max: f64,
+        /// What both are measured in.
+        unit: &'static str,
+    },
     /// A direction that is zero (or whose length is not finite).
     ZeroAxis(DVec3),
     /// A capsule shorter than its two end caps.
@@ -214,6 +224,12 @@ impl fmt::Display for Problem {
                 "expected a point within {} m of the origin on every axis (rapier's f32 resolves 1 mm there), got {}",
                 rules::MAX_COORDINATE,
                 vector(*v)
+            ),
+            Problem::TooLarge { value, max, unit } => write!(
+                f,
+                "expected at most {} {unit} in size (the engine's bound: docs/physics.md note 18), got {}",
+                number(*max),
+                number(*value)
             ),
             Problem::ZeroAxis(v) => write!(f, "expected a non-zero axis of finite length, got {}", vector(*v)),
             Problem::CapsuleTooShort { length, radius } => {

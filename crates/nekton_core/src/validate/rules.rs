@@ -4,6 +4,11 @@
 //! the file.
 
 use super::Problem;
+pub use super::bounds::{
+    MAX_ANGLE_DEG, MAX_COEFFICIENT, MAX_DENSITY, MAX_GAIN, MAX_GRAVITY, MAX_INERTIA, MAX_LOAD, MAX_MASS, MAX_PER_METRE,
+    MAX_SPEED, MAX_TABLE_ROWS, MAX_VISCOSITY, MAX_VOLUME, bounded, bounded_non_negative, bounded_non_negative_vector,
+    bounded_positive, bounded_vector, fin_law,
+};
 use glam::DVec3;
 use nekton_gait::{BodyWave, PdGains};
 use nekton_hydro::Shape;
@@ -271,30 +276,46 @@ pub fn axis(v: DVec3) -> Result<DVec3, Problem> {
     if length.is_finite() && length > 1e-12 { Ok(v.normalize()) } else { Err(Problem::ZeroAxis(v)) }
 }
 
-/// Servo gains: stiffness, damping and integral gain >= 0, a positive torque limit. The error
-/// names the field.
+/// Servo gains: stiffness, damping and integral gain >= 0, a positive torque limit, each at most
+/// [`MAX_GAIN`]. The error names the field.
 ///
 /// # Errors
 /// The field (`stiffness`, `damping`, `max_torque`, `integral`) and its problem.
 pub fn servo(gains: &PdGains) -> Result<(), (&'static str, Problem)> {
-    non_negative(gains.stiffness).map_err(|p| ("stiffness", p))?;
-    non_negative(gains.damping).map_err(|p| ("damping", p))?;
-    positive(gains.max_torque).map_err(|p| ("max_torque", p))?;
-    non_negative(gains.integral).map_err(|p| ("integral", p))?;
+    bounded_non_negative(gains.stiffness, MAX_GAIN, "N m/rad").map_err(|p| ("stiffness", p))?;
+    bounded_non_negative(gains.damping, MAX_GAIN, "N m s/rad").map_err(|p| ("damping", p))?;
+    bounded_positive(gains.max_torque, MAX_GAIN, "N m").map_err(|p| ("max_torque", p))?;
+    bounded_non_negative(gains.integral, MAX_GAIN, "N m/(rad s)").map_err(|p| ("integral", p))?;
     Ok(())
 }
 
-/// A body wave: finite amplitude and envelope, a positive wavelength and frequency. The error
-/// names the field.
+/// A body wave: amplitude and wavelength (above 0) within [`MAX_COORDINATE`], envelope
+/// coefficients within [`MAX_COEFFICIENT`], a positive frequency, and a wave speed within
+/// [`MAX_SPEED`] (reported at `frequency`). The error names the field.
 ///
 /// # Errors
 /// The field (`amplitude`, `c1`, `c2`, `wavelength`, `frequency`) and its problem.
 pub fn wave(wave: &BodyWave) -> Result<(), (&'static str, Problem)> {
-    finite(wave.amplitude).map_err(|p| ("amplitude", p))?;
-    finite(wave.c1).map_err(|p| ("c1", p))?;
-    finite(wave.c2).map_err(|p| ("c2", p))?;
-    positive(wave.wavelength).map_err(|p| ("wavelength", p))?;
+    bounded(wave.amplitude, MAX_COORDINATE, "m").map_err(|p| ("amplitude", p))?;
+    bounded(wave.c1, MAX_COEFFICIENT, "").map_err(|p| ("c1", p))?;
+    bounded(wave.c2, MAX_COEFFICIENT, "1/m").map_err(|p| ("c2", p))?;
+    bounded_positive(wave.wavelength, MAX_COORDINATE, "m").map_err(|p| ("wavelength", p))?;
     positive(wave.frequency).map_err(|p| ("frequency", p))?;
+    bounded(wave.speed(), MAX_SPEED, "m/s").map_err(|p| ("frequency", p))?;
+    Ok(())
+}
+
+/// The water and gravity: density above 0 and at most [`MAX_DENSITY`], viscosity from 0 to
+/// [`MAX_VISCOSITY`], each current component at most [`MAX_SPEED`], gravity from 0 to
+/// [`MAX_GRAVITY`]. The error names the field (`density`, `viscosity`, `current`, `gravity`).
+///
+/// # Errors
+/// The field and its problem.
+pub fn water(water: &crate::Water) -> Result<(), (&'static str, Problem)> {
+    bounded_positive(water.density, MAX_DENSITY, "kg/m^3").map_err(|p| ("density", p))?;
+    bounded_non_negative(water.viscosity, MAX_VISCOSITY, "Pa s").map_err(|p| ("viscosity", p))?;
+    bounded_vector(water.current, MAX_SPEED, "m/s").map_err(|p| ("current", p))?;
+    bounded_non_negative(water.gravity, MAX_GRAVITY, "m/s^2").map_err(|p| ("gravity", p))?;
     Ok(())
 }
 
@@ -320,14 +341,15 @@ pub fn shape(shape: &Shape) -> Result<(), (&'static str, Problem)> {
     Ok(())
 }
 
-/// Principal moments of inertia of a real body: each held by f32, and none larger than the sum of
-/// the other two (the triangle inequality `I_x <= I_y + I_z` and its permutations, equality for a
-/// flat body, with a relative slack of 1e-6 for rounding).
+/// Principal moments of inertia of a real body: each held by f32 and at most [`MAX_INERTIA`], and
+/// none larger than the sum of the other two (the triangle inequality `I_x <= I_y + I_z` and its
+/// permutations, equality for a flat body, with a relative slack of 1e-6 for rounding).
 ///
 /// # Errors
-/// What [`f32_positive_vector`] refuses, or [`Problem::InertiaTriangle`].
+/// What [`f32_positive_vector`] refuses, [`Problem::TooLarge`] or [`Problem::InertiaTriangle`].
 pub fn inertia(i: DVec3) -> Result<DVec3, Problem> {
     f32_positive_vector(i)?;
+    bounded_vector(i, MAX_INERTIA, "kg m^2")?;
     let sum = i.x + i.y + i.z;
     if i.max_element() > (sum - i.max_element()) * (1.0 + 1e-6) {
         return Err(Problem::InertiaTriangle(i));
@@ -335,10 +357,18 @@ pub fn inertia(i: DVec3) -> Result<DVec3, Problem> {
     Ok(i)
 }
 
-/// Each size of a shape positive and held by f32 (a capsule at least as long as its caps).
+/// Each size of a shape positive, held by f32 and at most [`MAX_COORDINATE`] (a capsule at least
+/// as long as its caps).
 fn sizes(shape: &Shape) -> Result<(), (&'static str, Problem)> {
-    let scalar = |field, value| f32_positive(value).map(|_| ()).map_err(|p| (field, p));
-    let vector = |field, value| f32_positive_vector(value).map(|_| ()).map_err(|p| (field, p));
+    let scalar = |field, value| {
+        f32_positive(value).and_then(|v| bounded(v, MAX_COORDINATE, "m")).map(|_| ()).map_err(|p| (field, p))
+    };
+    let vector = |field, value| {
+        f32_positive_vector(value)
+            .and_then(|v| bounded_vector(v, MAX_COORDINATE, "m"))
+            .map(|_| ())
+            .map_err(|p| (field, p))
+    };
     match *shape {
         Shape::Sphere { radius } => scalar("radius", radius),
         Shape::Ellipsoid { semi_axes } => vector("semi_axes", semi_axes),

@@ -227,7 +227,7 @@ impl RobotSpec {
                 report.check(&place, "anchor", rules::coordinate(*anchor));
             }
             Mount::Prescribed { speed, wave } => {
-                report.check(&place, "speed", rules::finite(*speed));
+                report.check(&place, "speed", rules::bounded(*speed, rules::MAX_SPEED, "m/s"));
                 if let Err((field, problem)) = rules::wave(wave) {
                     report.add(&place, format!("wave.{field}"), problem);
                 }
@@ -236,7 +236,7 @@ impl RobotSpec {
                 }
             }
             Mount::Towed { speed, wave } => {
-                report.check(&place, "speed", rules::finite(*speed));
+                report.check(&place, "speed", rules::bounded(*speed, rules::MAX_SPEED, "m/s"));
                 if let Some(wave) = wave {
                     if let Err((field, problem)) = rules::wave(wave) {
                         report.add(&place, format!("wave.{field}"), problem);
@@ -281,8 +281,8 @@ impl RobotSpec {
             if load.link >= self.links.len() {
                 report.add(&place, "link", Problem::NoSuchLink { index: load.link, count: self.links.len() });
             }
-            report.check(&place, "force", rules::finite_vector(load.force));
-            report.check(&place, "torque", rules::finite_vector(load.torque));
+            report.check(&place, "force", rules::bounded_vector(load.force, rules::MAX_LOAD, "N"));
+            report.check(&place, "torque", rules::bounded_vector(load.torque, rules::MAX_LOAD, "N m"));
             report.check(&place, "start", rules::finite(load.start));
             if load.end.is_nan() || load.end == f64::NEG_INFINITY {
                 report.add(&place, "end", Problem::NotFinite(load.end));
@@ -312,38 +312,38 @@ fn check_link(link: &LinkSpec, place: &SpecPlace, report: &mut Report<'_>) {
     report.check(place, "name", rules::name(&link.name));
     if let Some(fin) = &link.fin {
         report.check(place, "fin.strips", rules::strips(fin.strips.len()));
+        report.check(place, "fin.law", rules::fin_law(&fin.law));
     }
     if let Err((field, problem)) = rules::shape(&link.shape) {
         report.add(place, format!("shape.{field}"), problem);
     }
-    let mass_ok = rules::f32_positive(link.mass).is_ok();
-    report.check(place, "mass", rules::f32_positive(link.mass));
+    let mass = rules::f32_positive(link.mass).and_then(|m| rules::bounded(m, rules::MAX_MASS, "kg"));
+    let mass_ok = mass.is_ok();
+    report.check(place, "mass", mass);
     // An inertia worked out from a bad mass is bad too: only the mass is reported then.
     if mass_ok {
         report.check(place, "inertia", rules::inertia(link.inertia));
     }
-    report.check(place, "volume", rules::non_negative(link.volume));
+    report.check(place, "volume", rules::bounded_non_negative(link.volume, rules::MAX_VOLUME, "m^3"));
     report.check(place, "buoyancy_offset", rules::coordinate(link.buoyancy_offset));
-    report.check(place, "added_mass", rules::non_negative_vector(link.added_mass.translational));
-    report.check(place, "added_mass", rules::non_negative_vector(link.added_mass.rotational));
+    let added = &link.added_mass;
+    report.check(place, "added_mass", rules::bounded_non_negative_vector(added.translational, rules::MAX_MASS, "kg"));
+    report.check(
+        place,
+        "added_mass",
+        rules::bounded_non_negative_vector(added.rotational, rules::MAX_INERTIA, "kg m^2"),
+    );
+    let coupling = added
+        .coupling
+        .to_cols_array()
+        .into_iter()
+        .try_for_each(|c| rules::bounded(c, rules::MAX_MASS * rules::MAX_COORDINATE, "kg m").map(|_| ()));
+    report.check(place, "added_mass", coupling);
     for (i, law) in link.drag.iter().enumerate() {
-        let field = format!("drag[{i}]");
-        let result = match law {
-            DragLaw::Quadratic(q) => {
-                rules::non_negative_vector(q.linear).and_then(|_| rules::non_negative_vector(q.angular)).map(|_| ())
-            }
-            DragLaw::Slender(s) => [s.tangential, s.tangential_linear, s.normal.0, s.normal.1, s.spin.0, s.spin.1]
-                .into_iter()
-                .try_for_each(|v| rules::non_negative(v).map(|_| ())),
-            DragLaw::Strips(strips) => strips.iter().try_for_each(|s| {
-                rules::coordinate(s.centre).and_then(|_| rules::non_negative_vector(s.coefficients)).map(|_| ())
-            }),
-            DragLaw::Stokes(radius) => rules::positive(*radius).map(|_| ()),
-        };
-        report.check(place, &field, result);
+        report.check(place, &format!("drag[{i}]"), drag_law(law));
     }
     if let Some(m) = link.trailing_edge {
-        report.check(place, "trailing_edge", rules::positive(m));
+        report.check(place, "trailing_edge", rules::bounded_positive(m, rules::MAX_PER_METRE, "kg/m"));
     }
     if let Some(fin) = &link.fin {
         let unit = |v: DVec3| v.is_finite() && (v.length() - 1.0).abs() < 1e-9;
@@ -361,11 +361,40 @@ fn check_link(link: &LinkSpec, place: &SpecPlace, report: &mut Report<'_>) {
     if let Some(fluid) = &link.fluid {
         report.check(place, "fluid", rules::f32_positive_vector(fluid.semi_axes()));
         for value in [fluid.blunt, fluid.slender, fluid.angular] {
-            report.check(place, "fluid", rules::non_negative(value));
+            report.check(place, "fluid", rules::bounded_non_negative(value, rules::MAX_COEFFICIENT, ""));
         }
         for value in [fluid.kutta, fluid.magnus] {
-            report.check(place, "fluid", rules::finite(value));
+            report.check(place, "fluid", rules::bounded(value, rules::MAX_COEFFICIENT, ""));
         }
+    }
+}
+
+/// One drag law's factors: each from 0 to [`rules::MAX_PER_METRE`] (kg/m; the angular factors,
+/// kg m^2, to [`rules::MAX_INERTIA`]; a linear skin-friction factor, kg/s, to the per-metre bound
+/// times 1 m/s), strip centres within reach.
+fn drag_law(law: &DragLaw) -> Result<(), Problem> {
+    let per_metre = |v: f64| rules::bounded_non_negative(v, rules::MAX_PER_METRE, "kg/m").map(|_| ());
+    let angular = |v: f64| rules::bounded_non_negative(v, rules::MAX_INERTIA, "kg m^2").map(|_| ());
+    match law {
+        DragLaw::Quadratic(q) => {
+            rules::bounded_non_negative_vector(q.linear, rules::MAX_PER_METRE, "kg/m")?;
+            rules::bounded_non_negative_vector(q.angular, rules::MAX_INERTIA, "kg m^2").map(|_| ())
+        }
+        DragLaw::Slender(s) => {
+            per_metre(s.tangential)?;
+            rules::bounded_non_negative(s.tangential_linear, rules::MAX_PER_METRE, "kg/s")?;
+            per_metre(s.normal.0)?;
+            per_metre(s.normal.1)?;
+            angular(s.spin.0)?;
+            angular(s.spin.1)
+        }
+        DragLaw::Strips(strips) => rules::count(strips.len(), 1, rules::MAX_TABLE_ROWS, "drag strips").and_then(|_| {
+            strips.iter().try_for_each(|s| {
+                rules::coordinate(s.centre)?;
+                rules::bounded_non_negative_vector(s.coefficients, rules::MAX_PER_METRE, "kg/m").map(|_| ())
+            })
+        }),
+        DragLaw::Stokes(radius) => rules::bounded_positive(*radius, rules::MAX_COORDINATE, "m").map(|_| ()),
     }
 }
 

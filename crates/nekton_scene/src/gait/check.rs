@@ -6,7 +6,7 @@ use super::{GaitParser, ParsedGait};
 use crate::checker::Checker;
 use crate::error::SceneError;
 use crate::specs::WaveSpec;
-use nekton_core::{Gait, Track};
+use nekton_core::{Gait, Track, rules};
 use nekton_gait::{CpgParams, Envelope, Fitting, PhaseLagWave, RowingStroke, Serpenoid, TableError, Trajectory};
 use ron::value::RawValue;
 
@@ -29,7 +29,7 @@ impl GaitSpec<'_> {
                 match weights {
                     Some(weights) => {
                         for w in &weights {
-                            c.finite("weights", *w)?;
+                            c.rule("weights", rules::bounded(*w, rules::MAX_COEFFICIENT, ""))?;
                         }
                         let named_joints = Some(weights.len());
                         ParsedGait { gait: Gait::Weighted(Box::new(wave), weights), named_joints, deployment: None }
@@ -68,10 +68,10 @@ fn phase_lag(
 ) -> Result<Gait, SceneError> {
     let frequency = c.positive("frequency", frequency)?;
     Ok(Gait::PhaseLag(PhaseLagWave {
-        amplitude: c.finite("amplitude_deg", amplitude_deg)?.to_radians(),
+        amplitude: c.angle_deg("amplitude_deg", amplitude_deg)?.to_radians(),
         frequency,
-        phase_lag: c.finite("phase_lag_deg", phase_lag_deg)?.to_radians(),
-        offset: c.finite("offset_deg", offset_deg)?.to_radians(),
+        phase_lag: c.angle_deg("phase_lag_deg", phase_lag_deg)?.to_radians(),
+        offset: c.angle_deg("offset_deg", offset_deg)?.to_radians(),
         envelope,
         ramp: ramp(c, ramp_s, frequency)?,
     }))
@@ -85,6 +85,10 @@ fn tables(c: &Checker<'_>, tracks: &[TrackSpec], driven: &[String]) -> Result<Ga
         let joint = driven.iter().position(|n| *n == t.joint).ok_or_else(|| {
             c.error(&key, format!("no servoed joint named `{}`; they are {}", t.joint, driven.join(", ")))
         })?;
+        c.rule(&key, rules::count(t.rows.len(), 2, rules::MAX_TABLE_ROWS, "table rows"))?;
+        for row in &t.rows {
+            c.angle_deg(&key, row.1)?;
+        }
         let rows: Vec<(f64, f64)> = t.rows.iter().map(|r| (r.0, r.1.to_radians())).collect();
         let trajectory = Trajectory::new(&rows).map_err(|e| {
             c.error(
@@ -110,7 +114,7 @@ fn tables(c: &Checker<'_>, tracks: &[TrackSpec], driven: &[String]) -> Result<Ga
             start: c.non_negative(&key, t.start)?,
             period,
             cycles: t.cycles,
-            scale: c.finite(&key, t.scale)?,
+            scale: c.rule(&key, rules::bounded(t.scale, rules::MAX_COEFFICIENT, ""))?,
         });
     }
     Ok(Gait::Tables(out))
@@ -128,8 +132,8 @@ fn cpg(
     let params = |frequency: f64, amplitude_deg: f64| -> Result<CpgParams, SceneError> {
         Ok(CpgParams {
             frequency: c.positive("frequency", frequency)?,
-            amplitude: 0.5 * c.finite("amplitude_deg", amplitude_deg)?.to_radians(),
-            lag: c.finite("phase_lag_deg", phase_lag_deg)?.to_radians(),
+            amplitude: 0.5 * c.angle_deg("amplitude_deg", amplitude_deg)?.to_radians(),
+            lag: c.angle_deg("phase_lag_deg", phase_lag_deg)?.to_radians(),
             coupling: c.positive("coupling", coupling)?,
             convergence: c.positive("convergence", convergence)?,
         })
@@ -182,10 +186,10 @@ fn rowing(
         .map_err(|_| c.error("ratio", format!("expected a power/recovery ratio R_F > 0, got {ratio}")))?;
     Ok(Gait::Rowing {
         stroke: RowingStroke {
-            amplitude: c.finite("amplitude_deg", amplitude_deg)?.to_radians(),
+            amplitude: c.angle_deg("amplitude_deg", amplitude_deg)?.to_radians(),
             frequency: c.positive("frequency", frequency)?,
             ratio,
-            start: c.finite("start_deg", start_deg)?.to_radians(),
+            start: c.angle_deg("start_deg", start_deg)?.to_radians(),
         },
         mirror,
     })
@@ -201,10 +205,10 @@ fn serpenoid(
 ) -> Result<Gait, SceneError> {
     let frequency = c.positive("frequency", frequency)?;
     Ok(Gait::Serpenoid(Serpenoid {
-        winding: c.finite("winding_deg", winding_deg)?.to_radians(),
+        winding: c.angle_deg("winding_deg", winding_deg)?.to_radians(),
         waves: c.positive("waves", waves)?,
         frequency,
-        offset: c.finite("offset_deg", offset_deg)?.to_radians(),
+        offset: c.angle_deg("offset_deg", offset_deg)?.to_radians(),
         ramp: ramp(c, ramp_s, frequency)?,
     }))
 }

@@ -6,9 +6,13 @@ use crate::specs::{AddedMassSpec, DragSpec, LoadEntry, MountSpec, PoseSpec};
 use ron::value::RawValue;
 use serde::Deserialize;
 
+/// What the loader reads before the whole file: the version, and the `water` block's text (so
+/// that its fields' errors are located in it).
 #[derive(Deserialize)]
-pub(super) struct VersionProbe {
+pub(super) struct VersionProbe<'a> {
     pub version: u32,
+    #[serde(borrow, default)]
+    pub water: Option<&'a ron::value::RawValue>,
 }
 
 #[derive(Deserialize, Clone, Copy)]

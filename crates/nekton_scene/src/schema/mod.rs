@@ -82,7 +82,7 @@ pub fn load_scene(path: &str, registry: &Registry) -> Result<LoadedScene, SceneE
 /// Validates a scene given as text.
 pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<LoadedScene, SceneError> {
     let options = ron_options();
-    let probe: VersionProbe = options.from_str(&source.text).map_err(|e| source.syntax_error(0, &e))?;
+    let probe: VersionProbe<'_> = options.from_str(&source.text).map_err(|e| source.syntax_error(0, &e))?;
     let whole = RawValue::from_ron(&source.text).map_err(|e| source.syntax_error(0, &e))?;
     let top = Checker::new(&source, whole, "");
     if probe.version != SCHEMA_VERSION {
@@ -95,7 +95,7 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     }
     let file: SceneFile<'_> = options.from_str(&source.text).map_err(|e| source.syntax_error(0, &e))?;
     debug_assert_eq!(file.version, probe.version, "the version was read by the probe");
-    let settings = settings::read(&file, &top, &Checker::new(&source, whole, "water"))?;
+    let settings = settings::read(&file, &top, &Checker::new(&source, probe.water.unwrap_or(whole), "water"))?;
     if file.robots.is_empty() {
         return Err(top.error("robots", "expected at least one robot").unprefixed());
     }

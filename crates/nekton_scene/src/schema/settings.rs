@@ -3,6 +3,7 @@
 
 use super::file::SceneFile;
 use crate::checker::Checker;
+use crate::checker::vec3;
 use crate::error::SceneError;
 use nekton_core::{EngineSettings, PoolSpec, Water, rules};
 
@@ -17,10 +18,11 @@ pub(super) struct Settings {
 pub(super) fn read(file: &SceneFile<'_>, top: &Checker<'_>, water: &Checker<'_>) -> Result<Settings, SceneError> {
     let field = |result: Result<f64, SceneError>| result.map_err(SceneError::unprefixed);
     let water = Water {
-        density: water.positive("density", file.water.density)?,
-        viscosity: water.non_negative("viscosity", file.water.viscosity)?,
-        current: water.finite_vec("current", file.water.current)?,
-        gravity: field(top.non_negative("gravity", file.gravity))?,
+        density: water.rule("density", rules::bounded_positive(file.water.density, rules::MAX_DENSITY, "kg/m^3"))?,
+        viscosity: water
+            .rule("viscosity", rules::bounded_non_negative(file.water.viscosity, rules::MAX_VISCOSITY, "Pa s"))?,
+        current: water.rule("current", rules::bounded_vector(vec3(file.water.current), rules::MAX_SPEED, "m/s"))?,
+        gravity: field(top.rule("gravity", rules::bounded_non_negative(file.gravity, rules::MAX_GRAVITY, "m/s^2")))?,
     };
     let pool = match file.pool {
         Some(p) => {
