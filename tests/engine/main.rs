@@ -35,3 +35,4 @@ mod scenery;
 mod strip_coupling;
 mod swimmer;
 mod towing;
+mod warnings;

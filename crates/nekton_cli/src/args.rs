@@ -69,6 +69,10 @@ pub struct RunArgs {
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+    /// Refuse the scene (exit 2, nothing run) if it has warnings: values that have no effect
+    /// where they are. For scripted use.
+    #[arg(long)]
+    pub deny_warnings: bool,
 }
 
 impl RunArgs {
@@ -90,4 +94,7 @@ impl RunArgs {
 pub struct SceneArg {
     /// Scene file (RON).
     pub scene: PathBuf,
+    /// Refuse the scene (exit 2) if it has warnings: values that have no effect where they are.
+    #[arg(long)]
+    pub deny_warnings: bool,
 }

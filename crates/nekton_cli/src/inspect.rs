@@ -17,6 +17,7 @@ fn load_and_build(
     };
     let scene = load_scene(&args.scene.to_string_lossy(), registry).map_err(|e| fail(e.into()))?;
     let engine = scene.build_engine().map_err(|e| fail(e.into()))?;
+    crate::warn(&scene.warnings, args.deny_warnings).map_err(fail)?;
     let reports = engine.link_reports();
     Ok((scene, reports, engine.force_models().clone()))
 }

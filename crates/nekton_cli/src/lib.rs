@@ -65,6 +65,21 @@ fn write_line(args: std::fmt::Arguments<'_>) {
 }
 
 /// Prints an error chain on stderr.
+/// Prints the warnings on stderr, each as `warning: file:line:col: field: message`; with `deny`,
+/// any of them refuses the scene.
+///
+/// # Errors
+/// With `deny`, how many warnings there were.
+fn warn(warnings: &[nekton_scene::SceneWarning], deny: bool) -> anyhow::Result<()> {
+    for warning in warnings {
+        eprintln!("warning: {warning}");
+    }
+    if deny && !warnings.is_empty() {
+        anyhow::bail!("{} warning(s), refused by --deny-warnings", warnings.len());
+    }
+    Ok(())
+}
+
 fn report(error: &anyhow::Error) {
     eprintln!("error: {error}");
     for cause in error.chain().skip(1) {

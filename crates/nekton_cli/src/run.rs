@@ -121,6 +121,11 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
             .map_err(|problem| bad(anyhow::anyhow!("recording {duration} s: {problem}")))?;
     }
     let mut engine = scene.build_engine().map_err(|e| bad(e.into()))?;
+    let mut warnings = scene.warnings.clone();
+    if args.csv.is_none() && args.sink().is_none() {
+        warnings.extend(scene.unused_recording_rate());
+    }
+    crate::warn(&warnings, args.deny_warnings).map_err(bad)?;
     let mut csv = match &args.csv {
         Some(dir) => Some(CsvRecorder::create(dir, &engine, args.forces).map_err(|e| (e.into(), EXIT_BAD_INPUT))?),
         None => None,

@@ -20,6 +20,34 @@ impl fmt::Display for Location {
     }
 }
 
+/// A value that has no effect where it is: a scene that runs, but not as its author meant.
+/// Shown as `file:line:col: field: message`, like an error.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SceneWarning {
+    /// Where.
+    pub location: Location,
+    /// Field path.
+    pub field: String,
+    /// Why it has no effect.
+    pub message: String,
+}
+
+impl fmt::Display for SceneWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}: {}", self.location, self.field, self.message)
+    }
+}
+
+impl SceneWarning {
+    /// The warning an error located in the file describes (`None` for an error elsewhere).
+    pub(crate) fn from_located(error: SceneError) -> Option<Self> {
+        match error {
+            SceneError::Invalid { location, field, message } => Some(Self { location, field, message }),
+            _ => None,
+        }
+    }
+}
+
 /// Why a scene cannot be used.
 #[derive(Debug, Error)]
 #[non_exhaustive]

@@ -115,7 +115,9 @@ impl Builder {
         forces: (Vec<DragLaw>, Option<BladeFin>),
     ) -> usize {
         let (drag, fin) = forces;
-        let implicit = fin.is_some();
+        // The implicit factor acts on drag laws only (a fin's blade elements have none): a
+        // flipper, whose drag is its fin's, asks for none.
+        let implicit = fin.is_some() && !drag.is_empty();
         let mut link = LinkSpec::new(name, shape, mass)
             .neutral_in(self.rho)
             .with_buoyancy_offset(DVec3::new(0.0, 0.0, self.offset))

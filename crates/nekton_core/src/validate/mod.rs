@@ -174,6 +174,12 @@ pub enum Problem {
         /// What the joint lacks.
         lacks: &'static str,
     },
+    /// A value that has no effect where it is (a warning, from [`RobotSpec::warnings`]
+    /// (crate::RobotSpec::warnings)): why.
+    NoEffect {
+        /// Why it has none.
+        because: &'static str,
+    },
     /// A gait on a robot whose joints its mount moves (a prescribed motion or a towing rig's
     /// wave): the gait would have no effect, or fight the mount.
     GaitWithMotion {
@@ -317,6 +323,7 @@ impl fmt::Display for Problem {
                 "the towing rig's wave drives every joint, so each needs a servo on a revolute joint about the robot's \
                  up axis (0, 0, 1) or (0, 0, -1); this one {lacks}"
             ),
+            Problem::NoEffect { because } => write!(f, "has no effect: {because}"),
             Problem::GaitWithMotion { mount } => write!(
                 f,
                 "the {mount} moves this robot's joints, so a gait would have no effect: remove the gait (or the mount's wave)"

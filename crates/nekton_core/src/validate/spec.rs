@@ -81,6 +81,37 @@ impl RobotSpec {
         if report.errors.is_empty() { Ok(()) } else { Err(report.errors) }
     }
 
+    /// What the spec gives that has no effect where it is: each a [`SpecError`] whose problem is
+    /// [`Problem::NoEffect`], for the scene to print as a warning (and `--deny-warnings` to
+    /// refuse). A spec that does not validate may have more.
+    #[must_use]
+    pub fn warnings(&self) -> Vec<SpecError> {
+        let mut report = Report { robot: &self.name, errors: Vec::new() };
+        let no_effect = |because| Problem::NoEffect { because };
+        for (index, link) in self.links.iter().enumerate() {
+            let place = link_place(self, index);
+            if link.volume == 0.0 && link.buoyancy_offset != DVec3::ZERO {
+                report.add(&place, "buoyancy_offset", no_effect("the link displaces no volume, so it has no buoyancy"));
+            }
+            if link.implicit_drag && link.drag.is_empty() {
+                report.add(&place, "implicit_drag", no_effect("the link has no drag law for it to act on"));
+            }
+        }
+        if let Mount::Prescribed { .. } = self.mount {
+            for index in 0..self.loads.len() {
+                let because = "the robot's motion is prescribed: forces on it are measured, never applied";
+                report.add(&SpecPlace::Load { index }, "force", no_effect(because));
+            }
+            for (index, joint) in self.joints.iter().enumerate() {
+                if joint.servo.is_some() {
+                    let because = "the robot's motion is prescribed: its joints only lay it out";
+                    report.add(&joint_place(self, index), "servo", no_effect(because));
+                }
+            }
+        }
+        report.errors
+    }
+
     fn check_robot(&self, report: &mut Report<'_>) {
         let place = SpecPlace::Robot;
         report.check(&place, "name", rules::name(&self.name));

@@ -20,7 +20,7 @@ mod robot;
 mod settings;
 
 use crate::checker::Checker;
-use crate::error::{Location, SceneError};
+use crate::error::{Location, SceneError, SceneWarning};
 use crate::located::{SceneSource, ron_options};
 use crate::registry::Registry;
 use file::{SceneFile, VersionProbe};
@@ -49,9 +49,23 @@ pub struct LoadedScene {
     /// The force models and controllers of the registry it was read with (the built-ins and the
     /// plugins'), which every engine built from it gets.
     pub extensions: Extensions,
+    /// Values that have no effect where they are (a load on a prescribed robot, a buoyancy
+    /// offset without a volume, a pool with contacts off), located like errors: `nekton check`
+    /// and `nekton run` print them, and refuse the scene with `--deny-warnings`.
+    pub warnings: Vec<SceneWarning>,
 }
 
 impl LoadedScene {
+    /// The warning that the scene's `record_hz` has no effect, for a run that records nothing (no
+    /// CSV, no viewer); `None` when the scene sets no rate.
+    #[must_use]
+    pub fn unused_recording_rate(&self) -> Option<SceneWarning> {
+        self.record_hz?;
+        let whole = RawValue::from_ron(&self.source.text).ok()?;
+        let message = "has no effect: this run records nothing (give --csv, --rrd, --spawn or --connect)";
+        SceneWarning::from_located(Checker::new(&self.source, whole, "").error("record_hz", message).unprefixed())
+    }
+
     /// A fresh engine with every robot spawned.
     pub fn build_engine(&self) -> Result<Engine, SceneError> {
         let whole = |field: &str, message: String| SceneError::Invalid {
@@ -110,11 +124,14 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     let mut read: Vec<(String, Location)> = Vec::new();
     // Every robot is read, so that one check reports every robot's errors.
     let mut errors: Vec<SceneError> = Vec::new();
+    let mut warnings: Vec<SceneWarning> =
+        settings.warnings.into_iter().filter_map(SceneWarning::from_located).collect();
     for raw in &file.robots {
         match robot::read(raw, &scene, &read) {
-            Ok(spec) => {
+            Ok((spec, robot_warnings)) => {
                 read.push((spec.name.clone(), source.location_of(raw)));
                 robots.push(spec);
+                warnings.extend(robot_warnings.into_iter().filter_map(SceneWarning::from_located));
             }
             Err(e) => errors.extend(e.into_all()),
         }
@@ -130,5 +147,6 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
         robots,
         robot_locations: read.into_iter().map(|(_, at)| at).collect(),
         extensions: registry.extensions().clone(),
+        warnings,
     })
 }

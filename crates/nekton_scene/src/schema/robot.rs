@@ -26,12 +26,13 @@ pub(super) struct SceneContext<'s> {
     pub dt: f64,
 }
 
-/// The robot written in `raw`, checked against the robots read before it (name, location).
+/// The robot written in `raw`, checked against the robots read before it (name, location), with
+/// its warnings (values that have no effect where they are), located.
 pub(super) fn read(
     raw: &RawValue,
     scene: &SceneContext<'_>,
     earlier: &[(String, Location)],
-) -> Result<RobotSpec, SceneError> {
+) -> Result<(RobotSpec, Vec<SceneError>), SceneError> {
     let source = scene.source;
     let entry: RobotEntry<'_> = source.parse(raw)?;
     let path = format!("robots[{}]", entry.name);
@@ -88,6 +89,7 @@ pub(super) fn read(
     if let Err(errors) = spec.validate() {
         return Err(SceneError::from_all(errors.iter().map(|e| locate(e, &robot, &body)).collect()));
     }
+    let warnings = spec.warnings().iter().map(|w| locate(w, &robot, &body)).collect();
     if let Some(pool) = &scene.pool
         && !pool.contains(position)
     {
@@ -102,7 +104,7 @@ pub(super) fn read(
             ),
         ));
     }
-    Ok(spec)
+    Ok((spec, warnings))
 }
 
 /// The links' names, for errors that name one that is not there.

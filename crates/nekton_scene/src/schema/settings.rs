@@ -12,6 +12,8 @@ pub(super) struct Settings {
     pub engine: EngineSettings,
     pub duration: f64,
     pub record_hz: Option<f64>,
+    /// Settings that have no effect (a pool with contacts off).
+    pub warnings: Vec<SceneError>,
 }
 
 /// The checked settings; `top` checks the file's top-level fields, `water` its `water` block.
@@ -52,5 +54,10 @@ pub(super) fn read(file: &SceneFile<'_>, top: &Checker<'_>, water: &Checker<'_>)
         Some(hz) => Some(top.rule("record_hz", rules::record_rate(hz, dt)).map_err(SceneError::unprefixed)?),
         None => None,
     };
-    Ok(Settings { engine, duration, record_hz })
+    let mut warnings = Vec::new();
+    if pool.is_some() && file.contacts == Some(false) {
+        let message = "the pool has no effect with contacts off: its floor and walls are colliders only";
+        warnings.push(top.error("pool", message).unprefixed());
+    }
+    Ok(Settings { engine, duration, record_hz, warnings })
 }
