@@ -83,3 +83,37 @@ fn a_robot_starting_through_the_pools_floor_walls_or_lid_is_refused() {
     // Resting on the floor is allowed.
     assert_eq!(pooled("(0.0, 0.0, 0.05)"), "");
 }
+
+#[test]
+fn a_robot_starting_inside_another_robot_is_refused() {
+    // Two copies of the base fish in a pool, the second's head (a sphere of r = 0.05 m) `gap`
+    // metres ahead of the first's along x: at 0.06 m the two heads overlap by 2 r - 0.06 = 0.04 m
+    // (the bodies behind them are 0.15 m and more apart); at 0.1 m they touch, which is allowed.
+    let pair = |gap: f64| {
+        let robot = |name: &str, x: f64| {
+            crate::bad_input::BASE
+                .split_once("robots: [")
+                .and_then(|(_, rest)| rest.rsplit_once("],"))
+                .map(|(robots, _)| {
+                    robots.replacen(
+                        "name: \"fish\",",
+                        &format!("name: \"{name}\",\n            pose: (position: ({x}, 0.0, 0.5)),"),
+                        1,
+                    )
+                })
+                .expect("the base's robot")
+        };
+        let robots = format!("{}{}", robot("fish", 0.0), robot("fish2", gap));
+        let text = format!(
+            "(\n    version: 1,\n    dt: 0.001,\n    duration: 1.0,\n    pool: (size: (4.0, 2.0, 1.0)),\n    robots: [{robots}],\n)\n"
+        );
+        engine_error(&text)
+    };
+    let message = pair(0.06);
+    assert!(
+        message.contains("robot `fish2`, link `head` starts 0.0400 m inside robot `fish`, link `head`"),
+        "{message}"
+    );
+    assert_eq!(pair(0.1), "");
+    assert_eq!(pair(0.5), "");
+}

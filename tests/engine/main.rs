@@ -32,6 +32,7 @@ mod readme;
 mod recording;
 mod run_library;
 mod scenery;
+mod soak;
 mod strip_coupling;
 mod swimmer;
 mod towing;

@@ -33,6 +33,24 @@ pub enum SpawnError {
         /// How far through it, m.
         depth: f64,
     },
+    /// A link that starts inside another robot's link, with contacts on: the contact solver
+    /// would throw them apart in one step.
+    #[error(
+        "robot `{robot}`, link `{link}` starts {depth:.4} m inside robot `{other_robot}`, link `{other_link}`: \
+         move one of the robots (its pose) so that they do not overlap"
+    )]
+    Overlap {
+        /// The robot being spawned.
+        robot: String,
+        /// Its link.
+        link: String,
+        /// The robot it overlaps.
+        other_robot: String,
+        /// That robot's link.
+        other_link: String,
+        /// How deep, m.
+        depth: f64,
+    },
     /// Two robots whose output files would collide ([`rules::robot_names_collide`](crate::rules::robot_names_collide)).
     #[error("robot `{name}` cannot share a pool with robot `{other}`: {why}")]
     RobotNamesCollide {

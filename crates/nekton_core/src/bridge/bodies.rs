@@ -207,6 +207,22 @@ impl PhysicsBridge {
         Some((rb.translation(), *rb.rotation(), v, w))
     }
 
+    /// How deep a link of `shape` at `position`, `rotation` would start inside a link already in
+    /// the world, and that link's entity (colliders exist only with contacts on); `None` if it
+    /// overlaps none by more than `slack` m.
+    #[must_use]
+    pub fn overlap(
+        &self,
+        shape: &nekton_hydro::Shape,
+        position: DVec3,
+        rotation: DQuat,
+        slack: f64,
+    ) -> Option<(Entity, f64)> {
+        let pose = Pose::from_parts(position.as_vec3(), rotation.as_quat().normalize());
+        let (data, depth) = super::colliders::deepest_overlap(&self.world, shape, pose, slack)?;
+        Some((Entity::try_from_bits(data as u64)?, depth))
+    }
+
     /// Mass and principal inertia rapier holds for a body (what the engine built).
     #[must_use]
     pub fn mass_properties(&self, handle: RigidBodyHandle) -> Option<(f64, DVec3)> {

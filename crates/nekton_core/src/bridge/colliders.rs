@@ -99,6 +99,24 @@ pub(crate) fn link_collider(shape: &Shape) -> ColliderBuilder {
     builder.density(0.0).friction(FRICTION)
 }
 
+/// How deep a link of `shape` at `pose` would start inside the deepest link collider already in
+/// the world (the pool's are not counted: `spawn/in_pool.rs` checks those), with that collider's
+/// user data (its link's entity); `None` if it overlaps none by more than `slack` m.
+pub(crate) fn deepest_overlap(world: &PhysicsWorld, shape: &Shape, pose: Pose, slack: f64) -> Option<(u128, f64)> {
+    let probe = link_collider(shape).build();
+    let at = pose * *probe.position();
+    world
+        .colliders
+        .iter()
+        .filter(|(_, other)| other.user_data != FLOOR && other.user_data != WALL)
+        .filter_map(|(_, other)| {
+            let contact = rapier3d::parry::query::contact(&at, probe.shape(), other.position(), other.shape(), 0.0);
+            let depth = -f64::from(contact.ok()??.dist);
+            (depth > slack).then_some((other.user_data, depth))
+        })
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
 /// Attaches a link's collider to its body.
 pub(crate) fn attach(world: &mut PhysicsWorld, body: RigidBodyHandle, shape: &Shape) {
     world.insert_collider(link_collider(shape), Some(body));

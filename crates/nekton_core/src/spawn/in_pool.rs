@@ -1,11 +1,14 @@
-//! A robot must start inside the pool: a link that starts through the floor, a wall or the lid
-//! would be thrown out by the contact solver in one step (the fuzzer found a chain placed at
-//! z = 0 leaving at 3e5 m/s).
+//! A robot must start inside the pool, and outside every other robot: a link that starts through
+//! the floor, a wall, the lid or another robot's link would be thrown out by the contact solver
+//! in one step (the fuzzer found a chain placed at z = 0 leaving at 3e5 m/s). The links of one
+//! robot do not collide with each other, so they may overlap.
 
 use super::layout::Pose;
-use crate::bridge::PoolSpec;
+use crate::bridge::{PhysicsBridge, PoolSpec};
+use crate::components::{Link, Robot};
 use crate::error::SpawnError;
 use crate::spawn::RobotSpec;
+use bevy_ecs::prelude::World;
 use glam::DVec3;
 
 /// Slack for a link resting exactly on a face, m.
@@ -35,6 +38,28 @@ pub(super) fn check_inside_pool(spec: &RobotSpec, poses: &[Pose], pool: &PoolSpe
                 depth: -gap,
             });
         }
+    }
+    Ok(())
+}
+
+/// Deepest overlap with another robot's link allowed at the start, m: links may touch.
+const OVERLAP_SLACK: f64 = 1e-6;
+
+/// No link of the robot starts inside a link of a robot already in the world (with contacts on,
+/// when links have colliders).
+pub(super) fn check_apart_from_robots(world: &World, spec: &RobotSpec, poses: &[Pose]) -> Result<(), SpawnError> {
+    let bridge = world.resource::<PhysicsBridge>();
+    for (link, &(position, rotation)) in spec.links.iter().zip(poses) {
+        let Some((other, depth)) = bridge.overlap(&link.shape, position, rotation, OVERLAP_SLACK) else { continue };
+        let other_link = world.get::<Link>(other);
+        let other_robot = other_link.and_then(|l| world.get::<Robot>(l.robot));
+        return Err(SpawnError::Overlap {
+            robot: spec.name.clone(),
+            link: link.name.clone(),
+            other_robot: other_robot.map_or_else(String::new, |r| r.name.clone()),
+            other_link: other_link.map_or_else(String::new, |l| l.name.clone()),
+            depth,
+        });
     }
     Ok(())
 }

@@ -127,10 +127,11 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     expand_two_axis_joints(&mut spec);
     let spawn_order = world.query::<&Robot>().iter(world).count();
     let poses = rest_poses(&spec);
-    if world.resource::<crate::engine::Contacts>().0
-        && let Some(pool) = world.get_resource::<PoolSpec>()
-    {
-        in_pool::check_inside_pool(&spec, &poses, pool)?;
+    if world.resource::<crate::engine::Contacts>().0 {
+        if let Some(pool) = world.get_resource::<PoolSpec>() {
+            in_pool::check_inside_pool(&spec, &poses, pool)?;
+        }
+        in_pool::check_apart_from_robots(world, &spec, &poses)?;
     }
     let prescribed = prescribed_motion(&spec, &poses);
     let rig = rig::towing_rig(&spec, &poses, dt);

@@ -1,0 +1,79 @@
+//! Issue 14, the soak: a million steps, run by hand (each takes minutes), reported in the note:
+//! `cargo test --test engine soak -- --ignored --nocapture`.
+
+use crate::support::{engine, steps};
+use glam::DVec3;
+use nekton::core::Engine;
+
+/// The body's energy: kinetic with its added mass, 1/2 (m v^2 + v_b . M11 v_b + w_b . (I + M22) w_b)
+/// (the ellipsoid has no coupling M12), plus the buoyancy-gravity potential of a neutral body,
+/// -rho V g (R b) . z with b its centre of buoyancy from its centre of mass.
+fn energy(e: &Engine) -> f64 {
+    let r = e.link_reports().into_iter().next().expect("one link");
+    let s = e.link_state("body", "hull").expect("the hull");
+    let rotation = s.rotation_f64();
+    let (v, w) =
+        (rotation.conjugate() * s.linear_velocity.as_dvec3(), rotation.conjugate() * s.angular_velocity.as_dvec3());
+    let m11 = r.added_mass.translational;
+    let kinetic =
+        0.5 * (r.mass * v.length_squared() + v.dot(m11 * v) + w.dot((r.inertia + r.added_mass.rotational) * w));
+    // rho V g = 1000 * 2.513274e-4 * 9.81 = 2.465522 N (the scene's); b = (0, 0, 0.005) m.
+    kinetic - 2.465522 * (rotation * DVec3::new(0.0, 0.0, 0.005)).z
+}
+
+#[test]
+#[ignore = "a million steps: run by hand and report in the issue note"]
+fn soak_a_passive_body_keeps_its_energy_for_a_million_steps() {
+    // From the end of the push (0.2 s), 1e6 steps of 1 ms; the energy is measured above its
+    // least, the body upright at rest, -rho V g |b| = -2.465522 * 0.005 = -0.01232761 J. Measured:
+    // it rises steadily, 3.2 % of the motion's energy over the million steps (3e-8 a step: the
+    // first-order step's, not round-off, which would wander as the square root); 5 % holds it.
+    let mut e = engine("tests/scenes/soak_free_body.ron");
+    steps(&mut e, 200);
+    let least = -0.01232761;
+    let e0 = energy(&e) - least;
+    let mut highest = e0;
+    for block in 1..=100 {
+        steps(&mut e, 10_000);
+        let en = energy(&e) - least;
+        highest = highest.max(en);
+        if block % 10 == 0 {
+            println!(
+                "soak: {} steps, energy {en:.6e} J above the least ({:+.3e} of the start)",
+                e.steps(),
+                (en - e0) / e0
+            );
+        }
+    }
+    println!("soak: energy above the least {e0:.6e} J at the start, highest {:+.3e} of it", (highest - e0) / e0);
+    assert!((highest - e0) / e0 < 0.05, "the energy rose by {} of the start", (highest - e0) / e0);
+}
+
+/// The process's resident memory, kB (Linux).
+fn resident_kb() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").expect("/proc/self/status");
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+        .expect("VmRSS")
+}
+
+#[test]
+#[ignore = "a million steps: run by hand and report in the issue note"]
+fn soak_a_swimmer_for_a_million_steps_in_flat_memory() {
+    // The demo swimmer, 1e6 steps of 1 ms (1000 s, 2000 gait cycles): its memory after the first
+    // 1e4 steps and at the end. Each cycle keeps one record (a hundred bytes): 0.2 MB in all.
+    let mut e = engine("scenes/swimmer.ron");
+    steps(&mut e, 10_000);
+    let start = resident_kb();
+    for block in 1..=99 {
+        steps(&mut e, 10_000);
+        if block % 11 == 0 {
+            println!("soak: {} steps, resident {} kB", e.steps(), resident_kb());
+        }
+    }
+    let end = resident_kb();
+    println!("soak: resident {start} kB after 1e4 steps, {end} kB after 1e6");
+    assert!(end < start + 4096, "memory grew by {} kB", end - start);
+}
