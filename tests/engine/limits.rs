@@ -136,3 +136,92 @@ fn a_recording_faster_than_the_step_or_larger_than_the_sample_limit_is_refused()
     assert!(err.contains("expected at most 100000000 recorded samples, got 100000001"), "{err}");
     assert!(!out.exists(), "nothing written");
 }
+
+/// A chain of `n` capsule links with lateral added mass and servos, waving: the cost the link
+/// limits bound (every link's added mass implicit, a dense solve in the robot's joints).
+fn long_chain(n: usize) -> String {
+    let links: Vec<String> = (1..=n)
+        .map(|i| {
+            format!(
+                "(name: \"l{i}\", shape: Capsule(radius: 0.01, length: 0.05), mass: 0.03, \
+                 added_mass: Lateral(depth: (0.02, 0.02)))"
+            )
+        })
+        .collect();
+    let joints: Vec<String> = (1..n)
+        .map(|i| {
+            format!(
+                "(name: \"j{i}\", parent: \"l{i}\", child: \"l{}\", kind: Revolute(axis: (0.0, 0.0, 1.0)), \
+                 parent_anchor: (-0.025, 0.0, 0.0), child_anchor: (0.025, 0.0, 0.0), \
+                 servo: (stiffness: 1.0, damping: 0.01, max_torque: 1.0))",
+                i + 1
+            )
+        })
+        .collect();
+    format!(
+        "(\n    version: 1,\n    gravity: 0.0,\n    dt: 0.001,\n    duration: 600.0,\n    robots: [(\n        name: \"long\",\n        \
+         morphology: \"chain\",\n        pose: (position: (0.0, 0.0, 0.5)),\n        \
+         gait: PhaseLag(amplitude_deg: 10.0, frequency: 1.0, phase_lag_deg: 10.0),\n        \
+         params: (links: [{}], joints: [{}]),\n    )],\n)\n",
+        links.join(",\n"),
+        joints.join(",\n")
+    )
+}
+
+#[test]
+fn a_robot_or_a_scene_with_more_links_than_a_step_can_afford_is_refused() {
+    // 201 links: beyond MAX_LINKS (200), at the robot's params.
+    let error = crate::support::scene_text("long.ron", &long_chain(201)).map(|_| ()).expect_err("refused").to_string();
+    assert!(error.contains("robots[long].params: expected 1 to 200 links, got 201"), "{error}");
+    // Six robots of 200 links: 1200 in the scene, beyond MAX_SCENE_LINKS (1000); the sixth is refused.
+    let mut engine = Engine::new(EngineSettings::default()).expect("an empty pool");
+    let scene = crate::support::scene_text("long.ron", &long_chain(200)).expect("200 links are allowed");
+    for k in 0..6 {
+        let mut spec = scene.robots[0].clone();
+        spec.name = format!("long{k}");
+        spec.position.y = k as f64;
+        let result = engine.spawn_robot(spec);
+        if k < 5 {
+            result.expect("up to 1000 links in all");
+        } else {
+            let error = result.expect_err("the sixth is refused").to_string();
+            assert!(error.contains("links in the scene: expected 1 to 1000 links in the scene, got 1200"), "{error}");
+        }
+    }
+}
+
+#[test]
+#[ignore = "a timed check (speed goals are not CI's pass/fail): run by hand and report in the issue note"]
+fn ctrl_c_stops_a_run_at_the_link_limit_within_a_second() {
+    // A robot at MAX_LINKS, its added mass implicit: a step takes about 0.2 s here. Once the run
+    // is under way (its CSV exists), SIGINT must end it, summary printed, exit 130, within a
+    // second: the longest a step may take at the limits.
+    let dir = std::env::temp_dir().join(format!("nekton-latency-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let scene = dir.join("long.ron");
+    std::fs::write(&scene, long_chain(200)).expect("written");
+    let csv = dir.join("csv");
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_nekton"))
+        .args(["run", &scene.to_string_lossy(), "--quiet", "--csv"])
+        .arg(&csv)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let started = std::time::Instant::now();
+    while !csv.join("long.csv").is_file() {
+        assert!(started.elapsed().as_secs() < 60, "the run did not start within a minute");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let signalled = std::process::Command::new("kill").args(["-INT", &child.id().to_string()]).status();
+    let sent = std::time::Instant::now();
+    assert!(signalled.expect("kill runs").success());
+    let out = child.wait_with_output().expect("the run ends");
+    let latency = sent.elapsed().as_secs_f64();
+    println!("Ctrl-C latency at {} links: {latency:.3} s", 200);
+    assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("long"), "the summary is printed");
+    assert!(latency < 1.0, "the run took {latency} s to stop");
+    let _ = std::fs::remove_dir_all(&dir);
+}

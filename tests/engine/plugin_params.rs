@@ -72,12 +72,12 @@ fn the_fishs_pectoral_mount_and_its_link_count_are_checked() {
     assert_eq!(field, "robots[fish001].params.pectoral_fins.mount");
     assert!(message.contains("expected three finite numbers"), "{message}");
     // 1001 more segments before the scene's two: head, 1003 segments and the caudal fin, 1005
-    // links, beyond MAX_LINKS.
+    // links, beyond MAX_LINKS (200).
     let segment = "(length: 0.01, mass: 0.01, width: 0.01, depth: 0.01), ".repeat(1001);
     let (field, message) =
         broken_scene("scenes/p000_three_link_fish.ron", "segments: [", &format!("segments: [{segment}"));
     assert!(field.starts_with("robots[fish000]"), "{field}");
-    assert!(message.contains("expected 1 to 1000 links, got 1005"), "{message}");
+    assert!(message.contains("expected 1 to 200 links, got 1005"), "{message}");
 }
 
 #[test]

@@ -117,6 +117,10 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             crate::rules::period_in_steps(period, dt).map_err(|problem| SpawnError::Setting { what, problem })?;
         }
     }
+    let in_scene: usize = world.query::<&Robot>().iter(world).map(|r| r.links.len()).sum();
+    let links = in_scene + spec.expanded_links();
+    crate::rules::count(links, 1, crate::rules::MAX_SCENE_LINKS, "links in the scene")
+        .map_err(|problem| SpawnError::Setting { what: "links in the scene", problem })?;
     let collision = world
         .query::<&Robot>()
         .iter(world)

@@ -21,9 +21,15 @@ pub const MAX_COORDINATE: f64 = 1.0e4;
 /// and 1000 already resolve a fin's span far below any coefficient's uncertainty.
 pub const MAX_STRIPS: usize = 1000;
 
-/// Most links of one robot: the added-mass solve is dense in the robot's joints (its cost grows
-/// with their cube), and a fish, an eel or a sea lion has tens.
-pub const MAX_LINKS: usize = 1000;
+/// Most links of one robot, a two-axis joint's intermediate link counted: a fish, an eel or a sea
+/// lion has tens. A step's cost grows with the cube of a robot's joints (rapier's multibody and the
+/// dense added-mass solve): a chain of 200 links with implicit added mass steps in 0.17 s on the
+/// 2-core machine this was measured on (rapier alone 0.03 s), 400 links in 2.9 s. With
+/// [`MAX_SCENE_LINKS`] this keeps a step, the longest a Ctrl-C waits, under a second.
+pub const MAX_LINKS: usize = 200;
+
+/// Most links of all the robots of one scene: five robots at [`MAX_LINKS`] step in about 0.85 s.
+pub const MAX_SCENE_LINKS: usize = 1000;
 
 /// Largest ratio of a shape's longest half-extent to its shortest: the added-mass integrals of an
 /// ellipsoid of 1000 m by 1 um overflow, and a link 1e4 times longer than thick is a line, not a

@@ -112,13 +112,20 @@ impl RobotSpec {
         report.errors
     }
 
+    /// How many links the robot has once its two-axis joints are expanded (each adds an
+    /// intermediate link).
+    #[must_use]
+    pub fn expanded_links(&self) -> usize {
+        self.links.len() + self.joints.iter().filter(|j| matches!(j.kind, JointKind::TwoAxis { .. })).count()
+    }
+
     fn check_robot(&self, report: &mut Report<'_>) {
         let place = SpecPlace::Robot;
         report.check(&place, "name", rules::name(&self.name));
         if self.links.is_empty() {
             report.add(&place, "links", Problem::NoLinks);
         } else {
-            report.check(&place, "links", rules::count(self.links.len(), 1, rules::MAX_LINKS, "links"));
+            report.check(&place, "links", rules::count(self.expanded_links(), 1, rules::MAX_LINKS, "links"));
         }
         report.check(&place, "position", rules::coordinate(self.position));
         let q = self.rotation;
