@@ -264,3 +264,27 @@ fn every_error_of_a_scene_is_reported_at_once() {
     assert_eq!(err.lines().filter(|l| l.starts_with("error: ")).count(), 3, "{err}");
     std::fs::remove_file(&path).ok();
 }
+
+#[test]
+fn every_error_of_the_settings_and_of_a_plugins_parameters_is_reported_at_once() {
+    // Issue 14: the settings (a dt beyond 0.1 s and a negative gravity, lines 3 and 5) used to
+    // stop at the first; so did a plugin's parameters (the rower's body length and fin span).
+    let text = broken("dt: 0.001,", "dt: 0.5,\n    gravity: -9.81,");
+    let shown = scene_text("bad.ron", &text).map(|_| ()).expect_err("rejected").to_string();
+    let lines: Vec<&str> = shown.lines().collect();
+    assert_eq!(lines.len(), 2, "{shown}");
+    assert!(lines[0].starts_with("bad.ron:4:5: gravity:"), "{shown}");
+    assert!(lines[1].starts_with("error: bad.ron:3:5: dt:"), "{shown}");
+    let rower = crate::support::edited("scenes/p002_labriform_rower.ron", "length: 0.185", "length: -0.185").replacen(
+        "fin: (span: 0.05",
+        "fin: (span: NaN",
+        1,
+    );
+    let shown = scene_text("rower.ron", &rower).map(|_| ()).expect_err("rejected").to_string();
+    assert!(
+        shown.contains("robots[rower].params.body.length") && shown.contains("robots[rower].params.fin.span"),
+        "{shown}"
+    );
+    // A length already refused is not checked again against the width.
+    assert_eq!(shown.lines().count(), 2, "{shown}");
+}

@@ -112,6 +112,38 @@ impl SceneError {
     }
 }
 
+/// Errors gathered while checking values one after another, so that a check reports every one
+/// of them, not only the first: `take` each result, then `finish`.
+#[derive(Debug, Default)]
+pub struct Collected(Vec<SceneError>);
+
+impl Collected {
+    /// Nothing gathered yet.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The value, or `None` with its error kept.
+    pub fn take<T>(&mut self, result: Result<T, SceneError>) -> Option<T> {
+        match result {
+            Ok(value) => Some(value),
+            Err(error) => {
+                self.0.extend(error.into_all());
+                None
+            }
+        }
+    }
+
+    /// `Ok` if nothing was wrong, or every error gathered.
+    ///
+    /// # Errors
+    /// The errors, one or [`SceneError::Many`].
+    pub fn finish(self) -> Result<(), SceneError> {
+        if self.0.is_empty() { Ok(()) } else { Err(SceneError::from_all(self.0)) }
+    }
+}
+
 impl SceneError {
     /// The same error with a leading `.` dropped from its field path (top-level fields).
     #[must_use]

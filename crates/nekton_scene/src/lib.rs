@@ -25,7 +25,7 @@ pub use attach::ForceAttachment;
 pub use chain::Chain;
 pub use checker::{Checker, Vec3Spec};
 pub use context::PluginContext;
-pub use error::{Location, SceneError, SceneWarning};
+pub use error::{Collected, Location, SceneError, SceneWarning};
 pub use gait::{BUILTIN_GAITS, CpgChange, GaitContext, GaitFactory, GaitSpec, TrackSpec};
 pub use located::SceneSource;
 pub use morphology::{EntrySource, Morphology, RobotBody};

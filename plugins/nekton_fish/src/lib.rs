@@ -50,7 +50,7 @@ use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
 use nekton_hydro::{Shape, added_mass, reactive};
 use nekton_scene::{
-    Checker, Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec,
+    Checker, Collected, Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec,
 };
 use ron::value::RawValue;
 use serde::Deserialize;
@@ -153,21 +153,26 @@ impl Morphology for Fish {
     fn build(&self, params: &RawValue, ctx: &PluginContext<'_>) -> Result<RobotBody, SceneError> {
         let p: FishParams = ctx.source.parse(params)?;
         let c = ctx.checker(params);
-        p.check(&c)?;
-        let servo = p.servo.check(&c, "servo")?;
+        let mut errors = Collected::new();
+        p.check(&c, &mut errors);
+        let servo = errors.take(p.servo.check(&c, "servo"));
+        if let Some(pec) = p.pectoral_fins {
+            for (field, value) in [("span", pec.span), ("chord", pec.chord), ("mass", pec.mass), ("cn_max", pec.cn_max)]
+            {
+                errors.take(c.positive(&format!("pectoral_fins.{field}"), value));
+            }
+            errors.take(c.rule(
+                "pectoral_fins.mount",
+                nekton_core::rules::coordinate(DVec3::new(pec.mount.0, pec.mount.1, pec.mount.2)),
+            ));
+        }
+        errors.finish()?;
+        let Some(servo) = servo else { return Err(c.error("servo", "expected servo gains")) };
         let rho = ctx.water.density;
         let mut links = p.body_links(rho);
         links.push(p.caudal_fin_link(rho));
         let mut joints = body_joints(&links, servo);
         if let Some(pec) = p.pectoral_fins {
-            for (field, value) in [("span", pec.span), ("chord", pec.chord), ("mass", pec.mass), ("cn_max", pec.cn_max)]
-            {
-                c.positive(&format!("pectoral_fins.{field}"), value)?;
-            }
-            c.rule(
-                "pectoral_fins.mount",
-                nekton_core::rules::coordinate(DVec3::new(pec.mount.0, pec.mount.1, pec.mount.2)),
-            )?;
             pec.add_to(&mut links, &mut joints, (rho, p.caudal_fin.thickness, p.drag.fin_in_plane), servo);
         }
         Ok(RobotBody::new(links, joints))
@@ -182,31 +187,34 @@ impl FishParams {
         sections
     }
 
-    /// The fish's own parameters: sizes, masses and drag coefficients positive, the offset finite.
-    fn check(&self, c: &Checker<'_>) -> Result<(), SceneError> {
+    /// The fish's own parameters: sizes, masses and drag coefficients positive, the offset finite;
+    /// every error kept in `errors` (a section's shape is checked once its sizes pass).
+    fn check(&self, c: &Checker<'_>, errors: &mut Collected) {
         for (path, s) in &self.sections() {
+            let mut sizes_ok = true;
             for (field, value) in [("length", s.length), ("mass", s.mass), ("width", s.width), ("depth", s.depth)] {
-                c.positive(&format!("{path}.{field}"), value)?;
+                sizes_ok &= errors.take(c.positive(&format!("{path}.{field}"), value)).is_some();
             }
             // The section's ellipsoid, as the engine holds it (sizes in f32, not too slender),
             // before its added-mass integrals are taken.
-            let shape = Shape::Ellipsoid { semi_axes: DVec3::new(s.length, s.width, s.depth) * 0.5 };
-            c.rule(path, nekton_core::rules::shape(&shape).map_err(|(_, problem)| problem))?;
+            if sizes_ok {
+                let shape = Shape::Ellipsoid { semi_axes: DVec3::new(s.length, s.width, s.depth) * 0.5 };
+                errors.take(c.rule(path, nekton_core::rules::shape(&shape).map_err(|(_, problem)| problem)));
+            }
         }
         let fin = self.caudal_fin;
         for (field, value) in
             [("chord", fin.chord), ("span", fin.span), ("thickness", fin.thickness), ("mass", fin.mass)]
         {
-            c.positive(&format!("caudal_fin.{field}"), value)?;
+            errors.take(c.positive(&format!("caudal_fin.{field}"), value));
         }
         let d = self.drag;
         for (field, value) in
             [("axial", d.axial), ("normal", d.normal), ("fin_normal", d.fin_normal), ("fin_in_plane", d.fin_in_plane)]
         {
-            c.positive(&format!("drag.{field}"), value)?;
+            errors.take(c.positive(&format!("drag.{field}"), value));
         }
-        c.finite("buoyancy_offset", self.buoyancy_offset)?;
-        Ok(())
+        errors.take(c.finite("buoyancy_offset", self.buoyancy_offset));
     }
 
     /// The head (its ellipsoid's own added mass) and the segments (Lighthill's lateral added

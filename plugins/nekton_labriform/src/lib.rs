@@ -41,7 +41,9 @@ use nekton_hydro::Shape;
 use nekton_hydro::added_mass::{Axis, LambFactors, flat_plate_oriented, rectangular_plate_factor};
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
-use nekton_scene::{Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec};
+use nekton_scene::{
+    Collected, Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec,
+};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -125,6 +127,9 @@ impl Morphology for Labriform {
         let p: Params = ctx.source.parse(params)?;
         let c = ctx.checker(params);
         let b = &p.body;
+        // Every parameter's error at once; a check that needs values already refused is skipped.
+        let mut errors = Collected::new();
+        let mut sizes_ok = true;
         for (field, value) in [
             ("length", b.length),
             ("width", b.width),
@@ -132,25 +137,27 @@ impl Morphology for Labriform {
             ("axial_cd", b.axial_cd),
             ("normal_cd", b.normal_cd),
         ] {
-            c.positive(&format!("body.{field}"), value)?;
+            sizes_ok &= errors.take(c.positive(&format!("body.{field}"), value)).is_some();
         }
         // Lamb's prolate-spheroid factors need a body longer than wide (its eccentricity is real).
-        if b.width >= b.length {
-            return Err(c.error(
+        if sizes_ok && b.width >= b.length {
+            errors.take::<()>(Err(c.error(
                 "body.width",
                 format!("expected a width below the length {} m (a prolate spheroid), got {} m", b.length, b.width),
-            ));
+            )));
+        } else if sizes_ok {
+            let body_shape = Shape::Ellipsoid { semi_axes: DVec3::new(0.5 * b.length, 0.5 * b.width, 0.5 * b.width) };
+            errors.take(c.rule("body", nekton_core::rules::shape(&body_shape).map_err(|(_, problem)| problem)));
         }
-        let body_shape = Shape::Ellipsoid { semi_axes: DVec3::new(0.5 * b.length, 0.5 * b.width, 0.5 * b.width) };
-        c.rule("body", nekton_core::rules::shape(&body_shape).map_err(|(_, problem)| problem))?;
-        c.non_negative("body.yaw_damping", b.yaw_damping)?;
-        c.finite("body.buoyancy_offset", b.buoyancy_offset)?;
+        errors.take(c.non_negative("body.yaw_damping", b.yaw_damping));
+        errors.take(c.finite("body.buoyancy_offset", b.buoyancy_offset));
         let f = &p.fin;
-        c.rule("fin.mount", nekton_core::rules::coordinate(DVec3::new(f.mount.0, f.mount.1, f.mount.2)))?;
+        errors.take(c.rule("fin.mount", nekton_core::rules::coordinate(DVec3::new(f.mount.0, f.mount.1, f.mount.2))));
         for (field, value) in [("span", f.span), ("area", f.area), ("mass", f.mass), ("thickness", f.thickness)] {
-            c.positive(&format!("fin.{field}"), value)?;
+            errors.take(c.positive(&format!("fin.{field}"), value));
         }
-        c.rule("fin.strips", nekton_core::rules::strips(f.strips))?;
+        errors.take(c.rule("fin.strips", nekton_core::rules::strips(f.strips)));
+        errors.finish()?;
         let rho = ctx.water.density;
 
         let (a, r) = (0.5 * b.length, 0.5 * b.width);

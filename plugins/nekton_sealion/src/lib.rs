@@ -22,7 +22,9 @@ use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec, rules};
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
 use nekton_hydro::{AddedMassMatrices, Shape, added_mass};
-use nekton_scene::{Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec};
+use nekton_scene::{
+    Collected, Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec,
+};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -242,38 +244,45 @@ impl Morphology for Sealion {
         let p: Params = ctx.source.parse(params)?;
         let c = ctx.checker(params);
         let bad = |key: &str, what: &str| c.error(key, format!("expected {what}"));
+        // Every parameter's error at once.
+        let mut errors = Collected::new();
         for (key, s) in [("main_body", &p.main_body), ("head", &p.head), ("pelvis", &p.pelvis)] {
             let shape = Shape::Ellipsoid { semi_axes: v(s.semi_axes) };
-            c.rule(&format!("{key}.semi_axes"), rules::shape(&shape).map_err(|(_, problem)| problem))?;
-            c.rule(&format!("{key}.mass"), rules::f32_positive(s.mass))?;
-            c.rule(&format!("{key}.cd"), rules::non_negative_vector(v(s.cd)))?;
+            errors.take(c.rule(&format!("{key}.semi_axes"), rules::shape(&shape).map_err(|(_, problem)| problem)));
+            errors.take(c.rule(&format!("{key}.mass"), rules::f32_positive(s.mass)));
+            errors.take(c.rule(&format!("{key}.cd"), rules::non_negative_vector(v(s.cd))));
             if let Some(added) = s.added_mass {
-                c.rule(&format!("{key}.added_mass"), rules::non_negative_vector(v(added)))?;
+                errors.take(c.rule(&format!("{key}.added_mass"), rules::non_negative_vector(v(added))));
             }
         }
         for (key, f) in [("foreflipper", &p.foreflipper), ("hind_flipper", &p.hind_flipper)] {
             for (field, value) in
                 [("length", f.length), ("chord", f.chord), ("thickness", f.thickness), ("mass", f.mass)]
             {
-                c.rule(&format!("{key}.{field}"), rules::f32_positive(value))?;
+                errors.take(c.rule(&format!("{key}.{field}"), rules::f32_positive(value)));
             }
             for (field, value) in [("added_mass", f.added_mass), ("cd_normal", f.cd_normal), ("cd_plane", f.cd_plane)] {
-                c.non_negative(&format!("{key}.{field}"), value)?;
+                errors.take(c.non_negative(&format!("{key}.{field}"), value));
             }
-            c.rule(&format!("{key}.mount"), rules::coordinate(v(f.mount)))?;
+            errors.take(c.rule(&format!("{key}.mount"), rules::coordinate(v(f.mount))));
             if let Some(s) = f.segmented {
-                c.non_negative(&format!("{key}.segmented.hinge_stiffness"), s.hinge_stiffness)?;
-                c.non_negative(&format!("{key}.segmented.hinge_damping"), s.hinge_damping)?;
+                errors.take(c.non_negative(&format!("{key}.segmented.hinge_stiffness"), s.hinge_stiffness));
+                errors.take(c.non_negative(&format!("{key}.segmented.hinge_damping"), s.hinge_damping));
                 if !(s.upper_length > 0.0 && s.upper_length < f.length && s.upper_mass > 0.0 && s.upper_mass < f.mass) {
-                    return Err(bad(key, "an upper segment shorter and lighter than the whole flipper"));
+                    errors.take::<()>(Err(bad(key, "an upper segment shorter and lighter than the whole flipper")));
                 }
             }
         }
-        c.finite("buoyancy_offset", p.buoyancy_offset)?;
+        errors.take(c.finite("buoyancy_offset", p.buoyancy_offset));
+        let servos = (
+            errors.take(p.flipper_servo.check(&c, "flipper_servo")),
+            errors.take(p.neck_servo.check(&c, "neck_servo")),
+        );
+        errors.finish()?;
+        let (Some(fs), Some(ns)) = servos else { return Err(bad("flipper_servo", "servo gains")) };
         let mut b =
             Builder { rho: ctx.water.density, offset: p.buoyancy_offset, links: Vec::new(), joints: Vec::new() };
         let body = b.segment("main_body", &p.main_body, "general-ellipsoid integrals");
-        let (fs, ns) = (p.flipper_servo.check(&c, "flipper_servo")?, p.neck_servo.check(&c, "neck_servo")?);
         let body_r = v(p.main_body.semi_axes);
 
         let head = b.segment("head", &p.head, "general-ellipsoid integrals");
