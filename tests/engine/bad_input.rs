@@ -288,3 +288,25 @@ fn every_error_of_the_settings_and_of_a_plugins_parameters_is_reported_at_once()
     // A length already refused is not checked again against the width.
     assert_eq!(shown.lines().count(), 2, "{shown}");
 }
+
+#[test]
+fn a_wave_gait_on_joints_listed_tail_first_is_refused() {
+    // Issue 14: the base fish's two joints, servoed, listed tail first; a phase-lag wave gives
+    // its first command to the first listed joint, which would be the tail's.
+    // Laid out head to tail along x (the base's joints have no anchors, so its links overlap).
+    let j1 = r#"(name: "j1", parent: "head", child: "body", kind: Revolute(axis: (0.0, 0.0, 1.0)), parent_anchor: (-0.05, 0.0, 0.0), child_anchor: (0.05, 0.0, 0.0), servo: (stiffness: 1.0, damping: 0.1, max_torque: 1.0)),"#;
+    let j2 = r#"(name: "j2", parent: "body", child: "tail", kind: Revolute(axis: (0.0, 0.0, 1.0)), parent_anchor: (-0.05, 0.0, 0.0), child_anchor: (0.025, 0.0, 0.0), servo: (stiffness: 1.0, damping: 0.1, max_torque: 1.0)),"#;
+    let joints = |first: &str, second: &str| {
+        broken(
+            r#"(name: "j1", parent: "head", child: "body", kind: Revolute(axis: (0.0, 0.0, 1.0))),"#,
+            &format!("{first}\n                    {second}"),
+        )
+        .replacen(r#"(name: "j2", parent: "body", child: "tail", kind: Revolute(axis: (0.0, 0.0, 1.0))),"#, "", 1)
+        .replacen("morphology: \"chain\",", "morphology: \"chain\",\n            gait: PhaseLag(amplitude_deg: 20.0, frequency: 1.0, phase_lag_deg: 45.0),", 1)
+    };
+    let scene = scene_text("order.ron", &joints(j2, j1)).expect("it reads");
+    let error = scene.build_engine().map(|_| ()).expect_err("refused").to_string();
+    assert!(error.contains("robots[fish]"), "{error}");
+    assert!(error.contains("listed `j2`, `j1` while the body's run `j1`, `j2` from the head back"), "{error}");
+    scene_text("order.ron", &joints(j1, j2)).expect("head first reads").build_engine().expect("and builds");
+}

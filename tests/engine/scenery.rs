@@ -80,7 +80,10 @@ fn an_override_of_an_unknown_link_is_located() {
 #[test]
 fn a_robot_outside_the_pool_is_located() {
     let text = ONE_FIN.replace("position: (0.0, 0.0, 0.5)", "position: (0.0, 0.0, 1.5)");
-    let error = scene_text("one_fin.ron", &text).map(|_| ()).expect_err("rejected").to_string();
-    assert!(error.starts_with("one_fin.ron:9:13: robots[fin].pose: the robot starts at"), "{error}");
-    assert!(error.contains("outside the pool"), "{error}");
+    // 1.5 m up in a pool 1 m deep: the plate (0.1 m up to its top edge) starts 0.6 m above the
+    // water's surface; refused where the pose is written.
+    let scene = scene_text("one_fin.ron", &text).expect("it reads");
+    let error = scene.build_engine().map(|_| ()).expect_err("rejected").to_string();
+    assert!(error.starts_with("one_fin.ron:9:13: robots[fin].pose: robot `fin`, link `plate`"), "{error}");
+    assert!(error.contains("starts 0.6000 m through the surface of the pool"), "{error}");
 }

@@ -104,6 +104,18 @@ impl Gait {
         }
     }
 
+    /// Whether the gait numbers its joints along the body, from the head (a wave: phase lag,
+    /// serpenoid, body wave, central pattern generator), so that their order matters.
+    #[must_use]
+    pub fn numbers_joints_along_the_body(&self) -> bool {
+        match self {
+            Gait::PhaseLag(_) | Gait::Serpenoid(_) | Gait::BodyWave { .. } | Gait::Cpg { .. } => true,
+            Gait::Weighted(gait, _) => gait.numbers_joints_along_the_body(),
+            Gait::Switch { from, to, .. } => from.numbers_joints_along_the_body() || to.numbers_joints_along_the_body(),
+            Gait::Rowing { .. } | Gait::Tables(_) | Gait::Custom(_) => false,
+        }
+    }
+
     /// The shortest period among the gait's parts (a switch: of the gaits on both sides; tables:
     /// of every periodic track), s; `None` if no part is periodic.
     #[must_use]

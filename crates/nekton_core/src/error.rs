@@ -33,6 +33,20 @@ pub enum SpawnError {
         /// How far through it, m.
         depth: f64,
     },
+    /// A wave gait on a robot whose servoed joints are not listed from the head back along its
+    /// body: the gait's first command would go to the wrong joint.
+    #[error(
+        "robot `{robot}`: its gait numbers the servoed joints from the head in the order they are listed, but they \
+         are listed {given} while the body's run {spine} from the head back: list them head first"
+    )]
+    GaitOrder {
+        /// The robot.
+        robot: String,
+        /// The servoed joints as listed (the first as many as the body has).
+        given: String,
+        /// The body's servoed joints from the head back.
+        spine: String,
+    },
     /// A link that starts inside another robot's link, with contacts on: the contact solver
     /// would throw them apart in one step.
     #[error(

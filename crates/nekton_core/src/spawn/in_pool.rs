@@ -14,8 +14,8 @@ use glam::DVec3;
 /// Slack for a link resting exactly on a face, m.
 const TOUCHING: f64 = 1e-9;
 
-/// Every link's shape at its rest pose lies inside the pool's water volume (the floor always, the
-/// walls and the lid when the pool has them).
+/// Every link's shape at its rest pose lies inside the pool's water volume (the floor and the
+/// surface or lid always, the walls when the pool has them).
 pub(super) fn check_inside_pool(spec: &RobotSpec, poses: &[Pose], pool: &PoolSpec) -> Result<(), SpawnError> {
     let half = pool.size / 2.0;
     for (link, &(position, rotation)) in spec.links.iter().zip(poses) {
@@ -27,9 +27,9 @@ pub(super) fn check_inside_pool(spec: &RobotSpec, poses: &[Pose], pool: &PoolSpe
             faces.push(("the wall at +y", half.y - position.y - reach(DVec3::Y)));
             faces.push(("the wall at -y", half.y + position.y - reach(DVec3::NEG_Y)));
         }
-        if pool.lid {
-            faces.push(("the lid", pool.size.z - position.z - reach(DVec3::Z)));
-        }
+        // Without a lid the water's surface bounds it too: a robot starts in the water.
+        let top = if pool.lid { "the lid" } else { "the surface" };
+        faces.push((top, pool.size.z - position.z - reach(DVec3::Z)));
         if let Some(&(face, gap)) = faces.iter().find(|(_, gap)| *gap < -TOUCHING) {
             return Err(SpawnError::OutsidePool {
                 robot: spec.name.clone(),

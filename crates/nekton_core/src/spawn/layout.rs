@@ -77,15 +77,7 @@ pub(super) fn body_length(spec: &RobotSpec, poses: &[Pose]) -> (f64, (usize, DVe
 /// link, and from the last to the tail tip: the link lengths a body-wave gait fits (joints off
 /// that path, such as pectoral fins', are not part of the body wave).
 pub(super) fn servo_spacing(spec: &RobotSpec, poses: &[Pose], tail: (usize, DVec3)) -> Vec<f64> {
-    let mut path = Vec::new();
-    let mut link = tail.0;
-    while let Some(joint) = spec.joints.iter().find(|j| j.child == link) {
-        if joint.servo.is_some() {
-            path.push(joint);
-        }
-        link = joint.parent;
-    }
-    path.reverse();
+    let path: Vec<&JointSpec> = spine_servos(spec, tail.0).into_iter().map(|i| &spec.joints[i]).collect();
     let mut points: Vec<DVec3> = path
         .iter()
         .map(|j| {
@@ -96,6 +88,21 @@ pub(super) fn servo_spacing(spec: &RobotSpec, poses: &[Pose], tail: (usize, DVec
     let (position, rotation) = poses[tail.0];
     points.push(position + rotation * tail.1);
     points.windows(2).map(|w| (w[1] - w[0]).length()).collect()
+}
+
+/// The servoed joints on the path from the root to the `tail` link (the body's spine), from the
+/// head back, as indices into the spec's joints.
+pub(super) fn spine_servos(spec: &RobotSpec, tail: usize) -> Vec<usize> {
+    let mut path = Vec::new();
+    let mut link = tail;
+    while let Some(index) = spec.joints.iter().position(|j| j.child == link) {
+        if spec.joints[index].servo.is_some() {
+            path.push(index);
+        }
+        link = spec.joints[index].parent;
+    }
+    path.reverse();
+    path
 }
 
 /// The front-most point of the rest body along `axis`.

@@ -23,6 +23,7 @@ use bevy_ecs::prelude::{Entity, EntityWorldMut, World};
 use glam::{DQuat, DVec3};
 use layout::{
     Pose, body_length, expand_two_axis_joints, fill_body_wave_lengths, front_along, rest_poses, servo_spacing,
+    spine_servos,
 };
 use nekton_hydro::AddedMassMatrices;
 
@@ -131,6 +132,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     expand_two_axis_joints(&mut spec);
     let spawn_order = world.query::<&Robot>().iter(world).count();
     let poses = rest_poses(&spec);
+    check_gait_order(&spec, &poses)?;
     if world.resource::<crate::engine::Contacts>().0 {
         if let Some(pool) = world.get_resource::<PoolSpec>() {
             in_pool::check_inside_pool(&spec, &poses, pool)?;
@@ -162,6 +164,25 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     let motion = Motion { prescribed, towing };
     finish_robot(world, spec, RobotEntities { robot, links, joints }, &poses, motion, spawn_order);
     Ok(robot)
+}
+
+/// A wave gait's joints are the robot's servoed joints in the order listed, from the head: the
+/// first of them must be the body's own (the spine from the root to the tail), head first.
+fn check_gait_order(spec: &RobotSpec, poses: &[Pose]) -> Result<(), SpawnError> {
+    if !spec.gait.as_ref().is_some_and(Gait::numbers_joints_along_the_body) {
+        return Ok(());
+    }
+    let (_, (tail, _)) = body_length(spec, poses);
+    let spine = spine_servos(spec, tail);
+    let driven: Vec<usize> = (0..spec.joints.len()).filter(|&i| spec.joints[i].servo.is_some()).collect();
+    let given = &driven[..spine.len().min(driven.len())];
+    if given == spine.as_slice() {
+        return Ok(());
+    }
+    let names = |indices: &[usize]| {
+        indices.iter().map(|&i| format!("`{}`", spec.joints[i].name)).collect::<Vec<_>>().join(", ")
+    };
+    Err(SpawnError::GaitOrder { robot: spec.name.clone(), given: names(given), spine: names(&spine) })
 }
 
 /// The towed motion of a robot on `mount: Prescribed`, its nose at the rest body's front.

@@ -24,7 +24,7 @@ use crate::error::{Location, SceneError, SceneWarning};
 use crate::located::{SceneSource, ron_options};
 use crate::registry::Registry;
 use file::{SceneFile, VersionProbe};
-use nekton_core::{Engine, EngineSettings, Extensions, RobotSpec};
+use nekton_core::{Engine, EngineSettings, Extensions, RobotSpec, SpawnError};
 use robot::SceneContext;
 use ron::value::RawValue;
 
@@ -46,6 +46,9 @@ pub struct LoadedScene {
     pub robots: Vec<RobotSpec>,
     /// Where each robot starts in the file.
     pub robot_locations: Vec<Location>,
+    /// Where each robot's pose is written (its entry's start when it has none): where an error of
+    /// its place in the pool is shown.
+    pub pose_locations: Vec<Location>,
     /// The force models and controllers of the registry it was read with (the built-ins and the
     /// plugins'), which every engine built from it gets.
     pub extensions: Extensions,
@@ -75,12 +78,19 @@ impl LoadedScene {
         };
         let mut engine =
             Engine::with_extensions(self.settings, &self.extensions).map_err(|e| whole("settings", e.to_string()))?;
-        for (spec, location) in self.robots.iter().zip(&self.robot_locations) {
+        for ((spec, location), pose) in self.robots.iter().zip(&self.robot_locations).zip(&self.pose_locations) {
             let name = spec.name.clone();
-            engine.spawn_robot(spec.clone()).map_err(|e| SceneError::Invalid {
-                location: location.clone(),
-                field: format!("robots[{name}]"),
-                message: e.to_string(),
+            engine.spawn_robot(spec.clone()).map_err(|e| match e {
+                SpawnError::OutsidePool { .. } | SpawnError::Overlap { .. } => SceneError::Invalid {
+                    location: pose.clone(),
+                    field: format!("robots[{name}].pose"),
+                    message: e.to_string(),
+                },
+                _ => SceneError::Invalid {
+                    location: location.clone(),
+                    field: format!("robots[{name}]"),
+                    message: e.to_string(),
+                },
             })?;
         }
         Ok(engine)
@@ -113,15 +123,10 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     if file.robots.is_empty() {
         return Err(top.error("robots", "expected at least one robot").unprefixed());
     }
-    let scene = SceneContext {
-        source: &source,
-        registry,
-        water: settings.engine.water,
-        pool: settings.engine.pool,
-        dt: settings.engine.dt,
-    };
+    let scene = SceneContext { source: &source, registry, water: settings.engine.water, dt: settings.engine.dt };
     let mut robots: Vec<RobotSpec> = Vec::new();
     let mut read: Vec<(String, Location)> = Vec::new();
+    let mut pose_locations = Vec::new();
     // Every robot is read, so that one check reports every robot's errors.
     let mut errors: Vec<SceneError> = Vec::new();
     let mut warnings: Vec<SceneWarning> =
@@ -130,6 +135,7 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
         match robot::read(raw, &scene, &read) {
             Ok((spec, robot_warnings)) => {
                 read.push((spec.name.clone(), source.location_of(raw)));
+                pose_locations.push(source.field_location(raw, "pose"));
                 robots.push(spec);
                 warnings.extend(robot_warnings.into_iter().filter_map(SceneWarning::from_located));
             }
@@ -146,6 +152,7 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
         record_hz: settings.record_hz,
         robots,
         robot_locations: read.into_iter().map(|(_, at)| at).collect(),
+        pose_locations,
         extensions: registry.extensions().clone(),
         warnings,
     })

@@ -13,7 +13,7 @@ use crate::morphology::RobotBody;
 use crate::registry::Registry;
 use crate::spec_errors::{RobotSource, locate};
 use crate::specs::{MountSpec, drag_laws};
-use nekton_core::{DeploymentSpec, Gait, JointKind, LoadSpec, MetricSpec, Mount, PoolSpec, RobotSpec, Water};
+use nekton_core::{DeploymentSpec, Gait, JointKind, LoadSpec, MetricSpec, Mount, RobotSpec, Water};
 use ron::value::RawValue;
 
 /// What reading a robot needs of the rest of the scene.
@@ -21,7 +21,6 @@ pub(super) struct SceneContext<'s> {
     pub source: &'s SceneSource,
     pub registry: &'s Registry,
     pub water: Water,
-    pub pool: Option<PoolSpec>,
     /// The time step, s.
     pub dt: f64,
 }
@@ -90,20 +89,6 @@ pub(super) fn read(
         return Err(SceneError::from_all(errors.iter().map(|e| locate(e, &robot, &body)).collect()));
     }
     let warnings = spec.warnings().iter().map(|w| locate(w, &robot, &body)).collect();
-    if let Some(pool) = &scene.pool
-        && !pool.contains(position)
-    {
-        return Err(c.error(
-            "pose",
-            format!(
-                "the robot starts at {:?}, outside the pool (|x| <= {}, |y| <= {}, 0 <= z <= {})",
-                position.to_array(),
-                pool.size.x / 2.0,
-                pool.size.y / 2.0,
-                pool.size.z
-            ),
-        ));
-    }
     Ok((spec, warnings))
 }
 
