@@ -6,6 +6,7 @@
 
 mod support;
 
+mod assign;
 mod bad_input;
 mod bounds;
 

@@ -73,6 +73,11 @@ pub struct RunArgs {
     /// where they are. For scripted use.
     #[arg(long)]
     pub deny_warnings: bool,
+    /// Set a scene value before reading it, e.g. `--set robots[fish].gait.frequency=1.5`,
+    /// `--set water.density=1025`, `--set robots[fish].params.links[tail].mass=0.02` (RON text; a
+    /// field the file leaves at its default is written in). Repeatable; applied in order.
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub set: Vec<nekton_scene::Assignment>,
 }
 
 impl RunArgs {
@@ -97,4 +102,7 @@ pub struct SceneArg {
     /// Refuse the scene (exit 2) if it has warnings: values that have no effect where they are.
     #[arg(long)]
     pub deny_warnings: bool,
+    /// Set a scene value before reading it (as `nekton run --set`). Repeatable.
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub set: Vec<nekton_scene::Assignment>,
 }

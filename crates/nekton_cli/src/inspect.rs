@@ -4,7 +4,7 @@ use crate::args::SceneArg;
 use crate::{EXIT_BAD_INPUT, report};
 use nekton_core::{ForceModels, LinkReport, Parameter, ParameterValue};
 use nekton_hydro::Shape;
-use nekton_scene::{LoadedScene, Registry, load_scene};
+use nekton_scene::{LoadedScene, Registry, load_scene_with};
 use std::process::ExitCode;
 
 fn load_and_build(
@@ -15,7 +15,7 @@ fn load_and_build(
         report(&e);
         ExitCode::from(EXIT_BAD_INPUT)
     };
-    let scene = load_scene(&args.scene.to_string_lossy(), registry).map_err(|e| fail(e.into()))?;
+    let scene = load_scene_with(&args.scene.to_string_lossy(), registry, &args.set).map_err(|e| fail(e.into()))?;
     let engine = scene.build_engine().map_err(|e| fail(e.into()))?;
     crate::warn(&scene.warnings, args.deny_warnings).map_err(fail)?;
     let reports = engine.link_reports();

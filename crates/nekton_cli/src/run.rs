@@ -6,7 +6,7 @@ use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::RobotSummary;
 use nekton_run::{CsvRecorder, Recorder, RunControl, RunOutcome, record_every, run_scene};
-use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene, load_scene_str};
+use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene_str, load_scene_with};
 use std::io::IsTerminal;
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -33,8 +33,11 @@ fn stop_on_signal() -> Option<Arc<AtomicBool>> {
 /// Loads the scene named by `args` (or the demo scene).
 pub(crate) fn load(args: &RunArgs, registry: &Registry) -> Result<LoadedScene> {
     match &args.scene {
-        Some(path) => Ok(load_scene(&path.to_string_lossy(), registry)?),
-        None => Ok(load_scene_str(SceneSource::new(DEMO_SCENE_NAME, DEMO_SCENE), registry)?),
+        Some(path) => Ok(load_scene_with(&path.to_string_lossy(), registry, &args.set)?),
+        None => {
+            let demo = nekton_scene::assign(&SceneSource::new(DEMO_SCENE_NAME, DEMO_SCENE), &args.set)?;
+            Ok(load_scene_str(demo, registry)?)
+        }
     }
 }
 

@@ -8,6 +8,7 @@
 //! error names the file, line and column, the field path (`robots[fish].params.links[2].mass`)
 //! and what was expected. Nothing is built into an engine until the whole scene is valid.
 
+mod assign;
 mod attach;
 mod chain;
 mod checker;
@@ -21,6 +22,7 @@ mod schema;
 mod spec_errors;
 mod specs;
 
+pub use assign::{Assignment, assign};
 pub use attach::ForceAttachment;
 pub use chain::Chain;
 pub use checker::{Checker, Vec3Spec};
@@ -30,7 +32,7 @@ pub use gait::{BUILTIN_GAITS, CpgChange, GaitContext, GaitFactory, GaitSpec, Tra
 pub use located::SceneSource;
 pub use morphology::{EntrySource, Morphology, RobotBody};
 pub use registry::{Plugin, Registry, RegistryError};
-pub use schema::{LoadedScene, SCHEMA_VERSION, load_scene, load_scene_str};
+pub use schema::{LoadedScene, SCHEMA_VERSION, load_scene, load_scene_str, load_scene_with};
 pub use specs::{
     AddedMassBasis, AddedMassSpec, DragSpec, FinSpec, LawSpec, LoadEntry, MountSpec, PlanformSpec, PoseSpec, ServoSpec,
     ShapeSpec, StripSpec, WaveSpec, build_fin, drag_laws,

@@ -91,7 +91,7 @@ impl SceneSource {
 
 /// Byte offset of `key:` among the top-level fields of the RON struct in `text` (depth 1 inside
 /// its outer parentheses), skipping strings, characters and comments.
-fn find_field(text: &str, key: &str) -> Option<usize> {
+pub(crate) fn find_field(text: &str, key: &str) -> Option<usize> {
     let bytes = text.as_bytes();
     let mut depth = 0usize;
     let mut i = 0;

@@ -19,6 +19,7 @@ mod file;
 mod robot;
 mod settings;
 
+use crate::assign::Assignment;
 use crate::checker::Checker;
 use crate::error::{Location, SceneError, SceneWarning};
 use crate::located::{SceneSource, ron_options};
@@ -99,8 +100,14 @@ impl LoadedScene {
 
 /// Reads and validates the scene at `path`.
 pub fn load_scene(path: &str, registry: &Registry) -> Result<LoadedScene, SceneError> {
+    load_scene_with(path, registry, &[])
+}
+
+/// Reads the scene at `path`, sets the values the assignments give (`--set PATH=VALUE`, see
+/// [`assign`](crate::assign)), and validates it.
+pub fn load_scene_with(path: &str, registry: &Registry, assignments: &[Assignment]) -> Result<LoadedScene, SceneError> {
     let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io { path: path.to_owned(), source })?;
-    load_scene_str(SceneSource::new(path, text), registry)
+    load_scene_str(crate::assign(&SceneSource::new(path, text), assignments)?, registry)
 }
 
 /// Validates a scene given as text.
