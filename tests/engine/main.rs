@@ -35,6 +35,7 @@ mod run_library;
 mod scenery;
 mod soak;
 mod strip_coupling;
+mod sweep;
 mod swimmer;
 mod towing;
 mod warnings;

@@ -26,8 +26,31 @@ pub enum Command {
     /// Print what the engine builds for each link: mass properties, added-mass matrices and their
     /// basis, volume and centre of buoyancy, force models.
     Inspect(SceneArg),
+    /// Run a scene at every point of a grid of values set by path, in parallel, writing one row
+    /// per point and robot to DIR/results.csv and DIR/results.jsonl.
+    Sweep(SweepArgs),
     /// List the registered morphologies.
     Morphologies,
+}
+
+/// Arguments of `nekton sweep`.
+#[derive(Args, Debug, Clone)]
+pub struct SweepArgs {
+    /// Scene file (RON).
+    pub scene: PathBuf,
+    /// A swept value: `PATH=v1,v2,...` or `PATH=lo:hi:step` (PATH as for `run --set`, each value
+    /// RON text). Several make a grid, the last fastest.
+    #[arg(long = "set", value_name = "PATH=VALUES", required = true)]
+    pub set: Vec<String>,
+    /// Pair the values of every --set (each needs as many) instead of taking their grid.
+    #[arg(long)]
+    pub zip: bool,
+    /// The folder for the results (made if missing; a folder that already has results is refused).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// No progress bar (it is also off when stderr is not a terminal).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 impl Default for Command {

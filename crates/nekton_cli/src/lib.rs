@@ -17,6 +17,7 @@ macro_rules! out {
 mod args;
 mod inspect;
 mod run;
+mod sweep;
 
 pub use args::{Cli, Command};
 pub use run::{VIEWING_HZ, summary_table};
@@ -46,6 +47,7 @@ pub fn main_with(registry: Registry) -> ExitCode {
         Command::Run(args) => run::command(&args, &registry),
         Command::Check(args) => inspect::check(&args, &registry),
         Command::Inspect(args) => inspect::inspect(&args, &registry),
+        Command::Sweep(args) => sweep::command(&args, &registry),
         Command::Morphologies => {
             for (name, description) in registry.describe() {
                 out!("{name:<16} {description}");

@@ -1,0 +1,112 @@
+//! Issue 11, sweeps: `nekton sweep` runs a scene at every point of a grid in-process and in
+//! parallel; each row is what a single run of that point gives, bit for bit, and a point that
+//! diverges is recorded as failed while the others run.
+
+use crate::bad_input::nekton;
+use crate::support::root;
+use nekton::scene::{Assignment, load_scene_with};
+
+fn out_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("nekton-sweep-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// The U column of results.csv (the header's `U`), by point.
+fn speeds(csv: &str) -> Vec<(usize, f64)> {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let u = header.iter().position(|c| *c == "U").expect("a U column");
+    lines
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            (cells[0].parse().expect("a point"), cells[u].parse().expect("a speed"))
+        })
+        .collect()
+}
+
+#[test]
+fn a_sweep_gives_each_point_what_its_own_run_gives() {
+    let dir = out_dir("grid");
+    let scene = root().join("scenes/swimmer.ron");
+    let (code, out, err) = nekton(&[
+        "sweep",
+        &scene.to_string_lossy(),
+        "--set",
+        "duration=2.0",
+        "--set",
+        "robots[swimmer].gait.frequency=1.5,2.5",
+        "--out",
+        &dir.to_string_lossy(),
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("2 points, 0 failed"), "{out}");
+    let csv = std::fs::read_to_string(dir.join("results.csv")).expect("results.csv");
+    let mut rows = speeds(&csv);
+    rows.sort_by_key(|r| r.0);
+    assert_eq!(rows.len(), 2, "{csv}");
+    for (point, frequency) in [(0, "1.5"), (1, "2.5")] {
+        let sets = [
+            Assignment { path: "duration".to_owned(), value: "2.0".to_owned() },
+            Assignment { path: "robots[swimmer].gait.frequency".to_owned(), value: frequency.to_owned() },
+        ];
+        let scene = load_scene_with(&scene.to_string_lossy(), &nekton::registry(), &sets).expect("the point reads");
+        let mut engine = scene.build_engine().expect("builds");
+        crate::support::steps(&mut engine, 2000);
+        let alone = engine.summaries()[0].forward_speed;
+        assert_eq!(rows[point].1, alone, "point {point} against its own run");
+    }
+    assert_eq!(std::fs::read_to_string(dir.join("results.jsonl")).expect("jsonl").lines().count(), 2);
+    // The same folder again: refused, nothing overwritten.
+    let (code, _, err) =
+        nekton(&["sweep", &scene.to_string_lossy(), "--set", "duration=1.0", "--out", &dir.to_string_lossy()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("already holds a sweep's results"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_diverging_point_is_recorded_as_failed_and_the_sweep_goes_on() {
+    // tests/scenes/diverging.ron: 100 N on a 10 g ball passes the 50 m/s bound at step 7; 1e-3 N
+    // does not, in its second.
+    let dir = out_dir("failed");
+    let scene = root().join("tests/scenes/diverging.ron");
+    let (code, out, err) = nekton(&[
+        "sweep",
+        &scene.to_string_lossy(),
+        "--set",
+        "robots[rocket].loads[0].force=(100.0, 0.0, 0.0),(0.001, 0.0, 0.0)",
+        "--out",
+        &dir.to_string_lossy(),
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(1), "{out} {err}");
+    assert!(out.contains("2 points, 1 failed"), "{out}");
+    assert!(
+        err.contains("point 0 (robots[rocket].loads[0].force=(100.0, 0.0, 0.0)) failed") && err.contains("step 7"),
+        "{err}"
+    );
+    let csv = std::fs::read_to_string(dir.join("results.csv")).expect("results.csv");
+    assert!(csv.lines().any(|l| l.starts_with("0,") && l.contains(",failed,")), "{csv}");
+    assert!(csv.lines().any(|l| l.starts_with("1,") && l.contains(",ok,")), "{csv}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_sweep_that_cannot_start_exits_2_before_any_point_runs() {
+    let dir = out_dir("bad");
+    let scene = root().join("scenes/swimmer.ron");
+    for (set, said) in [
+        ("robots[swimmer].gait.frequency=1:2:0", "a positive step"),
+        ("robots[swimmer].gait.frequency=0:1e9:1e-3", "more than 100000"),
+        ("robots[swimer].gait.frequency=1,2", "has no element named `swimer`; its names are `swimmer`"),
+        ("robots[swimmer].gait.frequency=1,-2", "point 1 (robots[swimmer].gait.frequency=-2)"),
+    ] {
+        let (code, _, err) =
+            nekton(&["sweep", &scene.to_string_lossy(), "--set", set, "--out", &dir.to_string_lossy()]);
+        assert_eq!(code, Some(2), "{set}: {err}");
+        assert!(err.contains(said), "{set}: {err}");
+        assert!(!dir.join("results.csv").exists(), "nothing ran for {set}");
+    }
+}
