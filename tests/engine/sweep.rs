@@ -58,11 +58,28 @@ fn a_sweep_gives_each_point_what_its_own_run_gives() {
         assert_eq!(rows[point].1, alone, "point {point} against its own run");
     }
     assert_eq!(std::fs::read_to_string(dir.join("results.jsonl")).expect("jsonl").lines().count(), 2);
-    // The same folder again: refused, nothing overwritten.
+    let record = std::fs::read_to_string(dir.join("sweep.ron")).expect("the sweep's record");
+    assert!(record.contains("scene_fnv1a64:") && record.contains("engine: \"nekton ") && record.contains("command:"));
+    // Another sweep into the same folder: refused, nothing overwritten.
     let (code, _, err) =
         nekton(&["sweep", &scene.to_string_lossy(), "--set", "duration=1.0", "--out", &dir.to_string_lossy()]);
     assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("already holds a sweep's results"), "{err}");
+    assert!(err.contains("holds the results of another sweep"), "{err}");
+    // The same sweep after losing point 1's row (as if it had been stopped): it resumes with point
+    // 1 only, and its row is the same as before.
+    let kept: Vec<&str> = csv.lines().filter(|l| !l.starts_with("1,")).collect();
+    std::fs::write(dir.join("results.csv"), format!("{}\n", kept.join("\n"))).expect("rewritten");
+    let (scene_arg, out_arg) = (scene.to_string_lossy(), dir.to_string_lossy());
+    let args = ["sweep", &scene_arg, "--set", "duration=2.0", "--set", "robots[swimmer].gait.frequency=1.5,2.5"];
+    let (code, out, err) = nekton(&[&args[..], &["--out", &out_arg, "--quiet"]].concat());
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("resuming: 1 of 2 points are done already") && out.contains("1 points, 0 failed"),
+        "{out} {err}"
+    );
+    let mut again = speeds(&std::fs::read_to_string(dir.join("results.csv")).expect("results.csv"));
+    again.sort_by_key(|r| r.0);
+    assert_eq!(again, rows, "the resumed point's row is the one it had");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -31,20 +31,84 @@ struct Results {
     jsonl: BufWriter<File>,
 }
 
+/// FNV-1a, 64 bits: a hash that stays the same across Rust versions and machines.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// What makes two sweeps the same one: the scene's text, the swept values and how they combine.
+fn sweep_key(scene_text: &str, args: &SweepArgs) -> String {
+    let mut what = scene_text.to_owned();
+    for set in &args.set {
+        what.push('\n');
+        what.push_str(set);
+    }
+    what.push_str(if args.zip { "\nzip" } else { "\ngrid" });
+    format!("{:016x}", fnv1a(what.as_bytes()))
+}
+
+/// The folder's record of its sweep, `sweep.ron`.
+fn manifest(args: &SweepArgs, scene_text: &str) -> String {
+    let quoted = |s: &str| format!("{s:?}");
+    let command: Vec<String> = std::env::args().collect();
+    format!(
+        "// Written by `nekton sweep`; a rerun with the same scene and values resumes, skipping the points done.\n(\n    \
+         key: {},\n    scene: {},\n    scene_fnv1a64: \"{:016x}\",\n    engine: \"nekton {}\",\n    command: {},\n    \
+         set: [{}],\n    zip: {},\n)\n",
+        quoted(&sweep_key(scene_text, args)),
+        quoted(&args.scene.to_string_lossy()),
+        fnv1a(scene_text.as_bytes()),
+        env!("CARGO_PKG_VERSION"),
+        quoted(&command.join(" ")),
+        args.set.iter().map(|s| quoted(s)).collect::<Vec<_>>().join(", "),
+        args.zip
+    )
+}
+
+/// The points a folder's results.csv already has.
+fn finished_points(csv: &str) -> std::collections::BTreeSet<usize> {
+    csv.lines().skip(1).filter_map(|l| l.split(',').next()?.parse().ok()).collect()
+}
+
 impl Results {
-    fn create(args: &SweepArgs, paths: &[String]) -> Result<Self> {
+    /// The folder's result files: new, or, for the same sweep, opened to append (with the points
+    /// already done). A folder of another sweep is refused.
+    fn open(args: &SweepArgs, paths: &[String], scene_text: &str) -> Result<(Self, std::collections::BTreeSet<usize>)> {
         std::fs::create_dir_all(&args.out).with_context(|| format!("cannot make {}", args.out.display()))?;
-        let (csv, jsonl) = (args.out.join("results.csv"), args.out.join("results.jsonl"));
-        if csv.exists() || jsonl.exists() {
-            return Err(anyhow!("{} already holds a sweep's results: give another --out", args.out.display()));
-        }
-        let open = |path: &std::path::Path| {
-            File::create(path).map(BufWriter::new).with_context(|| format!("cannot create {}", path.display()))
+        let (csv, jsonl, record) =
+            (args.out.join("results.csv"), args.out.join("results.jsonl"), args.out.join("sweep.ron"));
+        let key = sweep_key(scene_text, args);
+        let done = if record.exists() {
+            let text = std::fs::read_to_string(&record).with_context(|| format!("cannot read {}", record.display()))?;
+            if !text.contains(&format!("key: \"{key}\"")) {
+                return Err(anyhow!(
+                    "{} holds the results of another sweep (another scene or other values): give another --out",
+                    args.out.display()
+                ));
+            }
+            finished_points(&std::fs::read_to_string(&csv).unwrap_or_default())
+        } else if csv.exists() || jsonl.exists() {
+            return Err(anyhow!("{} already holds results of unknown origin: give another --out", args.out.display()));
+        } else {
+            std::fs::write(&record, manifest(args, scene_text))
+                .with_context(|| format!("cannot write {}", record.display()))?;
+            Default::default()
         };
-        let mut results = Self { csv: open(&csv)?, jsonl: open(&jsonl)? };
-        let header: Vec<String> = paths.iter().map(|p| field(p)).collect();
-        writeln!(results.csv, "point,{},{COLUMNS}", header.join(",")).context("cannot write results.csv")?;
-        Ok(results)
+        let append = |path: &std::path::Path| {
+            std::fs::OpenOptions::new()
+                .create(true)
+                .append(true)
+                .open(path)
+                .map(BufWriter::new)
+                .with_context(|| format!("cannot open {}", path.display()))
+        };
+        let fresh = !csv.exists() || std::fs::metadata(&csv).map(|m| m.len() == 0).unwrap_or(true);
+        let mut results = Self { csv: append(&csv)?, jsonl: append(&jsonl)? };
+        if fresh {
+            let header: Vec<String> = paths.iter().map(|p| field(p)).collect();
+            writeln!(results.csv, "point,{},{COLUMNS}", header.join(",")).context("cannot write results.csv")?;
+        }
+        Ok((results, done))
     }
 
     /// The point's rows: one per robot (one without a robot if it never built).
@@ -95,13 +159,16 @@ impl Results {
 
 /// Reads and checks everything before a point runs: the axes, the points and every point's
 /// scene. `Err` is bad input.
-fn prepare(args: &SweepArgs, registry: &Registry) -> Result<(Vec<Vec<Assignment>>, Vec<nekton_scene::LoadedScene>)> {
+fn prepare(
+    args: &SweepArgs,
+    registry: &Registry,
+) -> Result<(Vec<Vec<Assignment>>, Vec<nekton_scene::LoadedScene>, String)> {
     let axes = args.set.iter().map(|s| s.parse::<SweepAxis>()).collect::<Result<Vec<_>, _>>()?;
     let points = points(&axes, args.zip)?;
     let path = args.scene.to_string_lossy().into_owned();
     let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read scene `{path}`"))?;
-    let scenes = load_points(&SceneSource::new(path, text), registry, &points)?;
-    Ok((points, scenes))
+    let scenes = load_points(&SceneSource::new(path, text.clone()), registry, &points)?;
+    Ok((points, scenes, text))
 }
 
 /// `nekton sweep`.
@@ -110,19 +177,25 @@ pub(crate) fn command(args: &SweepArgs, registry: &Registry) -> ExitCode {
         report(e);
         ExitCode::from(EXIT_BAD_INPUT)
     };
-    let (points, scenes) = match prepare(args, registry) {
+    let (points, scenes, text) = match prepare(args, registry) {
         Ok(prepared) => prepared,
         Err(e) => return bad(&e),
     };
     let paths: Vec<String> = points.first().map(|p| p.iter().map(|a| a.path.clone()).collect()).unwrap_or_default();
-    let results = match Results::create(args, &paths) {
-        Ok(r) => Mutex::new(r),
+    let (results, done) = match Results::open(args, &paths, &text) {
+        Ok((r, done)) => (Mutex::new(r), done),
         Err(e) => return bad(&e),
     };
+    if !done.is_empty() {
+        eprintln!("resuming: {} of {} points are done already", done.len(), points.len());
+    }
+    let todo: Vec<usize> = (0..points.len()).filter(|i| !done.contains(i)).collect();
+    let scenes: Vec<(usize, nekton_scene::LoadedScene)> =
+        scenes.into_iter().enumerate().filter(|(i, _)| !done.contains(i)).collect();
     let bar = if args.quiet || !std::io::stderr().is_terminal() {
         ProgressBar::hidden()
     } else {
-        ProgressBar::new(points.len() as u64)
+        ProgressBar::new(todo.len() as u64)
     };
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} points, ETA {eta} {msg}")

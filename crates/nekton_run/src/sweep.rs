@@ -200,13 +200,13 @@ pub struct PointResult {
     pub wall_seconds: f64,
 }
 
-/// Runs every point's scene for its duration, in parallel, calling `done` as each finishes (from
-/// the worker that ran it); returns the results in point order.
-pub fn run_points(scenes: &[LoadedScene], done: &(dyn Fn(&PointResult) + Sync)) -> Vec<PointResult> {
+/// Runs every point's scene (each with its index among the sweep's points) for its duration, in
+/// parallel, calling `done` as each finishes (from the worker that ran it); returns the results
+/// in the order given.
+pub fn run_points(scenes: &[(usize, LoadedScene)], done: &(dyn Fn(&PointResult) + Sync)) -> Vec<PointResult> {
     scenes
         .par_iter()
-        .enumerate()
-        .map(|(index, scene)| {
+        .map(|&(index, ref scene)| {
             let started = Instant::now();
             let (summaries, failure) = match scene.build_engine() {
                 Err(e) => (Vec::new(), Some(e.to_string())),
