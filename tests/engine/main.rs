@@ -26,6 +26,7 @@ mod paper001;
 mod paper002;
 mod paper003;
 mod paper004;
+mod plot;
 mod plugin_params;
 mod plugins;
 mod reactive;

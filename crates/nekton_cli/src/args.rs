@@ -29,8 +29,27 @@ pub enum Command {
     /// Run a scene at every point of a grid of values set by path, in parallel, writing one row
     /// per point and robot to DIR/results.csv and DIR/results.jsonl.
     Sweep(SweepArgs),
+    /// Draw a finished sweep's metric against a swept value (PNG and SVG, in the sweep's folder),
+    /// one line per robot, or per robot and value of a second swept value.
+    Plot(PlotArgs),
     /// List the registered morphologies.
     Morphologies,
+}
+
+/// Arguments of `nekton plot`.
+#[derive(Args, Debug, Clone)]
+pub struct PlotArgs {
+    /// The sweep's folder (its results.csv).
+    pub dir: PathBuf,
+    /// The swept path along x, as written in the sweep (`robots[fish].gait.frequency`).
+    #[arg(long, value_name = "PATH")]
+    pub x: String,
+    /// The metric along y: U, BL_per_s, St, A_over_L, P_plus, E_plus_per_m or tow_force.
+    #[arg(long, value_name = "METRIC", default_value = "U")]
+    pub y: String,
+    /// A second swept path: one line per robot and value of it.
+    #[arg(long, value_name = "PATH")]
+    pub by: Option<String>,
 }
 
 /// Arguments of `nekton sweep`.

@@ -16,6 +16,7 @@ macro_rules! out {
 
 mod args;
 mod inspect;
+mod plot;
 mod run;
 mod sweep;
 
@@ -48,6 +49,7 @@ pub fn main_with(registry: Registry) -> ExitCode {
         Command::Check(args) => inspect::check(&args, &registry),
         Command::Inspect(args) => inspect::inspect(&args, &registry),
         Command::Sweep(args) => sweep::command(&args, &registry),
+        Command::Plot(args) => plot::command(&args),
         Command::Morphologies => {
             for (name, description) in registry.describe() {
                 out!("{name:<16} {description}");

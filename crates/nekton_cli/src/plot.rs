@@ -1,0 +1,192 @@
+//! `nekton plot`: a finished sweep's metric against a swept value, PNG and SVG, one line per robot
+//! (and per value of a second swept value). The text is drawn with DejaVu Sans, built into the
+//! binary (`assets/`, its licence beside it), so that a figure renders on a machine without fonts.
+
+use crate::args::PlotArgs;
+use crate::{EXIT_BAD_INPUT, report};
+use anyhow::{Context, Result, anyhow, bail};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// The font every figure's text is drawn in.
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+
+/// The metric columns of a sweep's results, with how the axis is labelled.
+const METRICS: [(&str, &str); 7] = [
+    ("U", "U, m/s"),
+    ("BL_per_s", "body lengths per second"),
+    ("St", "Strouhal number"),
+    ("A_over_L", "A/L"),
+    ("P_plus", "P+, W"),
+    ("E_plus_per_m", "E+, J/m"),
+    ("tow_force", "tow force, N"),
+];
+
+/// Splits a results.csv line into its cells (quoted cells may hold commas).
+fn cells(line: &str) -> Vec<String> {
+    let (mut out, mut cell, mut quoted, mut chars) = (Vec::new(), String::new(), false, line.chars().peekable());
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                cell.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => out.push(std::mem::take(&mut cell)),
+            c => cell.push(c),
+        }
+    }
+    out.push(cell);
+    out
+}
+
+/// The lines to draw: for each series name, its (x, y) points in x order.
+type Series = BTreeMap<String, Vec<(f64, f64)>>;
+
+/// Reads the sweep's rows into series.
+fn series(csv: &str, args: &PlotArgs) -> Result<Series> {
+    let mut lines = csv.lines();
+    let header = cells(lines.next().ok_or_else(|| anyhow!("results.csv is empty"))?);
+    let column = |name: &str| {
+        header.iter().position(|h| h == name).ok_or_else(|| {
+            let swept: Vec<&str> = header.iter().skip(1).take_while(|h| *h != "robot").map(String::as_str).collect();
+            let metrics: Vec<&str> = METRICS.iter().map(|m| m.0).collect();
+            anyhow!(
+                "results.csv has no column `{name}`: the swept paths are {} and the metrics {}",
+                swept.join(", "),
+                metrics.join(", ")
+            )
+        })
+    };
+    let (x, y, robot, status) = (column(&args.x)?, column(&args.y)?, column("robot")?, column("status")?);
+    if !METRICS.iter().any(|m| m.0 == args.y) {
+        bail!("--y {} is not a metric: expected one of {}", args.y, METRICS.map(|m| m.0).join(", "));
+    }
+    let by = args.by.as_deref().map(column).transpose()?;
+    let mut out = Series::new();
+    for (n, line) in lines.enumerate() {
+        let row = cells(line);
+        if row.get(status).map(String::as_str) != Some("ok") {
+            continue;
+        }
+        let number = |i: usize, what: &str| -> Result<Option<f64>> {
+            let text = row.get(i).map_or("", String::as_str);
+            if text.is_empty() {
+                return Ok(None);
+            }
+            text.parse().map(Some).map_err(|_| anyhow!("row {}: {what} `{text}` is not a number", n + 2))
+        };
+        let (Some(xv), Some(yv)) = (number(x, &args.x)?, number(y, &args.y)?) else { continue };
+        let mut name = row[robot].clone();
+        if let Some(b) = by {
+            name = format!("{name}, {} = {}", header[b], row[b]);
+        }
+        out.entry(name).or_default().push((xv, yv));
+    }
+    for points in out.values_mut() {
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    }
+    if out.is_empty() {
+        bail!("no finished point has both `{}` and `{}` to plot", args.x, args.y);
+    }
+    Ok(out)
+}
+
+/// The range of `values`, widened by 5 % (and around a single value).
+fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let pad = if hi > lo { 0.05 * (hi - lo) } else { 0.05 * lo.abs().max(1e-9) };
+    (lo - pad)..(hi + pad)
+}
+
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &Series, args: &PlotArgs) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {e:?}");
+    root.fill(&WHITE).map_err(fail)?;
+    let xs = range(series.values().flatten().map(|p| p.0));
+    let ys = range(series.values().flatten().map(|p| p.1));
+    let label = METRICS.iter().find(|m| m.0 == args.y).map_or(args.y.as_str(), |m| m.1);
+    let mut chart = ChartBuilder::on(root)
+        .caption(format!("{label} against {}", args.x), ("sans-serif", 22))
+        .margin(20)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(xs, ys)
+        .map_err(fail)?;
+    chart
+        .configure_mesh()
+        .x_desc(args.x.as_str())
+        .y_desc(label)
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(fail)?;
+    for (i, (name, points)) in series.iter().enumerate() {
+        let color = Palette99::pick(i).mix(1.0);
+        chart
+            .draw_series(LineSeries::new(points.iter().copied(), color.stroke_width(2)))
+            .map_err(fail)?
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, color.filled()))).map_err(fail)?;
+    }
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 14))
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .draw()
+        .map_err(fail)?;
+    root.present().map_err(fail)
+}
+
+/// The figure's file stem: `<y>_vs_<x>`, the path's brackets and dots made safe for a file name.
+fn stem(args: &PlotArgs) -> String {
+    let safe =
+        |s: &str| s.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect::<String>();
+    format!("{}_vs_{}", safe(&args.y), safe(&args.x))
+}
+
+fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
+    let csv_path = args.dir.join("results.csv");
+    let csv = std::fs::read_to_string(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
+    let series = series(&csv, args)?;
+    plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
+        .map_err(|_| anyhow!("the built-in font does not load"))?;
+    let (png, svg) = (args.dir.join(format!("{}.png", stem(args))), args.dir.join(format!("{}.svg", stem(args))));
+    draw(&BitMapBackend::new(&png, (900, 600)).into_drawing_area(), &series, args)?;
+    draw(&SVGBackend::new(&svg, (900, 600)).into_drawing_area(), &series, args)?;
+    Ok((png, svg))
+}
+
+/// `nekton plot`.
+pub(crate) fn command(args: &PlotArgs) -> ExitCode {
+    match plot(args) {
+        Ok((png, svg)) => {
+            out!("wrote {} and {}", shown(&png), shown(&svg));
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            report(&e);
+            ExitCode::from(EXIT_BAD_INPUT)
+        }
+    }
+}
+
+fn shown(path: &Path) -> String {
+    path.display().to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quoted_cells_keep_their_commas() {
+        assert_eq!(cells(r#"0,"(1.0, 2.0)",fish,"say ""hi""""#), ["0", "(1.0, 2.0)", "fish", r#"say "hi""#]);
+    }
+}

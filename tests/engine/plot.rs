@@ -1,0 +1,51 @@
+//! Issue 11, plots: `nekton plot` draws a finished sweep's metric against a swept value, PNG and
+//! SVG, with its own font (so that it renders where no font is installed).
+
+use crate::bad_input::nekton;
+use crate::support::root;
+
+#[test]
+fn a_sweep_is_drawn_and_a_column_that_is_not_there_is_refused() {
+    let dir = std::env::temp_dir().join(format!("nekton-plot-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (scene, out) = (root().join("scenes/swimmer.ron"), dir.to_string_lossy().into_owned());
+    let (code, _, err) = nekton(&[
+        "sweep",
+        &scene.to_string_lossy(),
+        "--set",
+        "duration=1.0",
+        "--set",
+        "robots[swimmer].gait.frequency=1.5,2.0,2.5",
+        "--out",
+        &out,
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let x = "robots[swimmer].gait.frequency";
+    let (code, said, err) = nekton(&["plot", &out, "--x", x, "--y", "BL_per_s"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(said.contains("BL_per_s_vs_robots_swimmer__gait_frequency.png"), "{said}");
+    let png = std::fs::read(dir.join("BL_per_s_vs_robots_swimmer__gait_frequency.png")).expect("the PNG");
+    // A PNG's header, then its IHDR: 900 x 600 pixels.
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    assert_eq!(
+        (
+            u32::from_be_bytes(png[16..20].try_into().expect("4 bytes")),
+            u32::from_be_bytes(png[20..24].try_into().expect("4 bytes"))
+        ),
+        (900, 600)
+    );
+    let svg = std::fs::read_to_string(dir.join("BL_per_s_vs_robots_swimmer__gait_frequency.svg")).expect("the SVG");
+    assert!(
+        svg.contains("body lengths per second") && svg.contains(x) && svg.contains("swimmer"),
+        "the labels and the legend"
+    );
+    // A metric or a path the sweep does not have: exit 2, naming what it has.
+    let (code, _, err) = nekton(&["plot", &out, "--x", x, "--y", "speed"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("no column `speed`") && err.contains("the metrics U, BL_per_s"), "{err}");
+    let (code, _, err) = nekton(&["plot", &out, "--x", "robots[swimmer].gait.amplitude_deg"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("the swept paths are duration, robots[swimmer].gait.frequency"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
