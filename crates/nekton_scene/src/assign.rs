@@ -132,7 +132,8 @@ fn locate(source: &SceneSource, a: &Assignment) -> Result<(usize, usize, String)
             fail(start, walked.clone(), message)
         })?;
     }
-    unreachable!("the loop returns at the last segment")
+    // The loop returns at the last segment; a path has at least one.
+    Err(fail(0, a.path.clone(), "expected a path with at least one field".to_owned()))
 }
 
 /// The first byte at or after `at` that is not blank or inside a comment.
