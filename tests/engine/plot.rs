@@ -40,6 +40,18 @@ fn a_sweep_is_drawn_and_a_column_that_is_not_there_is_refused() {
         svg.contains("body lengths per second") && svg.contains(x) && svg.contains("swimmer"),
         "the labels and the legend"
     );
+    // Reference points on the same axes (a paper's table): a series per label, in the legend.
+    let table = dir.join("paper.csv");
+    std::fs::write(&table, "x,y,label\n1.5,0.01,\"a paper, Table 9\"\n2.5,0.02,\"a paper, Table 9\"\n")
+        .expect("written");
+    let (code, _, err) = nekton(&["plot", &out, "--x", x, "--reference", &table.to_string_lossy()]);
+    assert_eq!(code, Some(0), "{err}");
+    let svg = std::fs::read_to_string(dir.join("U_vs_robots_swimmer__gait_frequency.svg")).expect("the SVG");
+    assert!(svg.contains("a paper, Table 9"), "the reference's label is in the legend");
+    std::fs::write(&table, "f,U\n1.5,0.01\n").expect("written");
+    let (code, _, err) = nekton(&["plot", &out, "--x", x, "--reference", &table.to_string_lossy()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("expected the header `x,y,label`"), "{err}");
     // A metric or a path the sweep does not have: exit 2, naming what it has.
     let (code, _, err) = nekton(&["plot", &out, "--x", x, "--y", "speed"]);
     assert_eq!(code, Some(2), "{err}");

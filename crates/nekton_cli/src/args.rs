@@ -50,6 +50,10 @@ pub struct PlotArgs {
     /// A second swept path: one line per robot and value of it.
     #[arg(long, value_name = "PATH")]
     pub by: Option<String>,
+    /// Reference points drawn on the same axes (a paper's table, an experiment's points): a CSV
+    /// with the header `x,y,label`, one marker series per label.
+    #[arg(long, value_name = "FILE")]
+    pub reference: Option<PathBuf>,
 }
 
 /// Arguments of `nekton sweep`.

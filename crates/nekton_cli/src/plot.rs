@@ -102,14 +102,44 @@ fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     (lo - pad)..(hi + pad)
 }
 
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, series: &Series, args: &PlotArgs) -> Result<()>
+/// Reference points from a CSV with the header `x,y,label`: one series per label.
+fn references(path: &Path) -> Result<Series> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut lines = text.lines();
+    let header = cells(lines.next().unwrap_or_default());
+    if header.len() != 3 || header[0] != "x" || header[1] != "y" || header[2] != "label" {
+        bail!("{}: expected the header `x,y,label`, got `{}`", path.display(), header.join(","));
+    }
+    let mut out = Series::new();
+    for (n, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        let row = cells(line);
+        let number = |i: usize| -> Result<f64> {
+            let text = row.get(i).map_or("", |c| c.trim());
+            text.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| anyhow!("{}:{}: `{text}` is not a finite number", path.display(), n + 2))
+        };
+        let (x, y) = (number(0)?, number(1)?);
+        out.entry(row.get(2).cloned().unwrap_or_default()).or_default().push((x, y));
+    }
+    Ok(out)
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    series: &Series,
+    reference: &Series,
+    args: &PlotArgs,
+) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
     let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {e:?}");
     root.fill(&WHITE).map_err(fail)?;
-    let xs = range(series.values().flatten().map(|p| p.0));
-    let ys = range(series.values().flatten().map(|p| p.1));
+    let all = || series.values().chain(reference.values()).flatten();
+    let xs = range(all().map(|p| p.0));
+    let ys = range(all().map(|p| p.1));
     let label = METRICS.iter().find(|m| m.0 == args.y).map_or(args.y.as_str(), |m| m.1);
     let mut chart = ChartBuilder::on(root)
         .caption(format!("{label} against {}", args.x), ("sans-serif", 22))
@@ -134,6 +164,16 @@ where
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
         chart.draw_series(points.iter().map(|&p| Circle::new(p, 4, color.filled()))).map_err(fail)?;
     }
+    for (i, (name, points)) in reference.iter().enumerate() {
+        let color = Palette99::pick(series.len() + i).mix(1.0);
+        chart
+            .draw_series(
+                points.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-6, -6), (6, 6)], color.stroke_width(2))),
+            )
+            .map_err(fail)?
+            .label(name.as_str())
+            .legend(move |(x, y)| Rectangle::new([(x + 4, y - 5), (x + 14, y + 5)], color.stroke_width(2)));
+    }
     chart
         .configure_series_labels()
         .label_font(("sans-serif", 14))
@@ -155,11 +195,12 @@ fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
     let csv_path = args.dir.join("results.csv");
     let csv = std::fs::read_to_string(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
     let series = series(&csv, args)?;
+    let reference = args.reference.as_deref().map(references).transpose()?.unwrap_or_default();
     plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
         .map_err(|_| anyhow!("the built-in font does not load"))?;
     let (png, svg) = (args.dir.join(format!("{}.png", stem(args))), args.dir.join(format!("{}.svg", stem(args))));
-    draw(&BitMapBackend::new(&png, (900, 600)).into_drawing_area(), &series, args)?;
-    draw(&SVGBackend::new(&svg, (900, 600)).into_drawing_area(), &series, args)?;
+    draw(&BitMapBackend::new(&png, (900, 600)).into_drawing_area(), &series, &reference, args)?;
+    draw(&SVGBackend::new(&svg, (900, 600)).into_drawing_area(), &series, &reference, args)?;
     Ok((png, svg))
 }
 
