@@ -10,7 +10,7 @@
 //! its `name` field.
 
 use crate::error::SceneError;
-use crate::located::{SceneSource, find_field};
+use crate::located::{SceneSource, find_field, skip_string_or_comment};
 use std::str::FromStr;
 
 /// One `PATH=VALUE`.
@@ -157,19 +157,11 @@ fn value_end(text: &str, at: usize) -> usize {
     let bytes = text.as_bytes();
     let (mut depth, mut i) = (0usize, at);
     while i < bytes.len() {
+        if let Some(after) = skip_string_or_comment(bytes, i) {
+            i = after;
+            continue;
+        }
         match bytes[i] {
-            b'"' => {
-                i += 1;
-                while i < bytes.len() && bytes[i] != b'"' {
-                    i += if bytes[i] == b'\\' { 2 } else { 1 };
-                }
-            }
-            b'/' if bytes.get(i + 1) == Some(&b'/') => {
-                while i < bytes.len() && bytes[i] != b'\n' {
-                    i += 1;
-                }
-                continue;
-            }
             b'(' | b'[' | b'{' => depth += 1,
             b')' | b']' | b'}' if depth == 0 => break,
             b')' | b']' | b'}' => depth -= 1,

@@ -89,6 +89,26 @@ impl SceneSource {
     }
 }
 
+/// Where RON text resumes after the string or comment that starts at byte `i` (after a string's
+/// closing quote, at a line comment's line break, after a block comment's `*/`), or `None` if
+/// none starts there.
+pub(crate) fn skip_string_or_comment(bytes: &[u8], i: usize) -> Option<usize> {
+    match (bytes.get(i)?, bytes.get(i + 1)) {
+        (b'"', _) => {
+            let mut j = i + 1;
+            while j < bytes.len() && bytes[j] != b'"' {
+                j += if bytes[j] == b'\\' { 2 } else { 1 };
+            }
+            Some((j + 1).min(bytes.len()))
+        }
+        (b'/', Some(b'/')) => Some(bytes[i..].iter().position(|&b| b == b'\n').map_or(bytes.len(), |n| i + n)),
+        (b'/', Some(b'*')) => {
+            Some(bytes[i + 2..].windows(2).position(|w| w == b"*/").map_or(bytes.len(), |n| i + 2 + n + 2))
+        }
+        _ => None,
+    }
+}
+
 /// Byte offset of `key:` among the top-level fields of the RON struct in `text` (depth 1 inside
 /// its outer parentheses), skipping strings, characters and comments.
 pub(crate) fn find_field(text: &str, key: &str) -> Option<usize> {
@@ -96,25 +116,11 @@ pub(crate) fn find_field(text: &str, key: &str) -> Option<usize> {
     let mut depth = 0usize;
     let mut i = 0;
     while i < bytes.len() {
+        if let Some(after) = skip_string_or_comment(bytes, i) {
+            i = after;
+            continue;
+        }
         match bytes[i] {
-            b'"' => {
-                i += 1;
-                while i < bytes.len() && bytes[i] != b'"' {
-                    i += if bytes[i] == b'\\' { 2 } else { 1 };
-                }
-            }
-            b'/' if bytes.get(i + 1) == Some(&b'/') => {
-                while i < bytes.len() && bytes[i] != b'\n' {
-                    i += 1;
-                }
-            }
-            b'/' if bytes.get(i + 1) == Some(&b'*') => {
-                i += 2;
-                while i + 1 < bytes.len() && !(bytes[i] == b'*' && bytes[i + 1] == b'/') {
-                    i += 1;
-                }
-                i += 1;
-            }
             b'(' | b'[' | b'{' => depth += 1,
             b')' | b']' | b'}' => depth = depth.saturating_sub(1),
             c if depth == 1 && (c.is_ascii_alphabetic() || c == b'_') => {
