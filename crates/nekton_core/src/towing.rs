@@ -87,7 +87,14 @@ impl Carriage {
     /// The applied force and moment as a world-frame wrench on the root.
     #[must_use]
     pub fn applied_wrench(&self) -> (DVec3, DVec3) {
-        let [x, y, yaw] = self.applied;
+        self.wrench_of(self.applied)
+    }
+
+    /// A generalised force of the carriage (surge, sway, yaw moment) as a world-frame wrench on
+    /// the root.
+    #[must_use]
+    pub fn wrench_of(&self, generalised: [f64; 3]) -> (DVec3, DVec3) {
+        let [x, y, yaw] = generalised;
         (self.frame * DVec3::new(x, y, 0.0), self.frame * DVec3::new(0.0, 0.0, yaw))
     }
 }

@@ -48,7 +48,7 @@ pub(crate) fn push_carriages(
 /// Sync: the force each carriage's implicit part applied, `K (q* - q_0 - dt qd_1) - D qd_1`,
 /// added to the explicit part and to the root's actuator wrench.
 pub(crate) fn write_back_carriages(
-    bridge: ResMut<PhysicsBridge>,
+    bridge: Res<PhysicsBridge>,
     clock: Res<SimClock>,
     mut carriages: Query<(&LinkBody, &mut Carriage, &mut LinkWrench)>,
 ) {
@@ -64,8 +64,7 @@ pub(crate) fn write_back_carriages(
             let q = carriage.start[i] + clock.dt * qd;
             implicit[i] = gains.stiffness * (carriage.target[i] - q) - gains.damping * qd;
         }
-        let held = Carriage { applied: implicit, ..*carriage };
-        let (force, torque) = held.applied_wrench();
+        let (force, torque) = carriage.wrench_of(implicit);
         wrench.add(ForceModelId::ACTUATOR, Wrench::new(force, torque));
         for (applied, extra) in carriage.applied.iter_mut().zip(implicit) {
             *applied += extra;
