@@ -34,6 +34,7 @@ mod readme;
 mod recording;
 mod run_library;
 mod scenery;
+mod shards;
 mod soak;
 mod strip_coupling;
 mod sweep;

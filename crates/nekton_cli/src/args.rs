@@ -27,8 +27,9 @@ pub enum Command {
     /// basis, volume and centre of buoyancy, force models.
     Inspect(SceneArg),
     /// Run a scene at every point of a grid of values set by path, in parallel, writing one row
-    /// per point and robot to DIR/results.csv and DIR/results.jsonl.
-    Sweep(SweepArgs),
+    /// per point and robot to DIR/results.csv and DIR/results.jsonl; or a slice of them
+    /// (`--shard`), or a Slurm job array of slices (`--slurm`); `sweep merge` joins slices.
+    Sweep(SweepCommand),
     /// Draw a finished sweep's metric against a swept value (PNG and SVG, in the sweep's folder),
     /// one line per robot, or per robot and value of a second swept value.
     Plot(PlotArgs),
@@ -56,11 +57,44 @@ pub struct PlotArgs {
     pub reference: Option<PathBuf>,
 }
 
-/// Arguments of `nekton sweep`.
+/// Arguments of `nekton sweep`: a sweep, or with `merge`, the joining of its shards.
+#[derive(Args, Debug, Clone)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct SweepCommand {
+    /// `merge`: join shard folders into one.
+    #[command(subcommand)]
+    pub action: Option<SweepAction>,
+    /// The sweep.
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+}
+
+/// What `nekton sweep` does besides sweeping.
+#[derive(Subcommand, Debug, Clone)]
+pub enum SweepAction {
+    /// Join the folders of a sweep's shards (`--shard I/N`, one per I) into one folder, its rows in
+    /// point order, checking that they come from the same scene and values and that every point is
+    /// there.
+    Merge(MergeArgs),
+}
+
+/// Arguments of `nekton sweep merge`.
+#[derive(Args, Debug, Clone)]
+pub struct MergeArgs {
+    /// The shards' folders, one for each of 1/N to N/N, in any order.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// The folder for the joined results (made if missing; one that already has results is refused).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+/// Arguments of a sweep.
 #[derive(Args, Debug, Clone)]
 pub struct SweepArgs {
     /// Scene file (RON).
-    pub scene: PathBuf,
+    #[arg(required = true)]
+    pub scene: Option<PathBuf>,
     /// A swept value: `PATH=v1,v2,...` or `PATH=lo:hi:step` (PATH as for `run --set`, each value
     /// RON text). Several make a grid, the last fastest.
     #[arg(long = "set", value_name = "PATH=VALUES", required = true)]
@@ -69,11 +103,29 @@ pub struct SweepArgs {
     #[arg(long)]
     pub zip: bool,
     /// The folder for the results (made if missing; a folder that already has results is refused).
-    #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
+    #[arg(long, value_name = "DIR", required = true)]
+    pub out: Option<PathBuf>,
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+    /// Run only the I-th of N disjoint slices of the points (point k is in slice k mod N + 1), for
+    /// a cluster's job array; join the slices' folders with `nekton sweep merge`.
+    #[arg(long, value_name = "I/N", conflicts_with = "slurm")]
+    pub shard: Option<nekton_run::Shard>,
+    /// Run nothing here: write DIR/sweep.sbatch, a Slurm job array of N shards (shard I into
+    /// DIR/shards/I), and DIR/merge.sbatch, which joins them into DIR.
+    #[arg(long, value_name = "N")]
+    pub slurm: Option<usize>,
+    /// With --slurm, submit both scripts (`sbatch`), the merge to start after every shard ends.
+    #[arg(long, requires = "slurm")]
+    pub submit: bool,
+    /// With --slurm, the cores of each array task (its points run on that many threads).
+    #[arg(long, value_name = "C", requires = "slurm", default_value_t = 1)]
+    pub cpus_per_task: usize,
+    /// With --slurm, an option for both scripts' `#SBATCH` lines, e.g. `--sbatch=--partition=short`
+    /// or `--sbatch=--time=02:00:00`. Repeatable.
+    #[arg(long = "sbatch", value_name = "OPTION", requires = "slurm", allow_hyphen_values = true)]
+    pub sbatch: Vec<String>,
 }
 
 impl Default for Command {

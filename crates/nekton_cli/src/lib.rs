@@ -1,4 +1,4 @@
-//! Nekton's command line: `nekton run`, `nekton check`, `nekton inspect`.
+//! Nekton's command line: `nekton run`, `check`, `inspect`, `sweep` (and `sweep merge`), `plot`.
 //!
 //! The binary is glue: [`main_with`] parses the arguments, runs the command, prints the error
 //! chain once and returns the documented exit code (0 done, 1 the run failed, 2 bad input or
@@ -68,7 +68,6 @@ fn write_line(args: std::fmt::Arguments<'_>) {
     }
 }
 
-/// Prints an error chain on stderr.
 /// Prints the warnings on stderr, each as `warning: file:line:col: field: message`; with `deny`,
 /// any of them refuses the scene.
 ///
@@ -84,6 +83,7 @@ fn warn(warnings: &[nekton_scene::SceneWarning], deny: bool) -> anyhow::Result<(
     Ok(())
 }
 
+/// Prints an error chain on stderr.
 fn report(error: &anyhow::Error) {
     eprintln!("error: {error}");
     for cause in error.chain().skip(1) {

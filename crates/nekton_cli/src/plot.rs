@@ -3,6 +3,7 @@
 //! binary (`assets/`, its licence beside it), so that a figure renders on a machine without fonts.
 
 use crate::args::PlotArgs;
+use crate::sweep::cells;
 use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
 use plotters::coord::Shift;
@@ -24,24 +25,6 @@ const METRICS: [(&str, &str); 7] = [
     ("E_plus_per_m", "E+, J/m"),
     ("tow_force", "tow force, N"),
 ];
-
-/// Splits a results.csv line into its cells (quoted cells may hold commas).
-fn cells(line: &str) -> Vec<String> {
-    let (mut out, mut cell, mut quoted, mut chars) = (Vec::new(), String::new(), false, line.chars().peekable());
-    while let Some(c) = chars.next() {
-        match c {
-            '"' if quoted && chars.peek() == Some(&'"') => {
-                cell.push('"');
-                chars.next();
-            }
-            '"' => quoted = !quoted,
-            ',' if !quoted => out.push(std::mem::take(&mut cell)),
-            c => cell.push(c),
-        }
-    }
-    out.push(cell);
-    out
-}
 
 /// The lines to draw: for each series name, its (x, y) points in x order.
 type Series = BTreeMap<String, Vec<(f64, f64)>>;

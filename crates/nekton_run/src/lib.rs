@@ -17,4 +17,6 @@ pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS};
 pub use memory::{MemoryRecorder, Sample};
 pub use recorder::{RecordError, Recorder, RunEvent};
 pub use run::{RunControl, RunError, RunOutcome, record_every, run_scene};
-pub use sweep::{MAX_SWEEP_POINTS, PointResult, SweepAxis, SweepError, describe, load_points, points, run_points};
+pub use sweep::{
+    MAX_SHARDS, MAX_SWEEP_POINTS, PointResult, Shard, SweepAxis, SweepError, describe, load_points, points, run_points,
+};

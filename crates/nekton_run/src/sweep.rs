@@ -13,6 +13,50 @@ use thiserror::Error;
 /// Most points of one sweep: a sweep of more is a script's job (or a cluster's).
 pub const MAX_SWEEP_POINTS: usize = 100_000;
 
+/// Most shards of one sweep (Slurm's default `MaxArraySize` is 1001; a cluster may allow more).
+pub const MAX_SHARDS: usize = 10_000;
+
+/// One of `count` disjoint slices of a sweep's points, `index` counted from 1: it holds the points
+/// whose index (from 0) is `index - 1` modulo `count`, so that every slice gets points from all
+/// over the grid (a grid's cost often grows along one axis).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shard {
+    /// Which slice, 1 to `count`.
+    pub index: usize,
+    /// How many slices.
+    pub count: usize,
+}
+
+impl Shard {
+    /// Whether point `point` (counted from 0) is in this slice.
+    #[must_use]
+    pub fn holds(self, point: usize) -> bool {
+        point % self.count == self.index - 1
+    }
+}
+
+impl std::fmt::Display for Shard {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl FromStr for Shard {
+    type Err = SweepError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let bad = || SweepError::Shard { given: s.to_owned() };
+        let (index, count) = s.split_once('/').ok_or_else(bad)?;
+        let (index, count) = (index.trim().parse::<usize>(), count.trim().parse::<usize>());
+        match (index, count) {
+            (Ok(index), Ok(count)) if (1..=MAX_SHARDS).contains(&count) && (1..=count).contains(&index) => {
+                Ok(Self { index, count })
+            }
+            _ => Err(bad()),
+        }
+    }
+}
+
 /// One swept path and its values (RON text each): `PATH=v1,v2,...` or `PATH=lo:hi:step`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepAxis {
@@ -33,6 +77,12 @@ pub enum SweepError {
         given: String,
         /// What is wrong.
         why: String,
+    },
+    /// A shard that is not `I/N`.
+    #[error("--shard {given}: expected I/N, the I-th of N slices, with 1 <= I <= N <= {MAX_SHARDS}")]
+    Shard {
+        /// What was given.
+        given: String,
     },
     /// Zipped axes of different lengths.
     #[error("--zip pairs the values of every --set, so each needs as many: they have {counts:?}")]
@@ -251,5 +301,16 @@ mod tests {
         let c: SweepAxis = "c=3,4".parse().expect("axis");
         let zipped: Vec<String> = points(&[a, c], true).expect("zip").iter().map(|p| describe(p)).collect();
         assert_eq!(zipped, ["a=1 c=3", "a=2 c=4"]);
+    }
+
+    #[test]
+    fn shards_read_and_split_the_points_round_robin() {
+        let shard: Shard = "2/3".parse().expect("a shard");
+        let held: Vec<usize> = (0..8).filter(|&p| shard.holds(p)).collect();
+        assert_eq!(held, [1, 4, 7]);
+        assert_eq!(shard.to_string(), "2/3");
+        for bad in ["0/3", "4/3", "1/0", "3", "a/b", "-1/2", "1/10001", "1/2/3"] {
+            assert!(bad.parse::<Shard>().is_err(), "{bad}");
+        }
     }
 }

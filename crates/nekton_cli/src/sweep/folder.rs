@@ -1,0 +1,278 @@
+//! A sweep's folder: its record (`sweep.ron`: what was swept, from which scene, by which command)
+//! and its results (`results.csv`, `results.jsonl`), one row per point and robot, appended as
+//! each point finishes, so that a rerun resumes where it stopped.
+
+use crate::args::SweepArgs;
+use anyhow::{Context, Result, anyhow, bail};
+use nekton_run::{PointResult, Shard};
+use nekton_scene::Assignment;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeSet;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// The columns after the swept paths.
+const COLUMNS: &str = "robot,status,U,BL_per_s,St,A_over_L,P_plus,E_plus_per_m,tow_force,wall_s,message";
+
+/// The record's file name.
+pub(crate) const RECORD: &str = "sweep.ron";
+/// The CSV results' file name.
+pub(crate) const CSV: &str = "results.csv";
+/// The JSON-lines results' file name.
+pub(crate) const JSONL: &str = "results.jsonl";
+
+/// A CSV field: quoted when it holds a comma or a quote; a line break becomes a space, so that
+/// every row is one line.
+fn field(text: &str) -> String {
+    let text = text.replace(['\r', '\n'], " ");
+    if text.contains([',', '"']) { format!("\"{}\"", text.replace('"', "\"\"")) } else { text }
+}
+
+fn number(value: Option<f64>) -> String {
+    value.map_or_else(String::new, |v| format!("{v}"))
+}
+
+/// FNV-1a, 64 bits: a hash that stays the same across Rust versions and machines.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// What makes two sweeps the same one: the scene's text, the swept values and how they combine.
+fn sweep_key(scene_text: &str, set: &[String], zip: bool) -> String {
+    let mut what = scene_text.to_owned();
+    for set in set {
+        what.push('\n');
+        what.push_str(set);
+    }
+    what.push_str(if zip { "\nzip" } else { "\ngrid" });
+    format!("{:016x}", fnv1a(what.as_bytes()))
+}
+
+/// The folder's record of its sweep, `sweep.ron`.
+#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
+pub(crate) struct Record {
+    /// The sweep's identity: FNV-1a of the scene's text, the `--set` values and `zip`.
+    pub key: String,
+    /// The scene file as given.
+    pub scene: String,
+    /// FNV-1a of the scene's text.
+    pub scene_fnv1a64: String,
+    /// The engine that ran it.
+    pub engine: String,
+    /// The command line that made the folder.
+    pub command: String,
+    /// The swept values, as given.
+    pub set: Vec<String>,
+    /// Whether the values were paired.
+    pub zip: bool,
+    /// How many points the whole sweep has (absent in folders of older versions).
+    #[serde(default)]
+    pub points: Option<usize>,
+    /// The slice of the points this folder holds, `(I, N)`, if it is a shard.
+    #[serde(default)]
+    pub shard: Option<(usize, usize)>,
+    /// The shard folders it was joined from, if it was merged.
+    #[serde(default)]
+    pub merged_from: Vec<String>,
+}
+
+impl Record {
+    /// The record of a sweep of `points` points made by this process's command line.
+    pub fn new(args: &SweepArgs, scene: &Path, scene_text: &str, points: usize) -> Self {
+        Self {
+            key: sweep_key(scene_text, &args.set, args.zip),
+            scene: scene.to_string_lossy().into_owned(),
+            scene_fnv1a64: format!("{:016x}", fnv1a(scene_text.as_bytes())),
+            engine: format!("nekton {}", env!("CARGO_PKG_VERSION")),
+            command: std::env::args().collect::<Vec<_>>().join(" "),
+            set: args.set.clone(),
+            zip: args.zip,
+            points: Some(points),
+            shard: args.shard.map(|s| (s.index, s.count)),
+            merged_from: Vec::new(),
+        }
+    }
+
+    /// The shard, if it is one.
+    pub fn shard(&self) -> Option<Shard> {
+        self.shard.map(|(index, count)| Shard { index, count })
+    }
+
+    /// Reads a folder's record.
+    pub fn read(dir: &Path) -> Result<Self> {
+        let path = dir.join(RECORD);
+        let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+        ron::from_str(&text).map_err(|e| anyhow!("{}:{e}", path.display()))
+    }
+
+    /// Writes it into `dir`.
+    pub fn write(&self, dir: &Path) -> Result<()> {
+        let path = dir.join(RECORD);
+        let text = ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default())
+            .context("cannot write the sweep's record")?;
+        let comment =
+            "// Written by `nekton sweep`; a rerun with the same scene and values resumes, skipping the points done.";
+        std::fs::write(&path, format!("{comment}\n{text}\n"))
+            .with_context(|| format!("cannot write {}", path.display()))
+    }
+}
+
+/// What a shard or a whole sweep is called in messages.
+fn slice_name(shard: Option<(usize, usize)>) -> String {
+    shard.map_or_else(|| "the whole sweep".to_owned(), |(i, n)| format!("shard {i}/{n}"))
+}
+
+/// Whether a folder already holds any of a sweep's files.
+pub(crate) fn holds_results(dir: &Path) -> bool {
+    [RECORD, CSV, JSONL].iter().any(|name| dir.join(name).exists())
+}
+
+/// Splits a results.csv line into its cells (quoted cells may hold commas).
+pub(crate) fn cells(line: &str) -> Vec<String> {
+    let (mut out, mut cell, mut quoted, mut chars) = (Vec::new(), String::new(), false, line.chars().peekable());
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                cell.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => out.push(std::mem::take(&mut cell)),
+            c => cell.push(c),
+        }
+    }
+    out.push(cell);
+    out
+}
+
+/// The point of a results.csv row (its first cell).
+pub(crate) fn point_of(line: &str) -> Option<usize> {
+    line.split(',').next()?.parse().ok()
+}
+
+/// The two result files, written as points finish.
+pub(crate) struct Results {
+    csv: BufWriter<File>,
+    jsonl: BufWriter<File>,
+}
+
+/// A file opened to append, made if missing.
+fn append(path: &Path) -> Result<BufWriter<File>> {
+    std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map(BufWriter::new)
+        .with_context(|| format!("cannot open {}", path.display()))
+}
+
+/// The header of results.csv for these swept paths.
+pub(crate) fn header(paths: &[String]) -> String {
+    let swept: Vec<String> = paths.iter().map(|p| field(p)).collect();
+    format!("point,{},{COLUMNS}", swept.join(","))
+}
+
+impl Results {
+    /// The folder's result files: new, or, for the same sweep and slice, opened to append (with
+    /// the points already done). A folder of another sweep or slice is refused.
+    pub fn open(dir: &Path, record: &Record, paths: &[String]) -> Result<(Self, BTreeSet<usize>)> {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
+        let csv = dir.join(CSV);
+        let done = if dir.join(RECORD).exists() {
+            let found = Record::read(dir)?;
+            if found.key != record.key {
+                bail!(
+                    "{} holds the results of another sweep (another scene or other values): give another --out",
+                    dir.display()
+                );
+            }
+            if found.shard != record.shard {
+                bail!(
+                    "{} holds {} of this sweep, not {}: give another --out",
+                    dir.display(),
+                    slice_name(found.shard),
+                    slice_name(record.shard)
+                );
+            }
+            std::fs::read_to_string(&csv).unwrap_or_default().lines().skip(1).filter_map(point_of).collect()
+        } else if holds_results(dir) {
+            bail!("{} already holds results of unknown origin: give another --out", dir.display());
+        } else {
+            record.write(dir)?;
+            BTreeSet::new()
+        };
+        let fresh = std::fs::metadata(&csv).map_or(true, |m| m.len() == 0);
+        let mut results = Self { csv: append(&csv)?, jsonl: append(&dir.join(JSONL))? };
+        if fresh {
+            writeln!(results.csv, "{}", header(paths)).context("cannot write results.csv")?;
+        }
+        Ok((results, done))
+    }
+
+    /// A folder's results made whole at once (a merge): its header and rows, then its record (last,
+    /// so that a folder with a record has all its rows).
+    pub fn create(dir: &Path, record: &Record, header: &str, csv_rows: &[&str], json_rows: &[&str]) -> Result<()> {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
+        if holds_results(dir) {
+            bail!("{} already holds results: give another --out", dir.display());
+        }
+        let write = |name: &str, lines: &mut dyn Iterator<Item = &str>| -> Result<()> {
+            let path: PathBuf = dir.join(name);
+            let mut file =
+                BufWriter::new(File::create(&path).with_context(|| format!("cannot make {}", path.display()))?);
+            for line in lines {
+                writeln!(file, "{line}").with_context(|| format!("cannot write {}", path.display()))?;
+            }
+            file.flush().with_context(|| format!("cannot write {}", path.display()))
+        };
+        write(CSV, &mut std::iter::once(header).chain(csv_rows.iter().copied()))?;
+        write(JSONL, &mut json_rows.iter().copied())?;
+        record.write(dir)
+    }
+
+    /// The point's rows: one per robot (one without a robot if it never built).
+    pub fn write(&mut self, point: &[Assignment], r: &PointResult) -> std::io::Result<()> {
+        let status = if r.failure.is_some() { "failed" } else { "ok" };
+        let message = r.failure.clone().unwrap_or_default();
+        let values: Vec<String> = point.iter().map(|a| field(&a.value)).collect();
+        let rows: Vec<Option<&nekton_core::RobotSummary>> =
+            if r.summaries.is_empty() { vec![None] } else { r.summaries.iter().map(Some).collect() };
+        for s in rows {
+            let cells = [
+                s.map_or_else(String::new, |s| s.name.clone()),
+                status.to_owned(),
+                number(s.map(|s| s.forward_speed)),
+                number(s.map(|s| s.body_lengths_per_second)),
+                number(s.and_then(|s| s.strouhal)),
+                number(s.and_then(|s| s.amplitude_ratio)),
+                number(s.map(|s| s.mean_positive_power)),
+                number(s.and_then(|s| s.energy_per_metre)),
+                number(s.and_then(|s| s.tow_force)),
+                format!("{:.3}", r.wall_seconds),
+                field(&message),
+            ];
+            writeln!(self.csv, "{},{},{}", r.index, values.join(","), cells.join(","))?;
+            let set: serde_json::Map<String, serde_json::Value> =
+                point.iter().map(|a| (a.path.clone(), serde_json::Value::String(a.value.clone()))).collect();
+            let row = serde_json::json!({
+                "point": r.index,
+                "set": set,
+                "robot": s.map(|s| s.name.clone()),
+                "status": status,
+                "U": s.map(|s| s.forward_speed),
+                "BL_per_s": s.map(|s| s.body_lengths_per_second),
+                "St": s.and_then(|s| s.strouhal),
+                "A_over_L": s.and_then(|s| s.amplitude_ratio),
+                "P_plus": s.map(|s| s.mean_positive_power),
+                "E_plus_per_m": s.and_then(|s| s.energy_per_metre),
+                "tow_force": s.and_then(|s| s.tow_force),
+                "wall_s": r.wall_seconds,
+                "message": r.failure,
+            });
+            writeln!(self.jsonl, "{row}")?;
+        }
+        self.csv.flush()?;
+        self.jsonl.flush()
+    }
+}

@@ -1,0 +1,141 @@
+//! `nekton sweep`: a scene at every point of a grid of values, in parallel, one row per point and
+//! robot in `results.csv` and `results.jsonl` as each point finishes; a slice of the points
+//! (`--shard`), a Slurm job array of slices (`--slurm`), and the joining of slices (`merge`).
+
+mod folder;
+mod merge;
+mod slurm;
+
+use crate::args::{SweepAction, SweepArgs, SweepCommand};
+use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
+use anyhow::{Context, Result, anyhow};
+pub(crate) use folder::cells;
+use folder::{Record, Results};
+use indicatif::{ProgressBar, ProgressStyle};
+use nekton_run::{PointResult, SweepAxis, describe, load_points, points, run_points};
+use nekton_scene::{Assignment, Registry, SceneSource};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// Reads and checks everything before a point runs: the axes, the points and every point's
+/// scene. `Err` is bad input.
+fn prepare(args: &SweepArgs, registry: &Registry) -> Result<Prepared> {
+    let (Some(scene), Some(out)) = (args.scene.clone(), args.out.clone()) else {
+        return Err(anyhow!("nekton sweep needs a SCENE and --out DIR"));
+    };
+    let axes = args.set.iter().map(|s| s.parse::<SweepAxis>()).collect::<Result<Vec<_>, _>>()?;
+    let points = points(&axes, args.zip)?;
+    let path = scene.to_string_lossy().into_owned();
+    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read scene `{path}`"))?;
+    let scenes = load_points(&SceneSource::new(path, text.clone()), registry, &points)?;
+    let record = Record::new(args, &scene, &text, points.len());
+    Ok(Prepared { scene, out, points, scenes, record })
+}
+
+/// A sweep read and checked, ready to run.
+struct Prepared {
+    /// The scene file.
+    scene: PathBuf,
+    /// The results' folder.
+    out: PathBuf,
+    /// Every point's assignments.
+    points: Vec<Vec<Assignment>>,
+    /// Every point's scene.
+    scenes: Vec<nekton_scene::LoadedScene>,
+    /// The folder's record.
+    record: Record,
+}
+
+/// The swept paths, in the axes' order.
+fn swept_paths(points: &[Vec<Assignment>]) -> Vec<String> {
+    points.first().map(|p| p.iter().map(|a| a.path.clone()).collect()).unwrap_or_default()
+}
+
+/// `nekton sweep` and `nekton sweep merge`.
+pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> ExitCode {
+    let bad = |e: &anyhow::Error| {
+        report(e);
+        ExitCode::from(EXIT_BAD_INPUT)
+    };
+    if let Some(SweepAction::Merge(merge)) = &command.action {
+        return merge::command(merge);
+    }
+    let args = &command.sweep;
+    let prepared = match prepare(args, registry) {
+        Ok(prepared) => prepared,
+        Err(e) => return bad(&e),
+    };
+    if let Some(shards) = args.slurm {
+        return slurm::command(args, shards, &prepared.scene, &prepared.out, prepared.points.len());
+    }
+    run(args, prepared)
+}
+
+/// Runs the sweep's points (those of its shard) that its folder does not hold yet.
+fn run(args: &SweepArgs, prepared: Prepared) -> ExitCode {
+    let Prepared { out, points, scenes, record, .. } = prepared;
+    let (results, done) = match Results::open(&out, &record, &swept_paths(&points)) {
+        Ok((r, done)) => (Mutex::new(r), done),
+        Err(e) => {
+            report(&e);
+            return ExitCode::from(EXIT_BAD_INPUT);
+        }
+    };
+    let mine = |i: &usize| args.shard.is_none_or(|s| s.holds(*i));
+    let held = (0..points.len()).filter(mine).count();
+    if !done.is_empty() {
+        eprintln!("resuming: {} of {held} points are done already", done.len());
+    }
+    let todo: Vec<usize> = (0..points.len()).filter(|i| mine(i) && !done.contains(i)).collect();
+    let scenes: Vec<(usize, nekton_scene::LoadedScene)> =
+        scenes.into_iter().enumerate().filter(|(i, _)| mine(i) && !done.contains(i)).collect();
+    let bar = if args.quiet || !std::io::stderr().is_terminal() {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(todo.len() as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} points, ETA {eta} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let failures = std::sync::atomic::AtomicUsize::new(0);
+    let write_error = Mutex::new(None);
+    let started = Instant::now();
+    let done = |r: &PointResult| {
+        if r.failure.is_some() {
+            let n = failures.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            bar.set_message(format!("{n} failed"));
+        }
+        let written = results
+            .lock()
+            .map_err(|_| std::io::Error::other("poisoned"))
+            .and_then(|mut w| w.write(&points[r.index], r));
+        if let Err(e) = written
+            && let Ok(mut slot) = write_error.lock()
+        {
+            slot.get_or_insert(e);
+        }
+        bar.inc(1);
+    };
+    let all = run_points(&scenes, &done);
+    bar.finish_and_clear();
+    if let Ok(Some(e)) = write_error.into_inner() {
+        report(&anyhow!(e).context(format!("cannot write the results in {}", out.display())));
+        return ExitCode::from(EXIT_RUN_FAILED);
+    }
+    let failed: Vec<&PointResult> = all.iter().filter(|r| r.failure.is_some()).collect();
+    for r in &failed {
+        eprintln!("point {} ({}) failed: {}", r.index, describe(&points[r.index]), r.failure.as_deref().unwrap_or(""));
+    }
+    out!(
+        "{} points, {} failed, in {:.1} s; results in {}",
+        all.len(),
+        failed.len(),
+        started.elapsed().as_secs_f64(),
+        out.join(folder::CSV).display()
+    );
+    if failed.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(EXIT_RUN_FAILED) }
+}
