@@ -30,7 +30,10 @@ fn sweep_point(path: &str, f: f64) -> (f64, f64) {
     let mut engine = loaded.build_engine().expect("builds");
     run(&mut engine, loaded.duration);
     let s = engine.summaries().remove(0);
-    (s.forward_speed, cost_of_transport(&s, dry_mass))
+    let cot = cost_of_transport(&s, dry_mass);
+    let reported = s.cost_of_transport.expect("it swims");
+    assert!((reported - cot).abs() < 1e-12 * cot, "the summary's COT {reported} against P+ / (m g U) = {cot}");
+    (s.forward_speed, cot)
 }
 
 /// Linear interpolation of `(U, COT)` points at speed `u`.

@@ -61,3 +61,39 @@ fn a_sweep_is_drawn_and_a_column_that_is_not_there_is_refused() {
     assert!(err.contains("the swept paths are duration, robots[swimmer].gait.frequency"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn several_sweeps_share_the_axes_and_x_may_be_a_metric() {
+    // Power and cost of transport against speed (paper 003's figures): two sweeps, x the speed.
+    let dir = std::env::temp_dir().join(format!("nekton-plot-two-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let scene = root().join("scenes/swimmer.ron").to_string_lossy().into_owned();
+    let (a, b, figures) = (dir.join("a"), dir.join("b"), dir.join("figures"));
+    for (out, frequencies) in [(&a, "2.0,2.5"), (&b, "3.0,3.5")] {
+        let set = format!("robots[swimmer].gait.frequency={frequencies}");
+        let out = out.to_string_lossy();
+        let (code, _, err) =
+            nekton(&["sweep", &scene, "--set", "duration=2.0", "--set", &set, "--out", &out, "--quiet"]);
+        assert_eq!(code, Some(0), "{err}");
+    }
+    // Each row's COT is P+ / (m_dry g U) with the swimmer's dry mass from scenes/swimmer.ron,
+    // 0.150796 + 0.0784142 + 0.0316673 + 0.0048 = 0.2656775 kg, and g = 9.81.
+    let csv = std::fs::read_to_string(a.join("results.csv")).expect("results.csv");
+    let header: Vec<&str> = csv.lines().next().expect("a header").split(',').collect();
+    let column = |name: &str| header.iter().position(|c| *c == name).expect(name);
+    for line in csv.lines().skip(1) {
+        let cells: Vec<f64> = line.split(',').map(|c| c.parse().unwrap_or(f64::NAN)).collect();
+        let (u, power, cot) = (cells[column("U")], cells[column("P_plus")], cells[column("COT")]);
+        let expected = power / (0.2656775 * 9.81 * u);
+        assert!((cot - expected).abs() < 1e-9 * expected, "COT {cot} against {expected} in {line}");
+    }
+    let (dirs, out) = ([a.to_string_lossy(), b.to_string_lossy()], figures.to_string_lossy());
+    let (code, said, err) = nekton(&["plot", &dirs[0], &dirs[1], "--x", "U", "--y", "COT", "--out", &out]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(said.contains("COT_vs_U.png"), "{said}");
+    let svg = std::fs::read_to_string(figures.join("COT_vs_U.svg")).expect("the SVG");
+    assert!(svg.contains("cost of transport") && svg.contains("U, m/s"), "the axes' labels");
+    assert!(svg.contains("\nswimmer (a)\n") && svg.contains("\nswimmer (b)\n"), "one line per sweep, told apart");
+    assert!(!a.join("COT_vs_U.png").exists(), "--out takes the figure");
+    let _ = std::fs::remove_dir_all(&dir);
+}

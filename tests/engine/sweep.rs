@@ -80,6 +80,14 @@ fn a_sweep_gives_each_point_what_its_own_run_gives() {
     let mut again = speeds(&std::fs::read_to_string(dir.join("results.csv")).expect("results.csv"));
     again.sort_by_key(|r| r.0);
     assert_eq!(again, rows, "the resumed point's row is the one it had");
+    // A folder whose results.csv has other columns (an older version's): refused, not appended to.
+    let now = std::fs::read_to_string(dir.join("results.csv")).expect("results.csv");
+    let older = now.replacen(",Re,stride_length,", ",", 1);
+    std::fs::write(dir.join("results.csv"), &older).expect("rewritten");
+    let (code, _, err) = nekton(&[&args[..], &["--out", &out_arg, "--quiet"]].concat());
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("has other columns than this version of nekton writes"), "{err}");
+    assert_eq!(std::fs::read_to_string(dir.join("results.csv")).expect("results.csv"), older, "untouched");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -33,19 +33,70 @@ pub enum Command {
     /// Draw a finished sweep's metric against a swept value (PNG and SVG, in the sweep's folder),
     /// one line per robot, or per robot and value of a second swept value.
     Plot(PlotArgs),
+    /// Find the link-length ratio that fits a robot's body wave best (paper 000's eq. 8 linear
+    /// error, or eq. 9's square error), for 1 to N links over the robot's own span, and print it
+    /// in paper 000's Table 4 layout beside the robot's own lengths.
+    OptimiseLinks(LinksArgs),
     /// List the registered morphologies.
     Morphologies,
+}
+
+/// Which of paper 000's errors the lengths minimise.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default)]
+pub enum ErrorArg {
+    /// Eq. 8's linear error, its magnitude, mean over a period (Table 4's criterion).
+    #[default]
+    Linear,
+    /// Eq. 9, the square error, mean over a period.
+    Square,
+}
+
+/// Which fitting method the lengths are optimised for.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum FittingArg {
+    /// Paper 000's rigid-body fitting.
+    RigidBody,
+    /// Link ends on the curve.
+    Curve,
+}
+
+/// Arguments of `nekton optimise-links`.
+#[derive(Args, Debug, Clone)]
+pub struct LinksArgs {
+    /// Scene file (RON) with a robot whose gait is a body wave.
+    pub scene: PathBuf,
+    /// The robot (default: the first with a body-wave gait).
+    #[arg(long, value_name = "NAME")]
+    pub robot: Option<String>,
+    /// The numbers of links to optimise for, e.g. `1,2,3,4` (Table 4's rows), each 1 to 12.
+    #[arg(long, value_name = "N,...", value_delimiter = ',', default_value = "1,2,3,4")]
+    pub links: Vec<usize>,
+    /// The error minimised.
+    #[arg(long, value_enum, default_value_t = ErrorArg::Linear)]
+    pub error: ErrorArg,
+    /// The fitting method the lengths are optimised for (default: the gait's own).
+    #[arg(long, value_enum)]
+    pub fitting: Option<FittingArg>,
+    /// Only chains whose links get shorter from head to tail (paper 000's design rule).
+    #[arg(long)]
+    pub decreasing: bool,
+    /// Set a scene value before reading it (as `nekton run --set`). Repeatable.
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub set: Vec<nekton_scene::Assignment>,
 }
 
 /// Arguments of `nekton plot`.
 #[derive(Args, Debug, Clone)]
 pub struct PlotArgs {
-    /// The sweep's folder (its results.csv).
-    pub dir: PathBuf,
-    /// The swept path along x, as written in the sweep (`robots[fish].gait.frequency`).
+    /// The sweep's folder (its results.csv); several draw their robots on the same axes.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// Along x: a swept path, as written in the sweep (`robots[fish].gait.frequency`), or a
+    /// metric (`U`, to draw power against speed).
     #[arg(long, value_name = "PATH")]
     pub x: String,
-    /// The metric along y: U, BL_per_s, St, A_over_L, P_plus, E_plus_per_m or tow_force.
+    /// The metric along y: U, BL_per_s, St, A_over_L, Re, stride_length, P_plus, E_plus_per_m,
+    /// COT or tow_force.
     #[arg(long, value_name = "METRIC", default_value = "U")]
     pub y: String,
     /// A second swept path: one line per robot and value of it.
@@ -55,6 +106,9 @@ pub struct PlotArgs {
     /// with the header `x,y,label`, one marker series per label.
     #[arg(long, value_name = "FILE")]
     pub reference: Option<PathBuf>,
+    /// The folder for the figure (default: the first sweep's folder).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 /// Arguments of `nekton sweep`: a sweep, or with `merge`, the joining of its shards.

@@ -1,4 +1,5 @@
-//! Nekton's command line: `nekton run`, `check`, `inspect`, `sweep` (and `sweep merge`), `plot`.
+//! Nekton's command line: `nekton run`, `check`, `inspect`, `sweep` (and `sweep merge`), `plot`,
+//! `optimise-links`.
 //!
 //! The binary is glue: [`main_with`] parses the arguments, runs the command, prints the error
 //! chain once and returns the documented exit code (0 done, 1 the run failed, 2 bad input or
@@ -16,6 +17,7 @@ macro_rules! out {
 
 mod args;
 mod inspect;
+mod links;
 mod plot;
 mod run;
 mod sweep;
@@ -50,6 +52,7 @@ pub fn main_with(registry: Registry) -> ExitCode {
         Command::Inspect(args) => inspect::inspect(&args, &registry),
         Command::Sweep(args) => sweep::command(&args, &registry),
         Command::Plot(args) => plot::command(&args),
+        Command::OptimiseLinks(args) => links::command(&args, &registry),
         Command::Morphologies => {
             for (name, description) in registry.describe() {
                 out!("{name:<16} {description}");

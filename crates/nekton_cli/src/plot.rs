@@ -16,20 +16,50 @@ use std::process::ExitCode;
 const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 /// The metric columns of a sweep's results, with how the axis is labelled.
-const METRICS: [(&str, &str); 7] = [
+const METRICS: [(&str, &str); 10] = [
     ("U", "U, m/s"),
     ("BL_per_s", "body lengths per second"),
     ("St", "Strouhal number"),
     ("A_over_L", "A/L"),
+    ("Re", "Reynolds number"),
+    ("stride_length", "stride length, body lengths per cycle"),
     ("P_plus", "P+, W"),
     ("E_plus_per_m", "E+, J/m"),
+    ("COT", "cost of transport P+/(m g U)"),
     ("tow_force", "tow force, N"),
 ];
 
 /// The lines to draw: for each series name, its (x, y) points in x order.
 type Series = BTreeMap<String, Vec<(f64, f64)>>;
 
-/// Reads the sweep's rows into series.
+/// The axis label of a metric or a swept path.
+fn label(name: &str) -> &str {
+    METRICS.iter().find(|m| m.0 == name).map_or(name, |m| m.1)
+}
+
+/// Reads every sweep's rows into series; when a robot's name is in more than one folder, every
+/// series is told apart by its folder's name.
+fn all_series(args: &PlotArgs) -> Result<Series> {
+    let mut found = Vec::new();
+    for dir in &args.dirs {
+        let csv_path = dir.join("results.csv");
+        let csv = std::fs::read_to_string(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
+        let series = series(&csv, args).map_err(|e| anyhow!("{}: {e}", csv_path.display()))?;
+        let name = dir.file_name().map_or_else(|| dir.display().to_string(), |f| f.to_string_lossy().into_owned());
+        found.push((name, series));
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    let shared = found.iter().flat_map(|(_, s)| s.keys()).any(|name| !seen.insert(name.clone()));
+    let mut out = Series::new();
+    for (dir, series) in found {
+        for (name, points) in series {
+            out.insert(if shared { format!("{name} ({dir})") } else { name }, points);
+        }
+    }
+    Ok(out)
+}
+
+/// Reads one sweep's rows into series.
 fn series(csv: &str, args: &PlotArgs) -> Result<Series> {
     let mut lines = csv.lines();
     let header = cells(lines.next().ok_or_else(|| anyhow!("results.csv is empty"))?);
@@ -123,21 +153,15 @@ where
     let all = || series.values().chain(reference.values()).flatten();
     let xs = range(all().map(|p| p.0));
     let ys = range(all().map(|p| p.1));
-    let label = METRICS.iter().find(|m| m.0 == args.y).map_or(args.y.as_str(), |m| m.1);
+    let (y_label, x_label) = (label(&args.y), label(&args.x));
     let mut chart = ChartBuilder::on(root)
-        .caption(format!("{label} against {}", args.x), ("sans-serif", 22))
+        .caption(format!("{y_label} against {x_label}"), ("sans-serif", 22))
         .margin(20)
         .x_label_area_size(50)
         .y_label_area_size(80)
         .build_cartesian_2d(xs, ys)
         .map_err(fail)?;
-    chart
-        .configure_mesh()
-        .x_desc(args.x.as_str())
-        .y_desc(label)
-        .label_style(("sans-serif", 14))
-        .draw()
-        .map_err(fail)?;
+    chart.configure_mesh().x_desc(x_label).y_desc(y_label).label_style(("sans-serif", 14)).draw().map_err(fail)?;
     for (i, (name, points)) in series.iter().enumerate() {
         let color = Palette99::pick(i).mix(1.0);
         chart
@@ -159,6 +183,7 @@ where
     }
     chart
         .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
         .label_font(("sans-serif", 14))
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
@@ -175,13 +200,13 @@ fn stem(args: &PlotArgs) -> String {
 }
 
 fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
-    let csv_path = args.dir.join("results.csv");
-    let csv = std::fs::read_to_string(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
-    let series = series(&csv, args)?;
+    let series = all_series(args)?;
     let reference = args.reference.as_deref().map(references).transpose()?.unwrap_or_default();
     plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
         .map_err(|_| anyhow!("the built-in font does not load"))?;
-    let (png, svg) = (args.dir.join(format!("{}.png", stem(args))), args.dir.join(format!("{}.svg", stem(args))));
+    let dir = args.out.as_ref().unwrap_or(&args.dirs[0]);
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
+    let (png, svg) = (dir.join(format!("{}.png", stem(args))), dir.join(format!("{}.svg", stem(args))));
     draw(&BitMapBackend::new(&png, (900, 600)).into_drawing_area(), &series, &reference, args)?;
     draw(&SVGBackend::new(&svg, (900, 600)).into_drawing_area(), &series, &reference, args)?;
     Ok((png, svg))

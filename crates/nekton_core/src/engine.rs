@@ -260,9 +260,9 @@ impl Engine {
     /// Every robot's summary so far, in spawn order.
     #[must_use]
     pub fn summaries(&self) -> Vec<RobotSummary> {
-        let time = self.time();
+        let (time, water) = (self.time(), self.world.resource::<crate::water::Water>());
         self.robots_in_order()
-            .filter_map(|(e, robot)| self.world.get::<RobotMetrics>(e).map(|m| m.summary(robot, time)))
+            .filter_map(|(e, robot)| self.world.get::<RobotMetrics>(e).map(|m| m.summary(robot, time, water)))
             .collect()
     }
 
@@ -319,6 +319,14 @@ impl Engine {
     pub fn carriage(&self, robot: &str) -> Option<crate::towing::Carriage> {
         let robot = self.find_robot(robot)?;
         self.world.get::<crate::towing::Carriage>(robot.root).copied()
+    }
+
+    /// A robot's gait as the spawner completed it (a body wave's link lengths filled in from the
+    /// rest layout), if it has one.
+    #[must_use]
+    pub fn gait(&self, robot: &str) -> Option<&crate::control::Gait> {
+        let (entity, _) = self.robots_in_order().find(|(_, r)| r.name == robot)?;
+        self.world.get::<crate::control::RobotGait>(entity).map(|g| &g.0)
     }
 
     fn find_robot(&self, name: &str) -> Option<&Robot> {

@@ -8,7 +8,7 @@
 
 use crate::components::{JointState, LinkState, Robot};
 use crate::towing::Carriage;
-use crate::water::SimClock;
+use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Component, Entity, Query, Res};
 use glam::DVec3;
 
@@ -219,10 +219,18 @@ pub struct RobotSummary {
     pub strouhal: Option<f64>,
     /// `A_pp / L`, the tail's mean peak-to-peak excursion over the body length.
     pub amplitude_ratio: Option<f64>,
+    /// Reynolds number `|U| L rho / mu` on the rest body length (`None` in an inviscid fluid).
+    pub reynolds: Option<f64>,
+    /// Stride length `U T / L`: body lengths travelled per gait cycle (`None` without a gait).
+    pub stride_length: Option<f64>,
     /// Mean positive servo power over the counted cycles (or the run), W.
     pub mean_positive_power: f64,
     /// Positive servo work per metre travelled over the counted cycles (or the run), J/m.
     pub energy_per_metre: Option<f64>,
+    /// Cost of transport `P+ / (m_dry g |U|)` with the dry mass and the standard `g` (a
+    /// normalisation, not the scene's gravity): dimensionless (`None` when the robot does not
+    /// move).
+    pub cost_of_transport: Option<f64>,
     /// Length of the root's path, m.
     pub path_length: f64,
     /// Highest root speed, m/s.
@@ -236,9 +244,9 @@ pub struct RobotSummary {
 }
 
 impl RobotMetrics {
-    /// The summary after `time` seconds.
+    /// The summary after `time` seconds in `water`.
     #[must_use]
-    pub fn summary(&self, robot: &Robot, time: f64) -> RobotSummary {
+    pub fn summary(&self, robot: &Robot, time: f64, water: &Water) -> RobotSummary {
         let distance = (self.position - self.start).dot(self.heading);
         let n = self.cycles.len();
         let (forward_speed, span, work, travelled, tow_impulse) = if n > 0 {
@@ -255,6 +263,8 @@ impl RobotMetrics {
             (Some(period), Some(a)) if forward_speed.abs() > 1e-12 => Some(a / (period * forward_speed)),
             _ => None,
         };
+        let power = if span > 0.0 { work / span } else { 0.0 };
+        let moving = forward_speed.abs() > 1e-9;
         RobotSummary {
             name: robot.name.clone(),
             morphology: robot.morphology.clone(),
@@ -264,8 +274,13 @@ impl RobotMetrics {
             body_lengths_per_second: forward_speed / robot.body_length,
             strouhal,
             amplitude_ratio: excursion.map(|a| a / robot.body_length),
-            mean_positive_power: if span > 0.0 { work / span } else { 0.0 },
+            reynolds: (water.viscosity > 0.0)
+                .then(|| forward_speed.abs() * robot.body_length * water.density / water.viscosity),
+            stride_length: self.spec.period.map(|period| forward_speed * period / robot.body_length),
+            mean_positive_power: power,
             energy_per_metre: (travelled.abs() > 1e-9).then(|| work / travelled.abs()),
+            cost_of_transport: (moving && robot.dry_mass > 0.0)
+                .then(|| power / (robot.dry_mass * nekton_hydro::GRAVITY * forward_speed.abs())),
             path_length: self.path_length,
             max_speed: self.max_speed,
             body_length: robot.body_length,
@@ -360,7 +375,19 @@ mod tests {
             dry_mass: 1.0,
             order: 0,
         };
-        let summary = metrics.summary(&robot, 1.25);
+        // 0.05 J of positive servo work in each cycle: P+ = 0.1 J / 1.0 s = 0.1 W, and with the
+        // dry mass 1 kg, COT = 0.1 / (1.0 * 9.81 * 0.2) = 0.050968; in water of 1000 kg/m^3 and
+        // 1e-3 Pa s, Re = 0.2 * 0.5 * 1000 / 1e-3 = 1.0e5; stride U T / L = 0.2 * 0.5 / 0.5 = 0.2.
+        for c in &mut metrics.cycles {
+            c.positive_work = 0.05;
+        }
+        let summary = metrics.summary(&robot, 1.25, &Water::default());
+        assert!((summary.mean_positive_power - 0.1).abs() < 1e-12, "{summary:?}");
+        assert!((summary.cost_of_transport.expect("it moves") - 0.050968).abs() < 1e-6, "{summary:?}");
+        assert!((summary.reynolds.expect("a viscous fluid") - 1.0e5).abs() < 1e-1, "{summary:?}");
+        assert!((summary.stride_length.expect("a period") - 0.2).abs() < 1e-7, "{summary:?}");
+        let inviscid = Water { viscosity: 0.0, ..Water::default() };
+        assert_eq!(metrics.summary(&robot, 1.25, &inviscid).reynolds, None, "no Re without viscosity");
         assert_eq!(summary.cycles, 2);
         assert!((summary.forward_speed - 0.2).abs() < 1e-7, "{summary:?}");
         assert!((summary.strouhal.expect("a period and a speed") - 0.2).abs() < 1e-6, "{summary:?}");

@@ -3,6 +3,7 @@
 //! - [`body_wave`]: Lighthill's travelling body wave and its derivatives.
 //! - [`cpg`]: a central pattern generator of coupled phase oscillators.
 //! - [`fitting`]: fitting rigid links to a body wave (curve and rigid-body fitting).
+//! - [`link_lengths`]: the link-length ratio that fits a body wave best (Nelder-Mead).
 //! - [`phase_lag`]: phase-lag undulation of a chain's joints (`docs/physics.md` section 7).
 //! - [`serpenoid`]: Hirose's serpenoid curve as a joint gait.
 //! - [`table`]: trajectory tables (time, angle) through a shape-preserving cubic.
@@ -13,6 +14,7 @@
 pub mod body_wave;
 pub mod cpg;
 pub mod fitting;
+pub mod link_lengths;
 pub mod phase_lag;
 pub mod ramp;
 pub mod rowing;
@@ -23,6 +25,7 @@ pub mod table;
 pub use body_wave::{BodyWave, WaveState};
 pub use cpg::{Cpg, CpgParams};
 pub use fitting::{FittedChain, Fitting, fit, mean_errors};
+pub use link_lengths::{LinkError, LinkLengthError, LinkOptimum, LinkOrder, errors_of, optimise_lengths};
 pub use phase_lag::{Envelope, PhaseLagWave};
 pub use rowing::RowingStroke;
 pub use serpenoid::Serpenoid;

@@ -80,8 +80,9 @@ fn log_metrics(
     robot: &mut RobotEntry,
     metrics: &RobotMetrics,
     time: f64,
+    water: &Water,
 ) -> Result<(), RecorderError> {
-    let summary = metrics.summary(&robot.robot, time);
+    let summary = metrics.summary(&robot.robot, time, water);
     let speed = (summary.cycles > 0).then_some(summary.forward_speed);
     for (path, value) in robot.metrics.iter().zip([speed, summary.strouhal, summary.amplitude_ratio]) {
         if let Some(value) = value {
@@ -286,7 +287,7 @@ impl Recorder {
                 self.rec.log(paths::EVENTS, &TextLog::new(text).with_level("INFO"))?;
             }
             if let Some(metrics) = world.get::<RobotMetrics>(robot.entity) {
-                log_metrics(&self.rec, robot, metrics, engine.time())?;
+                log_metrics(&self.rec, robot, metrics, engine.time(), world.resource::<Water>())?;
             }
         }
         Ok(())

@@ -13,7 +13,8 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 /// The columns after the swept paths.
-const COLUMNS: &str = "robot,status,U,BL_per_s,St,A_over_L,P_plus,E_plus_per_m,tow_force,wall_s,message";
+const COLUMNS: &str =
+    "robot,status,U,BL_per_s,St,A_over_L,Re,stride_length,P_plus,E_plus_per_m,COT,tow_force,wall_s,message";
 
 /// The record's file name.
 pub(crate) const RECORD: &str = "sweep.ron";
@@ -195,7 +196,16 @@ impl Results {
                     slice_name(record.shard)
                 );
             }
-            std::fs::read_to_string(&csv).unwrap_or_default().lines().skip(1).filter_map(point_of).collect()
+            let text = std::fs::read_to_string(&csv).unwrap_or_default();
+            if let Some(found) = text.lines().next()
+                && found != header(paths)
+            {
+                bail!(
+                    "{} has other columns than this version of nekton writes (an older version made it): give another --out",
+                    csv.display()
+                );
+            }
+            text.lines().skip(1).filter_map(point_of).collect()
         } else if holds_results(dir) {
             bail!("{} already holds results of unknown origin: give another --out", dir.display());
         } else {
@@ -246,8 +256,11 @@ impl Results {
                 number(s.map(|s| s.body_lengths_per_second)),
                 number(s.and_then(|s| s.strouhal)),
                 number(s.and_then(|s| s.amplitude_ratio)),
+                number(s.and_then(|s| s.reynolds)),
+                number(s.and_then(|s| s.stride_length)),
                 number(s.map(|s| s.mean_positive_power)),
                 number(s.and_then(|s| s.energy_per_metre)),
+                number(s.and_then(|s| s.cost_of_transport)),
                 number(s.and_then(|s| s.tow_force)),
                 format!("{:.3}", r.wall_seconds),
                 field(&message),
@@ -264,8 +277,11 @@ impl Results {
                 "BL_per_s": s.map(|s| s.body_lengths_per_second),
                 "St": s.and_then(|s| s.strouhal),
                 "A_over_L": s.and_then(|s| s.amplitude_ratio),
+                "Re": s.and_then(|s| s.reynolds),
+                "stride_length": s.and_then(|s| s.stride_length),
                 "P_plus": s.map(|s| s.mean_positive_power),
                 "E_plus_per_m": s.and_then(|s| s.energy_per_metre),
+                "COT": s.and_then(|s| s.cost_of_transport),
                 "tow_force": s.and_then(|s| s.tow_force),
                 "wall_s": r.wall_seconds,
                 "message": r.failure,
