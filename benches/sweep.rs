@@ -33,5 +33,5 @@ fn eight_points_on_threads(bencher: divan::Bencher, threads: usize) {
     // 0: rayon's default, every core.
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a pool");
     let scenes = scenes();
-    bencher.bench_local(|| pool.install(|| run_points(&scenes, &|_| {})));
+    bencher.bench_local(|| pool.install(|| run_points(&scenes, None, &|_| {})));
 }

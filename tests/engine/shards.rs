@@ -256,3 +256,52 @@ fn slurm_cluster_runs_a_sharded_sweep() {
     assert_eq!(rows(&job), rows(&whole), "the cluster's rows against the sweep in one process");
     let _ = std::fs::remove_dir_all(&base);
 }
+
+#[test]
+fn per_point_time_series_are_what_run_writes_and_merge_with_their_shards() {
+    // `--csv` writes each point's CSV files (those of `nekton run --csv`) into DIR/points/<point>:
+    // byte for byte what a run of that point writes; a merge takes its shards' time series along.
+    let base = out_dir("series");
+    let whole = base.join("whole");
+    let (code, _, err) = sweep(&whole, &["--csv", "--record-hz", "100"]);
+    assert_eq!(code, Some(0), "{err}");
+    let alone = base.join("alone").to_string_lossy().into_owned();
+    let run = ["run", &swimmer(), "--set", "duration=1.0", "--set", "robots[swimmer].gait.frequency=2"];
+    let (code, _, err) = nekton(&[&run[..], &["--csv", &alone, "--record-hz", "100", "--quiet"]].concat());
+    assert_eq!(code, Some(0), "{err}");
+    for file in ["swimmer.csv", "swimmer_joints.csv", "swimmer_cycles.csv"] {
+        let point = std::fs::read(whole.join("points/2").join(file)).expect("point 2's series");
+        assert_eq!(point, std::fs::read(Path::new(&alone).join(file)).expect("the run's"), "{file}");
+    }
+    // 1 s at 100 Hz: 101 samples and the header.
+    let rows = std::fs::read_to_string(whole.join("points/0/swimmer.csv")).expect("point 0").lines().count();
+    assert_eq!(rows, 102);
+    let shard = |i: usize| base.join(format!("shard{i}"));
+    for i in 1..=2 {
+        let (code, _, err) = sweep(&shard(i), &["--csv", "--record-hz", "100", "--shard", &format!("{i}/2")]);
+        assert_eq!(code, Some(0), "{err}");
+    }
+    let merged = base.join("merged");
+    let (s1, s2, m) = (
+        shard(1).to_string_lossy().into_owned(),
+        shard(2).to_string_lossy().into_owned(),
+        merged.to_string_lossy().into_owned(),
+    );
+    let (code, _, err) = nekton(&["sweep", "merge", &s1, &s2, "--out", &m]);
+    assert_eq!(code, Some(0), "{err}");
+    for point in 0..5 {
+        let file = format!("points/{point}/swimmer.csv");
+        assert_eq!(std::fs::read(merged.join(&file)).ok(), std::fs::read(whole.join(&file)).ok(), "{file}");
+    }
+    // Guards: a rate faster than the step, the recording flags without --csv.
+    for (extra, said) in [
+        (vec!["--csv", "--record-hz", "5000"], "--record-hz 5000"),
+        (vec!["--forces"], "--csv"),
+        (vec!["--record-hz", "10"], "--csv"),
+    ] {
+        let (code, _, err) = sweep(&base.join("refused"), &extra);
+        assert_eq!(code, Some(2), "{extra:?}: {err}");
+        assert!(err.contains(said), "{extra:?}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&base);
+}

@@ -135,3 +135,64 @@ fn a_sweep_that_cannot_start_exits_2_before_any_point_runs() {
         assert!(!dir.join("results.csv").exists(), "nothing ran for {set}");
     }
 }
+
+#[test]
+fn shipped_sweep_files_read_and_a_sweep_file_is_its_command_line() {
+    // Every file in sweeps/ reads and checks all its points (`--dry-run` runs nothing).
+    for (file, points) in [
+        ("p000_frequency", 7),
+        ("p000_links_paper", 11),
+        ("p000_links_optimised", 11),
+        ("p000_links_equal", 11),
+        ("p000_links_equal_fin_area_kept", 11),
+        ("p002_stroke_ratio", 9),
+        ("p003_anguilliform_frequency", 11),
+        ("p003_carangiform_frequency", 11),
+    ] {
+        let path = root().join(format!("sweeps/{file}.ron"));
+        let dir = out_dir(&format!("dry-{file}"));
+        let (code, out, err) =
+            nekton(&["sweep", "--from", &path.to_string_lossy(), "--out", &dir.to_string_lossy(), "--dry-run"]);
+        assert_eq!(code, Some(0), "{file}: {err}");
+        assert!(out.contains(&format!("{points} points read and checked")), "{file}: {out}");
+        assert!(!dir.exists(), "{file}: a dry run writes nothing");
+    }
+    let shipped = std::fs::read_dir(root().join("sweeps")).expect("sweeps/").count();
+    assert_eq!(shipped, 8, "every shipped sweep file is checked above");
+    // A sweep file is the same sweep as its command line: its folder resumes the other's.
+    let dir = out_dir("from");
+    let scene = root().join("scenes/swimmer.ron");
+    let sets = ["duration=1.0", "robots[swimmer].gait.frequency=1.5,2.5"];
+    let (code, _, err) = nekton(&[
+        "sweep",
+        &scene.to_string_lossy(),
+        "--set",
+        sets[0],
+        "--set",
+        sets[1],
+        "--out",
+        &dir.to_string_lossy(),
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let file = dir.with_extension("ron");
+    std::fs::write(&file, format!("(scene: {:?}, set: [{:?}, {:?}])", scene.to_string_lossy(), sets[0], sets[1]))
+        .expect("written");
+    let (code, out, err) =
+        nekton(&["sweep", "--from", &file.to_string_lossy(), "--out", &dir.to_string_lossy(), "--quiet"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("resuming: 2 of 2 points are done already") && out.contains("0 points"), "{out} {err}");
+    // A sweep file that does not read: located, exit 2.
+    for (text, said) in [
+        ("(scene: \"s.ron\", set: [\"x=1\"], zipp: true)".to_owned(), ":1:"),
+        ("(scene: \"s.ron\", set: [])".to_owned(), "`set` is empty"),
+        ("(set: [\"x=1\"])".to_owned(), "scene"),
+    ] {
+        std::fs::write(&file, &text).expect("written");
+        let (code, _, err) = nekton(&["sweep", "--from", &file.to_string_lossy(), "--out", &dir.to_string_lossy()]);
+        assert_eq!(code, Some(2), "{text}: {err}");
+        assert!(err.contains(&file.to_string_lossy().into_owned()) && err.contains(said), "{text}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_file(&file);
+}

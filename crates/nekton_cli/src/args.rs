@@ -147,12 +147,19 @@ pub struct MergeArgs {
 #[derive(Args, Debug, Clone)]
 pub struct SweepArgs {
     /// Scene file (RON).
-    #[arg(required = true)]
+    #[arg(required_unless_present = "from", conflicts_with = "from")]
     pub scene: Option<PathBuf>,
+    /// A sweep file (RON): `(scene: "FILE", set: ["PATH=VALUES", ...], zip: false)`, the scene's
+    /// path relative to the sweep file; any --set adds to its values.
+    #[arg(long, value_name = "SWEEP")]
+    pub from: Option<PathBuf>,
     /// A swept value: `PATH=v1,v2,...` or `PATH=lo:hi:step` (PATH as for `run --set`, each value
     /// RON text). Several make a grid, the last fastest.
-    #[arg(long = "set", value_name = "PATH=VALUES", required = true)]
+    #[arg(long = "set", value_name = "PATH=VALUES", required_unless_present = "from")]
     pub set: Vec<String>,
+    /// Read and check every point, print how many there are, run nothing.
+    #[arg(long, conflicts_with = "slurm")]
+    pub dry_run: bool,
     /// Pair the values of every --set (each needs as many) instead of taking their grid.
     #[arg(long)]
     pub zip: bool,
@@ -162,6 +169,16 @@ pub struct SweepArgs {
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+    /// Also write each point's time series, the CSV files of `nekton run --csv`, into
+    /// DIR/points/<point>/.
+    #[arg(long)]
+    pub csv: bool,
+    /// With --csv, the sampling rate in Hz instead of each point's scene's (default: every step).
+    #[arg(long, value_name = "HZ", requires = "csv")]
+    pub record_hz: Option<f64>,
+    /// With --csv, also <robot>_forces.csv: every force model's wrench on every link.
+    #[arg(long, requires = "csv")]
+    pub forces: bool,
     /// Run only the I-th of N disjoint slices of the points (point k is in slice k mod N + 1), for
     /// a cluster's job array; join the slices' folders with `nekton sweep merge`.
     #[arg(long, value_name = "I/N", conflicts_with = "slurm")]

@@ -50,6 +50,10 @@ pub struct CycleRecord {
     pub net_work: f64,
     /// Impulse of a towed robot's tow force over the cycle, N s (0 for a robot not towed).
     pub tow_impulse: f64,
+    /// Highest rate of the root's pitch over the cycle (signed; from step to step), deg/s.
+    pub max_pitch_rate_deg_s: f64,
+    /// Mean rate of the root's pitch over the cycle, `(final - initial pitch) / period`, deg/s.
+    pub mean_pitch_rate_deg_s: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,12 +68,16 @@ struct OpenCycle {
     positive_work: f64,
     net_work: f64,
     tow_impulse: f64,
+    /// The root's pitch at the start, degrees.
+    pitch: f64,
+    max_pitch_rate: f64,
 }
 
 impl OpenCycle {
-    /// A cycle opening at `start` with the root at `position`, the tail at `lateral` across the
-    /// heading, the root's `speed`, and the robot's work and tow impulse so far.
-    fn new(start: f64, position: DVec3, lateral: f64, speed: f64, work: (f64, f64, f64)) -> Self {
+    /// A cycle opening at `start` with the root at `position` and `pitch` (degrees), the tail at
+    /// `lateral` across the heading, the root's `speed`, and the robot's work and tow impulse so
+    /// far.
+    fn new(start: f64, (position, pitch): (DVec3, f64), lateral: f64, speed: f64, work: (f64, f64, f64)) -> Self {
         Self {
             start,
             position,
@@ -81,6 +89,8 @@ impl OpenCycle {
             positive_work: work.0,
             net_work: work.1,
             tow_impulse: work.2,
+            pitch,
+            max_pitch_rate: f64::NEG_INFINITY,
         }
     }
 }
@@ -113,6 +123,8 @@ pub struct RobotMetrics {
     pub tow_impulse: Option<f64>,
     /// Whole cycles after settling.
     pub cycles: Vec<CycleRecord>,
+    /// The root's pitch at the last step (at the start, that of the initial heading), degrees.
+    pitch: f64,
     open: Option<OpenCycle>,
 }
 
@@ -147,6 +159,7 @@ impl RobotMetrics {
             net_work: 0.0,
             tow_impulse: None,
             cycles: Vec::new(),
+            pitch: forward.normalize().z.clamp(-1.0, 1.0).asin().to_degrees(),
             open: None,
         }
     }
@@ -157,6 +170,10 @@ impl RobotMetrics {
         self.path_length += (position - self.position).length();
         self.position = position;
         self.max_speed = self.max_speed.max(speed);
+        let x_axis = root.rotation_f64() * DVec3::X;
+        let pitch = x_axis.z.clamp(-1.0, 1.0).asin().to_degrees();
+        let (pitch_before, pitch_rate) = (self.pitch, (pitch - self.pitch) / dt);
+        self.pitch = pitch;
         let Some(period) = self.spec.period else { return };
         if t + 0.5 * dt < self.spec.settling {
             return;
@@ -164,20 +181,20 @@ impl RobotMetrics {
         let lateral = (tail - self.start).dot(self.across);
         // Cycles run between the nominal times settling + k period; the first opens at the
         // settling time (at the start position when there is no settling).
-        let (first_start, first_position) =
-            if self.spec.settling < 0.5 * dt { (0.0, self.start) } else { (t, position) };
+        let (first_start, first_place) =
+            if self.spec.settling < 0.5 * dt { (0.0, (self.start, pitch_before)) } else { (t, (position, pitch)) };
         let work = (self.positive_work, self.net_work, self.tow_impulse.unwrap_or(0.0));
-        let open = self.open.get_or_insert(OpenCycle::new(first_start, first_position, lateral, speed, work));
+        let open = self.open.get_or_insert(OpenCycle::new(first_start, first_place, lateral, speed, work));
         open.tail_min = open.tail_min.min(lateral);
         open.tail_max = open.tail_max.max(lateral);
         open.max_speed = open.max_speed.max(speed);
         if t > open.start {
             open.speed_sum += speed;
             open.samples += 1;
+            open.max_pitch_rate = open.max_pitch_rate.max(pitch_rate);
         }
         if t + 0.5 * dt >= open.start + period {
             let end = open.start + period;
-            let x_axis = root.rotation_f64() * DVec3::X;
             let displacement = position - open.position;
             self.cycles.push(CycleRecord {
                 index: self.cycles.len(),
@@ -187,14 +204,16 @@ impl RobotMetrics {
                 heave: displacement.z,
                 max_speed: open.max_speed,
                 mean_speed: open.speed_sum / open.samples.max(1) as f64,
-                final_pitch_deg: x_axis.z.clamp(-1.0, 1.0).asin().to_degrees(),
+                final_pitch_deg: pitch,
                 final_yaw_deg: x_axis.dot(self.across).atan2(x_axis.dot(self.heading)).to_degrees(),
                 tail_excursion: open.tail_max - open.tail_min,
                 positive_work: self.positive_work - open.positive_work,
                 net_work: self.net_work - open.net_work,
                 tow_impulse: work.2 - open.tow_impulse,
+                max_pitch_rate_deg_s: open.max_pitch_rate,
+                mean_pitch_rate_deg_s: (pitch - open.pitch) / period,
             });
-            self.open = Some(OpenCycle::new(end, position, lateral, speed, work));
+            self.open = Some(OpenCycle::new(end, (position, pitch), lateral, speed, work));
         }
     }
 }
@@ -392,5 +411,29 @@ mod tests {
         assert!((summary.forward_speed - 0.2).abs() < 1e-7, "{summary:?}");
         assert!((summary.strouhal.expect("a period and a speed") - 0.2).abs() < 1e-6, "{summary:?}");
         assert!((summary.amplitude_ratio.expect("cycles") - 0.04).abs() < 1e-12, "0.02 / 0.5");
+    }
+
+    #[test]
+    fn a_root_pitching_up_at_ten_degrees_a_second_has_that_rate_in_every_cycle() {
+        // The root's nose rises at 10 deg/s (a rotation about -y of 10 t degrees: its x axis is
+        // (cos, 0, sin) of the pitch); dt 0.05 s, no settling, period 0.5 s: each cycle's highest
+        // rate from step to step and its mean rate (final - initial pitch) / period are 10 deg/s,
+        // and the first cycle's final pitch is 5 deg.
+        let entity = Entity::from_raw_u32(1).expect("an index");
+        let spec = MetricSpec { settling: 0.0, period: Some(0.5) };
+        let mut metrics = RobotMetrics::start(DVec3::ZERO, DVec3::X, (entity, DVec3::ZERO), spec);
+        let dt = 0.05;
+        for k in 1..=20 {
+            let t = f64::from(k) * dt;
+            let pitch = (10.0 * t).to_radians();
+            let state = LinkState { rotation: glam::Quat::from_rotation_y(-pitch as f32), ..root(0.2 * t) };
+            metrics.advance(t, dt, &state, DVec3::ZERO);
+        }
+        assert_eq!(metrics.cycles.len(), 2);
+        for c in &metrics.cycles {
+            assert!((c.max_pitch_rate_deg_s - 10.0).abs() < 1e-3, "{c:?}");
+            assert!((c.mean_pitch_rate_deg_s - 10.0).abs() < 1e-3, "{c:?}");
+        }
+        assert!((metrics.cycles[0].final_pitch_deg - 5.0).abs() < 1e-4, "{:?}", metrics.cycles[0]);
     }
 }

@@ -18,5 +18,6 @@ pub use memory::{MemoryRecorder, Sample};
 pub use recorder::{RecordError, Recorder, RunEvent};
 pub use run::{RunControl, RunError, RunOutcome, record_every, run_scene};
 pub use sweep::{
-    MAX_SHARDS, MAX_SWEEP_POINTS, PointResult, Shard, SweepAxis, SweepError, describe, load_points, points, run_points,
+    MAX_SHARDS, MAX_SWEEP_POINTS, PointResult, PointSeries, Shard, SweepAxis, SweepError, describe, load_points,
+    points, run_points,
 };

@@ -6,6 +6,7 @@
 use nekton_core::RobotSummary;
 use nekton_scene::{Assignment, LoadedScene, Registry, SceneError, SceneSource, assign, load_scene_str};
 use rayon::prelude::*;
+use std::path::PathBuf;
 use std::str::FromStr;
 use std::time::Instant;
 use thiserror::Error;
@@ -250,20 +251,60 @@ pub struct PointResult {
     pub wall_seconds: f64,
 }
 
+/// Each point's time series, when asked for: the CSV files of `nekton run --csv` in
+/// `dir/<point>/`, sampled at `record_hz` (or the point's scene's rate, or every step).
+#[derive(Clone, Debug)]
+pub struct PointSeries {
+    /// The folder of every point's folder.
+    pub dir: PathBuf,
+    /// The sampling rate, Hz, instead of the scene's.
+    pub record_hz: Option<f64>,
+    /// Also every force model's wrench on every link (`<robot>_forces.csv`).
+    pub forces: bool,
+}
+
+impl PointSeries {
+    /// How often a point's scene is sampled.
+    #[must_use]
+    pub fn every(&self, scene: &LoadedScene) -> u64 {
+        crate::record_every(self.record_hz.or(scene.record_hz), scene.settings.dt)
+    }
+}
+
+/// Runs one point's engine, with its time series if asked for.
+fn run_point(
+    index: usize,
+    scene: &LoadedScene,
+    engine: &mut nekton_core::Engine,
+    series: Option<&PointSeries>,
+) -> Result<crate::RunOutcome, String> {
+    let Some(series) = series else {
+        return crate::run_scene(engine, scene.duration, 1, &mut [], Default::default()).map_err(|e| e.to_string());
+    };
+    let dir = series.dir.join(index.to_string());
+    let mut csv = crate::CsvRecorder::create(&dir, engine, series.forces).map_err(|e| e.to_string())?;
+    crate::run_scene(engine, scene.duration, series.every(scene), &mut [&mut csv], Default::default())
+        .map_err(|e| e.to_string())
+}
+
 /// Runs every point's scene (each with its index among the sweep's points) for its duration, in
-/// parallel, calling `done` as each finishes (from the worker that ran it); returns the results
-/// in the order given.
-pub fn run_points(scenes: &[(usize, LoadedScene)], done: &(dyn Fn(&PointResult) + Sync)) -> Vec<PointResult> {
+/// parallel, with each point's time series if `series` asks for them, calling `done` as each
+/// finishes (from the worker that ran it); returns the results in the order given.
+pub fn run_points(
+    scenes: &[(usize, LoadedScene)],
+    series: Option<&PointSeries>,
+    done: &(dyn Fn(&PointResult) + Sync),
+) -> Vec<PointResult> {
     scenes
         .par_iter()
         .map(|&(index, ref scene)| {
             let started = Instant::now();
             let (summaries, failure) = match scene.build_engine() {
                 Err(e) => (Vec::new(), Some(e.to_string())),
-                Ok(mut engine) => match crate::run_scene(&mut engine, scene.duration, 1, &mut [], Default::default()) {
+                Ok(mut engine) => match run_point(index, scene, &mut engine, series) {
                     Ok(crate::RunOutcome::Done(s) | crate::RunOutcome::Interrupted(s)) => (s, None),
                     Ok(crate::RunOutcome::Diverged(s, divergence)) => (s, Some(divergence.to_string())),
-                    Err(e) => (engine.summaries(), Some(e.to_string())),
+                    Err(e) => (engine.summaries(), Some(e)),
                 },
             };
             let result = PointResult { index, summaries, failure, wall_seconds: started.elapsed().as_secs_f64() };

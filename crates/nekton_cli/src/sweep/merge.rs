@@ -107,6 +107,24 @@ fn check(dirs: &[&Path], shards: &[ShardFolder]) -> Result<usize> {
     Ok(total)
 }
 
+/// Copies a shard's time series (`points/<point>/*.csv`, from `--csv`) into `out/points`.
+fn copy_series(dir: &Path, out: &Path) -> Result<()> {
+    let points = dir.join("points");
+    let Ok(entries) = std::fs::read_dir(&points) else { return Ok(()) };
+    let cannot = |what: &str, path: &Path, e: std::io::Error| anyhow!("cannot {what} {}: {e}", path.display());
+    for entry in entries {
+        let from = entry.map_err(|e| cannot("read", &points, e))?.path();
+        let to = out.join("points").join(from.file_name().unwrap_or_default());
+        std::fs::create_dir_all(&to).map_err(|e| cannot("make", &to, e))?;
+        for file in std::fs::read_dir(&from).map_err(|e| cannot("read", &from, e))? {
+            let file = file.map_err(|e| cannot("read", &from, e))?.path();
+            let target = to.join(file.file_name().unwrap_or_default());
+            std::fs::copy(&file, &target).map_err(|e| cannot("copy", &file, e))?;
+        }
+    }
+    Ok(())
+}
+
 /// Joins the shards' folders into `args.out`.
 fn merge(args: &MergeArgs) -> Result<(usize, usize)> {
     let dirs: Vec<&Path> = args.dirs.iter().map(std::path::PathBuf::as_path).collect();
@@ -126,6 +144,12 @@ fn merge(args: &MergeArgs) -> Result<(usize, usize)> {
     record.shard = None;
     record.command = std::env::args().collect::<Vec<_>>().join(" ");
     record.merged_from = dirs.iter().map(|d| d.to_string_lossy().into_owned()).collect();
+    if folder::holds_results(&args.out) {
+        bail!("{} already holds results: give another --out", args.out.display());
+    }
+    for dir in &dirs {
+        copy_series(dir, &args.out)?;
+    }
     Results::create(&args.out, &record, &shards[0].header, &csv, &jsonl)?;
     Ok((total, failed))
 }

@@ -2,6 +2,7 @@
 //! robot in `results.csv` and `results.jsonl` as each point finishes; a slice of the points
 //! (`--shard`), a Slurm job array of slices (`--slurm`), and the joining of slices (`merge`).
 
+mod file;
 mod folder;
 mod merge;
 mod slurm;
@@ -12,7 +13,7 @@ use anyhow::{Context, Result, anyhow};
 pub(crate) use folder::cells;
 use folder::{Record, Results};
 use indicatif::{ProgressBar, ProgressStyle};
-use nekton_run::{PointResult, SweepAxis, describe, load_points, points, run_points};
+use nekton_run::{PointResult, PointSeries, SweepAxis, describe, load_points, points, run_points};
 use nekton_scene::{Assignment, Registry, SceneSource};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -23,20 +24,43 @@ use std::time::Instant;
 /// Reads and checks everything before a point runs: the axes, the points and every point's
 /// scene. `Err` is bad input.
 fn prepare(args: &SweepArgs, registry: &Registry) -> Result<Prepared> {
+    let args = &file::with_file(args)?;
     let (Some(scene), Some(out)) = (args.scene.clone(), args.out.clone()) else {
-        return Err(anyhow!("nekton sweep needs a SCENE and --out DIR"));
+        return Err(anyhow!("nekton sweep needs a SCENE (or --from SWEEP) and --out DIR"));
     };
     let axes = args.set.iter().map(|s| s.parse::<SweepAxis>()).collect::<Result<Vec<_>, _>>()?;
     let points = points(&axes, args.zip)?;
     let path = scene.to_string_lossy().into_owned();
     let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read scene `{path}`"))?;
     let scenes = load_points(&SceneSource::new(path, text.clone()), registry, &points)?;
+    let series =
+        args.csv.then(|| PointSeries { dir: out.join("points"), record_hz: args.record_hz, forces: args.forces });
+    if let Some(series) = &series {
+        check_series(series, &points, &scenes)?;
+    }
     let record = Record::new(args, &scene, &text, points.len());
-    Ok(Prepared { scene, out, points, scenes, record })
+    Ok(Prepared { args: args.clone(), scene, out, points, scenes, record, series })
+}
+
+/// Every point's recording: a rate no faster than its step, and not more samples than a run may
+/// record.
+fn check_series(series: &PointSeries, points: &[Vec<Assignment>], scenes: &[nekton_scene::LoadedScene]) -> Result<()> {
+    for (point, scene) in points.iter().zip(scenes) {
+        let dt = scene.settings.dt;
+        if let Some(hz) = series.record_hz {
+            nekton_core::rules::record_rate(hz, dt).map_err(|problem| anyhow!("--record-hz {hz}: {problem}"))?;
+        }
+        let steps = (scene.duration / dt).round() as u64;
+        nekton_core::rules::recorded_samples(steps, series.every(scene))
+            .map_err(|problem| anyhow!("--csv, point {}: {problem}", describe(point)))?;
+    }
+    Ok(())
 }
 
 /// A sweep read and checked, ready to run.
 struct Prepared {
+    /// The arguments with a sweep file's values in.
+    args: SweepArgs,
     /// The scene file.
     scene: PathBuf,
     /// The results' folder.
@@ -47,6 +71,8 @@ struct Prepared {
     scenes: Vec<nekton_scene::LoadedScene>,
     /// The folder's record.
     record: Record,
+    /// Each point's time series, if asked for.
+    series: Option<PointSeries>,
 }
 
 /// The swept paths, in the axes' order.
@@ -68,15 +94,26 @@ pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> ExitCode {
         Ok(prepared) => prepared,
         Err(e) => return bad(&e),
     };
+    let args = &prepared.args;
     if let Some(shards) = args.slurm {
         return slurm::command(args, shards, &prepared.scene, &prepared.out, prepared.points.len());
     }
-    run(args, prepared)
+    if args.dry_run {
+        let held = (0..prepared.points.len()).filter(|&i| args.shard.is_none_or(|s| s.holds(i))).count();
+        out!(
+            "{}: {} points read and checked ({held} in this run); nothing run",
+            prepared.scene.display(),
+            prepared.points.len()
+        );
+        return ExitCode::SUCCESS;
+    }
+    let args = args.clone();
+    run(&args, prepared)
 }
 
 /// Runs the sweep's points (those of its shard) that its folder does not hold yet.
 fn run(args: &SweepArgs, prepared: Prepared) -> ExitCode {
-    let Prepared { out, points, scenes, record, .. } = prepared;
+    let Prepared { out, points, scenes, record, series, .. } = prepared;
     let (results, done) = match Results::open(&out, &record, &swept_paths(&points)) {
         Ok((r, done)) => (Mutex::new(r), done),
         Err(e) => {
@@ -120,7 +157,7 @@ fn run(args: &SweepArgs, prepared: Prepared) -> ExitCode {
         }
         bar.inc(1);
     };
-    let all = run_points(&scenes, &done);
+    let all = run_points(&scenes, series.as_ref(), &done);
     bar.finish_and_clear();
     if let Ok(Some(e)) = write_error.into_inner() {
         report(&anyhow!(e).context(format!("cannot write the results in {}", out.display())));

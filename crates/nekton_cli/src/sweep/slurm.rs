@@ -76,6 +76,15 @@ fn scripts(args: &SweepArgs, shards: usize, scene: &Path, dir: &Path) -> Result<
     if args.zip {
         sweep.push_str(" --zip");
     }
+    if args.csv {
+        sweep.push_str(" --csv");
+    }
+    if let Some(hz) = args.record_hz {
+        sweep.push_str(&format!(" --record-hz {hz}"));
+    }
+    if args.forces {
+        sweep.push_str(" --forces");
+    }
     let array = format!(
         "#!/bin/bash\n\
          # Written by `nekton sweep --slurm {shards}`: the sweep as a job array, shard I of {shards} into\n\

@@ -1,0 +1,40 @@
+//! Sweep files: a sweep's scene and values in RON, `(scene: "FILE", set: ["PATH=VALUES", ...],
+//! zip: false)`, so that a sweep is a file beside its scene rather than a command line to keep.
+
+use crate::args::SweepArgs;
+use anyhow::{Context, Result, anyhow};
+use serde::Deserialize;
+use std::path::Path;
+
+/// A sweep file's contents.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SweepFile {
+    /// The scene, relative to the sweep file's folder (or absolute).
+    scene: String,
+    /// The swept values, as `--set` takes them.
+    set: Vec<String>,
+    /// Pair the values instead of taking their grid.
+    #[serde(default)]
+    zip: bool,
+}
+
+/// The arguments with the sweep file's scene, values (before any `--set` of the command line) and
+/// `zip` in; the arguments as they are without `--from`.
+pub(crate) fn with_file(args: &SweepArgs) -> Result<SweepArgs> {
+    let Some(path) = &args.from else { return Ok(args.clone()) };
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read sweep file `{}`", path.display()))?;
+    let file: SweepFile = ron::from_str(&text).map_err(|e| {
+        anyhow!("{}:{e} (expected (scene: \"FILE\", set: [\"PATH=VALUES\", ...], zip: false))", path.display())
+    })?;
+    if file.set.is_empty() {
+        return Err(anyhow!("{}: `set` is empty: give at least one \"PATH=VALUES\"", path.display()));
+    }
+    let scene = path.parent().unwrap_or(Path::new("")).join(&file.scene);
+    let mut out = args.clone();
+    out.scene = Some(scene);
+    out.from = None;
+    out.set = file.set.into_iter().chain(args.set.iter().cloned()).collect();
+    out.zip = args.zip || file.zip;
+    Ok(out)
+}
