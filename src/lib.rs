@@ -19,6 +19,7 @@ pub use nekton_hydro as hydro;
 pub use nekton_rerun as rerun;
 pub use nekton_run as run;
 pub use nekton_scene as scene;
+pub use nekton_validate as validate;
 
 pub use nekton_fish as fish;
 pub use nekton_labriform as labriform;

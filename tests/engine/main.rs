@@ -40,4 +40,5 @@ mod strip_coupling;
 mod sweep;
 mod swimmer;
 mod towing;
+mod validation;
 mod warnings;

@@ -1,69 +1,14 @@
 //! Paper 003's anguilliform and carangiform robots and their combined, gait-switching robot
-//! (scenes/p003_*.ron): docs/validation.md B4 and B5, and the CPG.
+//! (scenes/p003_*.ron): docs/validation.md B5 and the CPG (B4 runs through the validation library:
+//! tests/engine/validation.rs).
 
 use crate::support::{scene, scene_text};
-use nekton::core::{Engine, Gait, RobotSummary};
+use nekton::core::Engine;
 
 fn run(engine: &mut Engine, seconds: f64) {
     for _ in 0..(seconds / engine.dt()).round() as u64 {
         engine.step().expect("no divergence");
     }
-}
-
-/// Cost of transport `P+ / (m g U)` with the dry mass.
-fn cost_of_transport(s: &RobotSummary, dry_mass: f64) -> f64 {
-    s.mean_positive_power / (dry_mass * 9.81 * s.forward_speed)
-}
-
-/// `(U, COT)` of a scene's robot at gait frequency `f`.
-fn sweep_point(path: &str, f: f64) -> (f64, f64) {
-    let mut loaded = scene(path);
-    let dry_mass: f64 = loaded.robots[0].links.iter().map(|l| l.mass).sum();
-    match &mut loaded.robots[0].gait {
-        Some(Gait::PhaseLag(wave)) => wave.frequency = f,
-        Some(Gait::Weighted(inner, _)) => match inner.as_mut() {
-            Gait::PhaseLag(wave) => wave.frequency = f,
-            other => panic!("unexpected gait {other:?}"),
-        },
-        other => panic!("unexpected gait {other:?}"),
-    }
-    let mut engine = loaded.build_engine().expect("builds");
-    run(&mut engine, loaded.duration);
-    let s = engine.summaries().remove(0);
-    let cot = cost_of_transport(&s, dry_mass);
-    let reported = s.cost_of_transport.expect("it swims");
-    assert!((reported - cot).abs() < 1e-12 * cot, "the summary's COT {reported} against P+ / (m g U) = {cot}");
-    (s.forward_speed, cot)
-}
-
-/// Linear interpolation of `(U, COT)` points at speed `u`.
-fn cot_at(points: &[(f64, f64)], u: f64) -> Option<f64> {
-    points
-        .windows(2)
-        .find(|w| (w[0].0 - u) * (w[1].0 - u) <= 0.0)
-        .map(|w| w[0].1 + (u - w[0].0) / (w[1].0 - w[0].0) * (w[1].1 - w[0].1))
-}
-
-#[test]
-fn b4_carangiform_is_the_cheaper_at_one_speed() {
-    // docs/validation.md B4: each robot swept in frequency, compared at one speed by interpolating along the
-    // sweeps: carangiform has the lower cost of transport.
-    let frequencies = [0.75, 1.0, 1.25, 1.5];
-    let ang: Vec<_> = frequencies.iter().map(|&f| sweep_point("scenes/p003_anguilliform.ron", f)).collect();
-    let car: Vec<_> = frequencies.iter().map(|&f| sweep_point("scenes/p003_carangiform.ron", f)).collect();
-    println!("B4 anguilliform (U m/s, COT): {ang:.4?}");
-    println!("B4 carangiform  (U m/s, COT): {car:.4?}");
-    assert!(
-        ang.windows(2).all(|w| w[1].0 > w[0].0) && car.windows(2).all(|w| w[1].0 > w[0].0),
-        "speed rises with frequency"
-    );
-    let lo = ang[0].0.max(car[0].0);
-    let hi = ang[ang.len() - 1].0.min(car[car.len() - 1].0);
-    assert!(lo < hi, "the sweeps share a speed range: anguilliform {ang:?}, carangiform {car:?}");
-    let u = 0.5 * (lo + hi);
-    let (a, c) = (cot_at(&ang, u).expect("in range"), cot_at(&car, u).expect("in range"));
-    println!("B4 at U = {u:.4} m/s: COT anguilliform {a:.4}, carangiform {c:.4}");
-    assert!(c < a, "B4: carangiform COT {c} not below anguilliform {a} at {u} m/s");
 }
 
 #[test]

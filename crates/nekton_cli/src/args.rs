@@ -37,8 +37,23 @@ pub enum Command {
     /// error, or eq. 9's square error), for 1 to N links over the robot's own span, and print it
     /// in paper 000's Table 4 layout beside the robot's own lengths.
     OptimiseLinks(LinksArgs),
+    /// Run the validation cases (docs/validation.md) and write a Markdown report: case, quantity,
+    /// source, expected, simulated, error, band, verdict. Exit 1 if any check fails.
+    Validate(ValidateArgs),
     /// List the registered morphologies.
     Morphologies,
+}
+
+/// Arguments of `nekton validate`.
+#[derive(Args, Debug, Clone)]
+pub struct ValidateArgs {
+    /// The folder for the report, DIR/validation_report.md (made if missing); without it, the
+    /// report goes to stdout.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Only the cases whose ids include one of these (e.g. `A1,C3`).
+    #[arg(long, value_name = "ID,...", value_delimiter = ',')]
+    pub cases: Vec<String>,
 }
 
 /// Which of paper 000's errors the lengths minimise.

@@ -1,5 +1,5 @@
 //! Nekton's command line: `nekton run`, `check`, `inspect`, `sweep` (and `sweep merge`), `plot`,
-//! `optimise-links`.
+//! `optimise-links`, `validate`.
 //!
 //! The binary is glue: [`main_with`] parses the arguments, runs the command, prints the error
 //! chain once and returns the documented exit code (0 done, 1 the run failed, 2 bad input or
@@ -21,6 +21,7 @@ mod links;
 mod plot;
 mod run;
 mod sweep;
+mod validate;
 
 pub use args::{Cli, Command};
 pub use run::{VIEWING_HZ, summary_table};
@@ -53,6 +54,7 @@ pub fn main_with(registry: Registry) -> ExitCode {
         Command::Sweep(args) => sweep::command(&args, &registry),
         Command::Plot(args) => plot::command(&args),
         Command::OptimiseLinks(args) => links::command(&args, &registry),
+        Command::Validate(args) => validate::command(&args, &registry),
         Command::Morphologies => {
             for (name, description) in registry.describe() {
                 out!("{name:<16} {description}");

@@ -1,0 +1,46 @@
+//! `nekton validate`: every validation case the engine runs, in parallel, as a Markdown report.
+
+use crate::args::ValidateArgs;
+use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
+use anyhow::{Context, anyhow};
+use nekton_scene::Registry;
+use nekton_validate::{Case, Check, ValidateError, cases, markdown};
+use rayon::prelude::*;
+use std::process::ExitCode;
+
+/// `nekton validate`.
+pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
+    let all = cases();
+    let unknown: Vec<&String> =
+        args.cases.iter().filter(|id| !all.iter().any(|c| c.ids.split(", ").any(|i| i == id.as_str()))).collect();
+    if !unknown.is_empty() {
+        let ids: Vec<&str> = all.iter().flat_map(|c| c.ids.split(", ")).collect();
+        report(&anyhow!("--cases: no case {:?}; the cases are {}", unknown, ids.join(", ")));
+        return ExitCode::from(EXIT_BAD_INPUT);
+    }
+    let chosen: Vec<&Case> = all
+        .iter()
+        .filter(|c| args.cases.is_empty() || c.ids.split(", ").any(|i| args.cases.iter().any(|a| a == i)))
+        .collect();
+    let results: Vec<(&Case, Result<Vec<Check>, ValidateError>)> =
+        chosen.par_iter().map(|case| (*case, case.run(registry))).collect();
+    let text = markdown(&results);
+    match &args.out {
+        Some(dir) => {
+            let path = dir.join("validation_report.md");
+            let written = std::fs::create_dir_all(dir)
+                .and_then(|()| std::fs::write(&path, &text))
+                .with_context(|| format!("cannot write {}", path.display()));
+            if let Err(e) = written {
+                report(&e);
+                return ExitCode::from(EXIT_BAD_INPUT);
+            }
+            out!("{}", text.lines().nth(2).unwrap_or_default());
+            out!("report in {}", path.display());
+        }
+        None => out!("{text}"),
+    }
+    let failed =
+        results.iter().any(|(_, r)| r.as_ref().map_or(true, |checks| checks.iter().any(|k| k.passed() == Some(false))));
+    if failed { ExitCode::from(EXIT_RUN_FAILED) } else { ExitCode::SUCCESS }
+}

@@ -1,0 +1,4 @@
+//! The cases, by section of docs/validation.md.
+
+pub(crate) mod closed_form;
+pub(crate) mod papers;

@@ -1,0 +1,161 @@
+//! Cases B1-B4 and C1-C6: behaviour every credible swimmer model shows, and the papers' results
+//! (docs/validation.md, sections B and C). The papers' values are literals from their tables.
+
+use crate::run::{load, run_scene, run_through};
+use crate::{Band, Check, ValidateError};
+use nekton_core::{Engine, RobotSummary};
+use nekton_scene::Registry;
+
+/// The first robot's summary after a shipped scene's run with values set.
+fn summary(registry: &Registry, path: &'static str, sets: &[(&str, String)]) -> Result<RobotSummary, ValidateError> {
+    let engine = run_scene(registry, path, sets)?;
+    engine.summaries().into_iter().next().ok_or(ValidateError::Missing { what: format!("a robot in {path}") })
+}
+
+fn missing(what: &str) -> ValidateError {
+    ValidateError::Missing { what: what.to_owned() }
+}
+
+/// C1 with B1 and B2: paper 000's fish swept in tail-beat frequency.
+pub(crate) fn c1_b1_b2(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    // C1 (paper 000, Table 3, after link optimisation): 0.17 / 0.25 / 0.32 m/s at 0.5 / 1.0 /
+    // 1.5 Hz; band +-50 % at 1.0 Hz, the others printed. B1: with A/L in [0.1, 0.3] (its
+    // precondition), St in [0.2, 0.4]. B2: the speed rises with frequency.
+    let paper = [(0.5, Some(0.17)), (0.75, None), (1.0, Some(0.25)), (1.25, None), (1.5, Some(0.32))];
+    let mut checks = Vec::new();
+    let mut speeds = Vec::new();
+    for (f, expected) in paper {
+        let s =
+            summary(registry, "scenes/p000_three_link_fish.ron", &[("robots[fish000].gait.frequency", f.to_string())])?;
+        let (st, al) = (s.strouhal.ok_or_else(|| missing("St"))?, s.amplitude_ratio.ok_or_else(|| missing("A/L"))?);
+        if let Some(u) = expected {
+            let band = if f == 1.0 { Band::Relative(0.5) } else { Band::Printed(0.5) };
+            checks.push(Check::new("C1", format!("U at {f} Hz, m/s"), u, s.forward_speed, band));
+        }
+        checks.push(Check::new("B1", format!("A/L at {f} Hz (the precondition)"), 0.2, al, Band::Within(0.1, 0.3)));
+        checks.push(Check::new("B1", format!("St at {f} Hz"), 0.3, st, Band::Within(0.2, 0.4)));
+        speeds.push(s.forward_speed);
+    }
+    checks.push(Check::holds("B2", "U rises with frequency, 0.5 to 1.5 Hz", speeds.windows(2).all(|w| w[1] > w[0])));
+    Ok(checks)
+}
+
+/// C3 with B3: paper 002's rower at R_F = 3 and at R_F = 1.
+pub(crate) fn c3_b3(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    // C3 (paper 002, Table III, experiment): 0.0735 m/s at R_F = 3; +-40 %. B3: |U(R_F = 1)| <
+    // 0.2 U(R_F = 3).
+    let path = "scenes/p002_labriform_rower.ron";
+    let fast = summary(registry, path, &[("robots[rower].gait.ratio", "3.0".to_owned())])?;
+    let even = summary(registry, path, &[("robots[rower].gait.ratio", "1.0".to_owned())])?;
+    Ok(vec![
+        Check::new("C3", "U at R_F = 3, m/s", 0.0735, fast.forward_speed, Band::Relative(0.4)),
+        Check::new(
+            "B3",
+            "|U(R_F = 1)| / U(R_F = 3)",
+            0.2,
+            (even.forward_speed / fast.forward_speed).abs(),
+            Band::Below,
+        ),
+    ])
+}
+
+/// `(U, COT)` of a p003 robot at gait frequency `f`.
+fn speed_and_cost(registry: &Registry, path: &'static str, robot: &str, f: f64) -> Result<(f64, f64), ValidateError> {
+    let s = summary(registry, path, &[(&format!("robots[{robot}].gait.frequency"), f.to_string())])?;
+    Ok((s.forward_speed, s.cost_of_transport.ok_or_else(|| missing("a cost of transport"))?))
+}
+
+/// Linear interpolation of `(U, COT)` points at speed `u`.
+fn cost_at(points: &[(f64, f64)], u: f64) -> Option<f64> {
+    points
+        .windows(2)
+        .find(|w| (w[0].0 - u) * (w[1].0 - u) <= 0.0)
+        .map(|w| w[0].1 + (u - w[0].0) / (w[1].0 - w[0].0) * (w[1].1 - w[0].1))
+}
+
+/// B4: paper 003's carangiform robot is the cheaper at one speed.
+pub(crate) fn b4(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    // Each robot swept at 0.75, 1.0, 1.25, 1.5 Hz; the COT of each interpolated at the middle of
+    // the speed range the two sweeps share.
+    let frequencies = [0.75, 1.0, 1.25, 1.5];
+    let sweep = |path, robot| -> Result<Vec<(f64, f64)>, ValidateError> {
+        frequencies.iter().map(|&f| speed_and_cost(registry, path, robot, f)).collect()
+    };
+    let ang = sweep("scenes/p003_anguilliform.ron", "anguilliform")?;
+    let car = sweep("scenes/p003_carangiform.ron", "carangiform")?;
+    let rising = |p: &[(f64, f64)]| p.windows(2).all(|w| w[1].0 > w[0].0);
+    let (lo, hi) = (ang[0].0.max(car[0].0), ang[3].0.min(car[3].0));
+    let mut checks = vec![
+        Check::holds("B4", "speed rises with frequency in both sweeps", rising(&ang) && rising(&car)),
+        Check::holds("B4", "the sweeps share a speed range", lo < hi),
+    ];
+    let u = 0.5 * (lo + hi);
+    if let (Some(a), Some(c)) = (cost_at(&ang, u), cost_at(&car, u)) {
+        checks.push(Check::new(
+            "B4",
+            format!("carangiform COT at {u:.4} m/s, below the anguilliform's"),
+            a,
+            c,
+            Band::Below,
+        ));
+    }
+    Ok(checks)
+}
+
+/// C4 and C5: SEAMOUR's characteristic stroke, three cycles (printed until calibration).
+pub(crate) fn c4_c5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    let engine = run_scene(registry, "scenes/p004_sealion.ron", &[])?;
+    let (_, cycles) = engine.cycles().into_iter().next().ok_or_else(|| missing("SEAMOUR's cycles"))?;
+    let mut checks = vec![Check::holds("C4", "three whole cycles of 3 s", cycles.len() == 3)];
+    for (c, paper) in cycles.iter().zip([0.15, 0.26, 0.27]) {
+        checks.push(Check::new(
+            "C4",
+            format!("mean |V| in cycle {}, m/s", c.index + 1),
+            paper,
+            c.mean_speed,
+            Band::Printed(0.3),
+        ));
+    }
+    let surge: f64 = cycles.iter().map(|c| c.surge).sum();
+    checks.push(Check::new("C5", "surge after three cycles, m", 1.79, surge, Band::Printed(0.2)));
+    checks.push(Check::holds(
+        "C4",
+        "a mirror-symmetric stroke keeps its heading (yaw within 1 deg)",
+        cycles.iter().all(|c| c.final_yaw_deg.abs() < 1.0),
+    ));
+    Ok(checks)
+}
+
+/// Pitch (nose up) and yaw (left) of SEAMOUR's body, degrees.
+fn attitude(e: &Engine) -> Result<(f64, f64), ValidateError> {
+    let body = e.link_state("seamour", "main_body").ok_or_else(|| missing("SEAMOUR's main body"))?;
+    let x = body.rotation.as_dquat() * glam::DVec3::X;
+    Ok((x.z.asin().to_degrees(), x.y.atan2(x.x).to_degrees()))
+}
+
+/// C6: SEAMOUR's head and pelvis manoeuvres (printed until calibration).
+pub(crate) fn c6(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    let mut checks = Vec::new();
+    for (path, kind, paper) in [
+        ("scenes/p004_sealion_pitch_manoeuvre.ron", "pitch", 42.4),
+        ("scenes/p004_sealion_yaw_manoeuvre.ron", "yaw", 34.8),
+    ] {
+        let (scene, mut engine) = load(registry, path, &[])?;
+        run_through(&scene, &mut engine, path)?;
+        let (pitch, yaw) = attitude(&engine)?;
+        let turned = if kind == "pitch" { pitch } else { yaw };
+        checks.push(Check::new(
+            "C6",
+            format!("final |{kind}| after the {kind} manoeuvre, deg"),
+            paper,
+            turned.abs(),
+            Band::Printed(0.25),
+        ));
+        checks.push(Check::holds(
+            "C6",
+            format!("the {kind} manoeuvre turns the robot by more than 1 deg"),
+            turned.abs() > 1.0,
+        ));
+    }
+    Ok(checks)
+}

@@ -1,0 +1,123 @@
+//! A check: one simulated number against its expected one, held to a band.
+
+/// How a simulated value is held to its expected one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Band {
+    /// `|simulated - expected| <= r |expected|`.
+    Relative(f64),
+    /// `|simulated - expected| <= a`.
+    Absolute(f64),
+    /// `lo <= simulated <= hi` (the expected value is the band's middle).
+    Within(f64, f64),
+    /// `simulated < expected`.
+    Below,
+    /// A property that holds (simulated 1) or not (0); expected 1.
+    Holds,
+    /// Printed with its relative error, not asserted: the relative band it is to be held to once
+    /// the engine can calibrate what the paper does not give.
+    Printed(f64),
+}
+
+/// A fraction in percent, without the float's tail (0.3 shows 30, not 30.000000000000004).
+fn percent(fraction: f64) -> f64 {
+    (fraction * 1e8).round() / 1e6
+}
+
+/// One simulated number against its expected one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Check {
+    /// The case it belongs to (`A1`, `C4`).
+    pub case: &'static str,
+    /// What is compared, with its unit.
+    pub quantity: String,
+    /// The expected value: a literal from the case's source.
+    pub expected: f64,
+    /// What the engine gave.
+    pub simulated: f64,
+    /// How close it must be.
+    pub band: Band,
+}
+
+impl Check {
+    /// A check of `quantity` in `case`.
+    #[must_use]
+    pub fn new(case: &'static str, quantity: impl Into<String>, expected: f64, simulated: f64, band: Band) -> Self {
+        Self { case, quantity: quantity.into(), expected, simulated, band }
+    }
+
+    /// A property that holds or not.
+    #[must_use]
+    pub fn holds(case: &'static str, quantity: impl Into<String>, holds: bool) -> Self {
+        Self::new(case, quantity, 1.0, if holds { 1.0 } else { 0.0 }, Band::Holds)
+    }
+
+    /// Whether it passes; `None` for a printed check.
+    #[must_use]
+    pub fn passed(&self) -> Option<bool> {
+        let (e, s) = (self.expected, self.simulated);
+        if !s.is_finite() {
+            return (!matches!(self.band, Band::Printed(_))).then_some(false);
+        }
+        match self.band {
+            Band::Relative(r) => Some((s - e).abs() <= r * e.abs()),
+            Band::Absolute(a) => Some((s - e).abs() <= a),
+            Band::Within(lo, hi) => Some((lo..=hi).contains(&s)),
+            Band::Below => Some(s < e),
+            Band::Holds => Some(s == 1.0),
+            Band::Printed(_) => None,
+        }
+    }
+
+    /// The error as the band reads it: relative in %, absolute, or none.
+    #[must_use]
+    pub fn error_text(&self) -> String {
+        match self.band {
+            Band::Relative(_) | Band::Printed(_) if self.expected != 0.0 => {
+                format!("{:+.2} %", 100.0 * (self.simulated - self.expected) / self.expected.abs())
+            }
+            Band::Absolute(_) => format!("{:+.2e}", self.simulated - self.expected),
+            _ => String::new(),
+        }
+    }
+
+    /// The band, as a reader would write it.
+    #[must_use]
+    pub fn band_text(&self) -> String {
+        match self.band {
+            Band::Relative(r) => format!("+-{} %", percent(r)),
+            Band::Absolute(a) => format!("+-{a}"),
+            Band::Within(lo, hi) => format!("in [{lo}, {hi}]"),
+            Band::Below => "below".to_owned(),
+            Band::Holds => "holds".to_owned(),
+            Band::Printed(r) => format!("+-{} % (printed)", percent(r)),
+        }
+    }
+
+    /// `pass`, `FAIL` or `printed`.
+    #[must_use]
+    pub fn verdict(&self) -> &'static str {
+        match self.passed() {
+            Some(true) => "pass",
+            Some(false) => "FAIL",
+            None => "printed",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bands_pass_and_fail_where_they_should() {
+        assert_eq!(Check::new("A", "x", 2.0, 2.019, Band::Relative(0.01)).passed(), Some(true));
+        assert_eq!(Check::new("A", "x", 2.0, 2.021, Band::Relative(0.01)).passed(), Some(false));
+        assert_eq!(Check::new("A", "x", 0.2, 0.2009, Band::Absolute(0.001)).passed(), Some(true));
+        assert_eq!(Check::new("A", "x", 0.3, 0.41, Band::Within(0.2, 0.4)).passed(), Some(false));
+        assert_eq!(Check::new("A", "x", 1.0, 1.0, Band::Below).passed(), Some(false));
+        assert_eq!(Check::holds("A", "x", false).passed(), Some(false));
+        assert_eq!(Check::new("A", "x", 1.0, 9.0, Band::Printed(0.3)).passed(), None);
+        assert_eq!(Check::new("A", "x", 1.0, f64::NAN, Band::Relative(0.5)).passed(), Some(false));
+        assert_eq!(Check::new("A", "x", 0.25, 0.2, Band::Relative(0.5)).error_text(), "-20.00 %");
+    }
+}

@@ -1,0 +1,99 @@
+//! The Markdown report of a validation run.
+
+use crate::{Band, Case, Check, TESTED_ELSEWHERE, ValidateError};
+use std::fmt::Write;
+
+/// A number as the report shows it: four significant digits.
+fn shown(value: f64) -> String {
+    if value == 0.0 {
+        "0.000".to_owned()
+    } else if (1e-3..1e5).contains(&value.abs()) {
+        let digits = (3 - value.abs().log10().floor() as i32).clamp(0, 6) as usize;
+        format!("{value:.digits$}")
+    } else {
+        format!("{value:.3e}")
+    }
+}
+
+/// The report: a table of every check of every case run (case, quantity, source, expected,
+/// simulated, error, band, verdict), the cases that could not run, and those the test suite
+/// asserts alone.
+#[must_use]
+pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> String {
+    let checks: Vec<(&Case, &Check)> = results
+        .iter()
+        .filter_map(|(c, r)| r.as_ref().ok().map(|checks| (*c, checks)))
+        .flat_map(|(c, cs)| cs.iter().map(move |k| (c, k)))
+        .collect();
+    let failed = checks.iter().filter(|(_, k)| k.passed() == Some(false)).count();
+    let printed = checks.iter().filter(|(_, k)| k.passed().is_none()).count();
+    let broken: Vec<&(&Case, Result<Vec<Check>, ValidateError>)> = results.iter().filter(|(_, r)| r.is_err()).collect();
+    let mut out = String::new();
+    let _ = writeln!(out, "# Nekton validation report\n");
+    let _ = writeln!(
+        out,
+        "{} checks in {} cases: {} pass, {failed} fail, {printed} printed (held to their band once calibration lands), {} cases could not run. The cases are docs/validation.md's; `nekton validate` wrote this.\n",
+        checks.len(),
+        results.len(),
+        checks.len() - failed - printed,
+        broken.len()
+    );
+    let _ = writeln!(out, "| case | quantity | source | expected | simulated | error | band | verdict |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    for (case, k) in &checks {
+        let (expected, simulated) = match k.band {
+            Band::Holds => ("yes".to_owned(), (if k.simulated == 1.0 { "yes" } else { "no" }).to_owned()),
+            Band::Within(..) => (String::new(), shown(k.simulated)),
+            _ => (shown(k.expected), shown(k.simulated)),
+        };
+        let cells =
+            [k.case, &k.quantity, case.source, &expected, &simulated, &k.error_text(), &k.band_text(), k.verdict()];
+        let cells: Vec<String> = cells.iter().map(|c| c.replace('|', "\\|")).collect();
+        let _ = writeln!(out, "| {} |", cells.join(" | "));
+    }
+    if !broken.is_empty() {
+        let _ = writeln!(out, "\n## Cases that could not run\n");
+        for (case, error) in broken {
+            if let Err(e) = error {
+                let _ = writeln!(out, "- {} ({}): {e}", case.ids, case.scenes);
+            }
+        }
+    }
+    let _ = writeln!(out, "\n## Asserted by the test suite alone (not yet in this report)\n");
+    for (ids, test) in TESTED_ELSEWHERE {
+        let _ = writeln!(out, "- {ids}: {test}");
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failing_check_is_counted_and_marked() {
+        fn no_run(_: &nekton_scene::Registry) -> Result<Vec<Check>, ValidateError> {
+            Ok(Vec::new())
+        }
+        let case = Case { ids: "X1", title: "t", source: "s", scenes: "none", run: no_run };
+        let checks = vec![
+            Check::new("X1", "a |b|", 1.0, 1.5, Band::Relative(0.1)),
+            Check::new("X1", "c", 1.0, 1.05, Band::Relative(0.1)),
+        ];
+        let text = markdown(&[(&case, Ok(checks))]);
+        assert!(text.contains("2 checks in 1 cases: 1 pass, 1 fail, 0 printed"), "{text}");
+        assert!(text.contains("| X1 | a \\|b\\| | s | 1.000 | 1.500 | +50.00 % | +-10 % | FAIL |"), "{text}");
+    }
+
+    #[test]
+    fn numbers_show_four_significant_digits() {
+        assert_eq!(shown(0.25), "0.2500");
+        assert_eq!(shown(1.4817), "1.482");
+        assert_eq!(shown(12.29e-4), "0.001229");
+        assert_eq!(shown(5.916e-4), "5.916e-4");
+        assert_eq!(shown(42.4), "42.40");
+        assert_eq!(shown(0.0), "0.000");
+        assert_eq!(shown(f64::NAN), "NaN");
+        assert_eq!(shown(-2.5e7), "-2.500e7");
+    }
+}

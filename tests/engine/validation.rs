@@ -1,0 +1,129 @@
+//! docs/validation.md's cases through the library `nekton validate` runs (nekton::validate): each
+//! test runs one case's shipped scenes and asserts every check it returns; printed checks (C4-C6,
+//! until calibration lands) are printed with their error. The expected values are the literals in
+//! `crates/nekton_validate/src/cases/`, copied from docs/validation.md.
+
+use crate::bad_input::nekton;
+use nekton::validate::cases;
+
+/// Runs the case with these ids and asserts that no check fails.
+fn assert_case(ids: &str) {
+    let case = cases().into_iter().find(|c| c.ids == ids).unwrap_or_else(|| panic!("a case {ids}"));
+    let checks = case.run(&nekton::registry()).unwrap_or_else(|e| panic!("{ids}: {e}"));
+    assert!(!checks.is_empty(), "{ids} checks something");
+    for k in &checks {
+        println!(
+            "{} {}: expected {}, got {} ({} {}) {}",
+            k.case,
+            k.quantity,
+            k.expected,
+            k.simulated,
+            k.error_text(),
+            k.band_text(),
+            k.verdict()
+        );
+    }
+    let failed: Vec<_> = checks.iter().filter(|k| k.passed() == Some(false)).collect();
+    assert!(failed.is_empty(), "{ids}: {failed:#?}");
+}
+
+#[test]
+fn a1_released_spheres_start_with_the_added_mass_acceleration() {
+    assert_case("A1");
+}
+
+#[test]
+fn a2_falling_sphere_follows_the_tanh_law() {
+    assert_case("A2");
+}
+
+#[test]
+fn a3_pendulum_period_and_decay() {
+    assert_case("A3");
+}
+
+#[test]
+fn a4_lamb_factors_through_inspect() {
+    assert_case("A4");
+}
+
+#[test]
+fn a5_spheroid_matrix_by_lamb_and_by_the_integrals() {
+    assert_case("A5");
+}
+
+#[test]
+fn a6_labriform_body_on_the_papers_basis() {
+    assert_case("A6");
+}
+
+#[test]
+fn a7_cylinder_roll_period() {
+    assert_case("A7");
+}
+
+#[test]
+fn a8_light_plate_accelerates_with_its_added_mass_normal_and_without_it_in_plane() {
+    assert_case("A8");
+}
+
+#[test]
+fn c1_b1_b2_steady_speed_against_tail_beat_frequency() {
+    assert_case("C1, B1, B2");
+}
+
+#[test]
+fn b3_c3_the_rower_needs_an_unequal_stroke_and_matches_the_experiment() {
+    assert_case("C3, B3");
+}
+
+#[test]
+fn b4_carangiform_is_the_cheaper_at_one_speed() {
+    assert_case("B4");
+}
+
+#[test]
+fn c4_c5_characteristic_stroke_printed_symmetric_and_tracked() {
+    assert_case("C4, C5");
+}
+
+#[test]
+fn c6_head_and_pelvis_manoeuvres_printed() {
+    assert_case("C6");
+}
+
+#[test]
+fn every_case_is_in_the_library_or_named_as_asserted_elsewhere() {
+    // docs/validation.md's cases A1-A9, B1-B5, C1-C6: each is run by the library or listed, with
+    // its test, as asserted by the suite alone.
+    let mut ids: Vec<String> =
+        cases().iter().flat_map(|c| c.ids.split(", ").map(str::to_owned).collect::<Vec<_>>()).collect();
+    ids.extend(nekton::validate::TESTED_ELSEWHERE.iter().map(|(id, _)| (*id).to_owned()));
+    ids.sort();
+    let all = [
+        "A1", "A2", "A3", "A4", "A5", "A6", "A7", "A8", "A9", "B1", "B2", "B3", "B4", "B5", "C1", "C2", "C3", "C4",
+        "C5", "C6",
+    ];
+    assert_eq!(ids, all);
+    assert!(cases().iter().all(|c| !c.source.is_empty() && c.scenes.starts_with("scenes/")));
+}
+
+#[test]
+fn the_shipped_report_is_what_validate_writes_and_bad_case_ids_are_refused() {
+    // docs/validation_report.md is `nekton validate --out docs`'s output; a run that fails a check
+    // exits 1 (the report's unit test), an unknown --cases id exits 2 naming the known ones.
+    let dir = std::env::temp_dir().join(format!("nekton-validate-{}", std::process::id()));
+    let (code, out, err) = nekton(&["validate", "--out", &dir.to_string_lossy()]);
+    assert_eq!(code, Some(0), "{out} {err}");
+    assert!(out.contains("0 fail") && out.contains("0 cases could not run"), "{out}");
+    let written = std::fs::read_to_string(dir.join("validation_report.md")).expect("the report");
+    let shipped = std::fs::read_to_string(crate::support::root().join("docs/validation_report.md")).expect("shipped");
+    assert_eq!(written, shipped, "docs/validation_report.md is stale: run `nekton validate --out docs`");
+    let summary = shipped.lines().nth(2).expect("the report's summary line");
+    let readme = std::fs::read_to_string(crate::support::root().join("README.md")).expect("README.md");
+    assert!(readme.contains(summary), "the README shows the report's summary: {summary}");
+    let (code, _, err) = nekton(&["validate", "--cases", "A1,Z9"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("no case [\"Z9\"]; the cases are A1, A2"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
