@@ -29,7 +29,6 @@ mod paper004;
 mod plot;
 mod plugin_params;
 mod plugins;
-mod reactive;
 mod readme;
 mod recording;
 mod run_library;

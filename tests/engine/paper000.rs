@@ -1,32 +1,6 @@
-//! Paper 000's three-link carangiform fish (scenes/p000_three_link_fish.ron): docs/validation.md C2 and
-//! the link-length optimisation (C1, B1 and B2 run through the validation library:
+//! Paper 000's three-link carangiform fish (scenes/p000_three_link_fish.ron): the link-length
+//! optimisation (its cases C1, C2, B1 and B2 run through the validation library:
 //! tests/engine/validation.rs).
-
-use crate::support::scene;
-use nekton::core::Gait;
-use nekton::gait::{BodyWave, Fitting, mean_errors};
-
-#[test]
-fn c2_rigid_body_fitting_errs_less_than_curve_fitting_for_one_to_four_links() {
-    // C2 (paper 000, Table 4): for 1 to 4 links, the rigid-body method's linear and square
-    // errors are lower than curve fitting's. The wave is the scene's; the link-length ratios are
-    // Table 4's (1; 1:0.5; 1:0.75:0.5; 1:0.8:0.4:0.2) scaled to the scene's 0.2 m oscillating part.
-    let loaded = scene("scenes/p000_three_link_fish.ron");
-    let Some(Gait::BodyWave { wave, .. }) = &loaded.robots[0].gait else { panic!("a body-wave gait") };
-    let wave: BodyWave = *wave;
-    for ratios in [vec![1.0], vec![1.0, 0.5], vec![1.0, 0.75, 0.5], vec![1.0, 0.8, 0.4, 0.2]] {
-        let total: f64 = ratios.iter().sum();
-        let lengths: Vec<f64> = ratios.iter().map(|r| 0.2 * r / total).collect();
-        let (lc, sc) = mean_errors(&wave, &lengths, Fitting::Curve, 64);
-        let (lr, sr) = mean_errors(&wave, &lengths, Fitting::RigidBody, 64);
-        println!(
-            "C2 {} links: linear error {lc:.3e} (curve) / {lr:.3e} (rigid body); square {sc:.3e} / {sr:.3e} (m^2, m^3)",
-            ratios.len()
-        );
-        assert!(lr < lc, "{} links: rigid-body linear error {lr} not below curve fitting's {lc}", ratios.len());
-        assert!(sr < sc, "{} links: rigid-body square error {sr} not below curve fitting's {sc}", ratios.len());
-    }
-}
 
 /// The rows of `nekton optimise-links`: (label, lengths, [linear curve, linear rigid, square curve,
 /// square rigid]).

@@ -1,51 +1,14 @@
 //! Paper 003's anguilliform and carangiform robots and their combined, gait-switching robot
-//! (scenes/p003_*.ron): docs/validation.md B5 and the CPG (B4 runs through the validation library:
+//! (scenes/p003_*.ron): the CPG and bad gaits (B4 and B5 run through the validation library:
 //! tests/engine/validation.rs).
 
-use crate::support::{scene, scene_text};
+use crate::support::scene_text;
 use nekton::core::Engine;
 
 fn run(engine: &mut Engine, seconds: f64) {
     for _ in 0..(seconds / engine.dt()).round() as u64 {
         engine.step().expect("no divergence");
     }
-}
-
-#[test]
-fn b5_the_switch_does_not_jump_and_lowers_the_cost_of_transport() {
-    // docs/validation.md B5: a switch from anguilliform to carangiform mid-run (at 30 s, over 2 s, with the
-    // tail fin deploying): no jump in joint targets; the cost of transport falls as B4 says.
-    let loaded = scene("scenes/p003_combined.ron");
-    let dry_mass: f64 = loaded.robots[0].links.iter().map(|l| l.mass).sum();
-    let mut engine = loaded.build_engine().expect("builds");
-    let mut previous: Option<Vec<f64>> = None;
-    let mut largest_step: f64 = 0.0;
-    for _ in 0..(loaded.duration / engine.dt()).round() as u64 {
-        engine.step().expect("no divergence");
-        let targets: Vec<f64> = engine.robot_reports()[0].joints.iter().skip(1).map(|j| j.target.angle).collect();
-        if let Some(p) = &previous {
-            largest_step = p.iter().zip(&targets).map(|(a, b)| (a - b).abs()).fold(largest_step, f64::max);
-        }
-        previous = Some(targets);
-    }
-    // The fastest target moves 2 pi f A = 6.28 * 0.7 rad = 4.4 rad/s: 4.4e-3 rad a step. A jump
-    // of the switch would be tenths of a radian.
-    println!("B5: largest change of a joint target in one step {largest_step:.5} rad");
-    assert!(largest_step < 0.01, "B5: a target jumped by {largest_step} rad in one step");
-    let (_, cycles) = engine.cycles().remove(0);
-    let before: Vec<_> = cycles.iter().filter(|c| c.end <= 30.0).collect();
-    let after: Vec<_> = cycles.iter().filter(|c| c.start >= 40.0).collect();
-    let cot = |cs: &[&nekton::core::CycleRecord]| {
-        let (work, surge, time) =
-            cs.iter().fold((0.0, 0.0, 0.0), |(w, s, t), c| (w + c.positive_work, s + c.surge, t + c.end - c.start));
-        (surge / time, work / (dry_mass * 9.81 * surge))
-    };
-    let ((u_before, cot_before), (u_after, cot_after)) = (cot(&before), cot(&after));
-    println!(
-        "B5: anguilliform mode U = {u_before:.4} m/s, COT {cot_before:.4}; carangiform mode U = {u_after:.4} m/s, COT {cot_after:.4}"
-    );
-    assert!(!before.is_empty() && !after.is_empty(), "cycles on both sides of the switch");
-    assert!(cot_after < cot_before, "B5: the carangiform mode costs {cot_after}, the anguilliform {cot_before}");
 }
 
 #[test]

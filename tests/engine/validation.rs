@@ -68,8 +68,18 @@ fn a8_light_plate_accelerates_with_its_added_mass_normal_and_without_it_in_plane
 }
 
 #[test]
+fn a9_towed_body_thrust_power_and_efficiency_prescribed_and_on_a_towing_rig() {
+    assert_case("A9");
+}
+
+#[test]
 fn c1_b1_b2_steady_speed_against_tail_beat_frequency() {
     assert_case("C1, B1, B2");
+}
+
+#[test]
+fn c2_rigid_body_fitting_errs_less_than_curve_fitting_for_one_to_four_links() {
+    assert_case("C2");
 }
 
 #[test]
@@ -83,6 +93,11 @@ fn b4_carangiform_is_the_cheaper_at_one_speed() {
 }
 
 #[test]
+fn b5_the_switch_does_not_jump_and_lowers_the_cost_of_transport() {
+    assert_case("B5");
+}
+
+#[test]
 fn c4_c5_characteristic_stroke_printed_symmetric_and_tracked() {
     assert_case("C4, C5");
 }
@@ -93,12 +108,10 @@ fn c6_head_and_pelvis_manoeuvres_printed() {
 }
 
 #[test]
-fn every_case_is_in_the_library_or_named_as_asserted_elsewhere() {
-    // docs/validation.md's cases A1-A9, B1-B5, C1-C6: each is run by the library or listed, with
-    // its test, as asserted by the suite alone.
+fn every_case_of_the_validation_page_is_in_the_library() {
+    // docs/validation.md's cases A1-A9, B1-B5, C1-C6: each is run by the library, once.
     let mut ids: Vec<String> =
         cases().iter().flat_map(|c| c.ids.split(", ").map(str::to_owned).collect::<Vec<_>>()).collect();
-    ids.extend(nekton::validate::TESTED_ELSEWHERE.iter().map(|(id, _)| (*id).to_owned()));
     ids.sort();
     let all = [
         "A1", "A2", "A3", "A4", "A5", "A6", "A7", "A8", "A9", "B1", "B2", "B3", "B4", "B5", "C1", "C2", "C3", "C4",

@@ -2,11 +2,8 @@
 //! scenes (built in) through the engine and returns its [`Check`]s, each a simulated number
 //! against a literal from the case's source, held to the case's band. `nekton validate` runs them
 //! all and writes a Markdown report; the integration tests run the same cases and assert that
-//! every check passes.
+//! every check passes. Every case of docs/validation.md is here (A1-A9, B1-B5, C1-C6).
 //!
-//! The cases not (yet) here are asserted by the test suite alone, and the report lists them:
-//! [`TESTED_ELSEWHERE`].
-
 mod cases;
 mod check;
 mod report;
@@ -85,7 +82,7 @@ impl Case {
 /// Every case the library runs, in docs/validation.md's order.
 #[must_use]
 pub fn cases() -> Vec<Case> {
-    use cases::{closed_form as a, papers as p};
+    use cases::{closed_form as a, lighthill as l, papers as p};
     let case = |ids, title, source, scenes, run| Case { ids, title, source, scenes, run };
     vec![
         case(
@@ -139,11 +136,25 @@ pub fn cases() -> Vec<Case> {
         ),
         case("A8", "light flat plate", "physics section 2.8; Newton's second law", "scenes/a8_light_plate.ron", a::a8),
         case(
+            "A9",
+            "Lighthill's thrust on a towed body, prescribed and on a towing rig",
+            "Lighthill (1960), small-amplitude thrust and efficiency; Lighthill (1971)",
+            "scenes/a9_lighthill_towed.ron, scenes/a9_lighthill_towed_rig.ron",
+            l::a9,
+        ),
+        case(
             "C1, B1, B2",
             "paper 000's fish against tail-beat frequency",
             "paper 000, Table 3; St and A/L bands of swimming fish",
             "scenes/p000_three_link_fish.ron",
             p::c1_b1_b2,
+        ),
+        case(
+            "C2",
+            "rigid-body fitting errs less than curve fitting",
+            "paper 000, Table 4",
+            "scenes/p000_three_link_fish.ron",
+            p::c2,
         ),
         case("C3, B3", "paper 002's rower", "paper 002, Table III", "scenes/p002_labriform_rower.ron", p::c3_b3),
         case(
@@ -152,6 +163,13 @@ pub fn cases() -> Vec<Case> {
             "paper 003, section 3",
             "scenes/p003_anguilliform.ron, scenes/p003_carangiform.ron",
             p::b4,
+        ),
+        case(
+            "B5",
+            "a smooth gait switch",
+            "paper 003, section 3; physics section 7.9",
+            "scenes/p003_combined.ron",
+            p::b5,
         ),
         case(
             "C4, C5",
@@ -169,13 +187,3 @@ pub fn cases() -> Vec<Case> {
         ),
     ]
 }
-
-/// The cases the test suite asserts that the library does not run yet: (ids, the test).
-pub const TESTED_ELSEWHERE: [(&str, &str); 3] = [
-    (
-        "A9",
-        "tests/engine/reactive.rs: a9_towed_body_thrust_power_and_efficiency, a9_through_the_free_swimming_path_on_a_towing_rig",
-    ),
-    ("B5", "tests/engine/paper003.rs: b5_the_switch_does_not_jump_and_lowers_the_cost_of_transport"),
-    ("C2", "tests/engine/paper000.rs: c2_rigid_body_fitting_errs_less_than_curve_fitting_for_one_to_four_links"),
-];

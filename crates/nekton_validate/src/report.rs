@@ -1,6 +1,6 @@
 //! The Markdown report of a validation run.
 
-use crate::{Band, Case, Check, TESTED_ELSEWHERE, ValidateError};
+use crate::{Band, Case, Check, ValidateError};
 use std::fmt::Write;
 
 /// A number as the report shows it: four significant digits.
@@ -16,8 +16,7 @@ fn shown(value: f64) -> String {
 }
 
 /// The report: a table of every check of every case run (case, quantity, source, expected,
-/// simulated, error, band, verdict), the cases that could not run, and those the test suite
-/// asserts alone.
+/// simulated, error, band, verdict), and the cases that could not run.
 #[must_use]
 pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> String {
     let checks: Vec<(&Case, &Check)> = results
@@ -34,7 +33,7 @@ pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> Strin
         out,
         "{} checks in {} cases: {} pass, {failed} fail, {printed} printed (held to their band once calibration lands), {} cases could not run. The cases are docs/validation.md's; `nekton validate` wrote this.\n",
         checks.len(),
-        results.len(),
+        results.iter().map(|(c, _)| c.ids.split(", ").count()).sum::<usize>(),
         checks.len() - failed - printed,
         broken.len()
     );
@@ -58,10 +57,6 @@ pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> Strin
                 let _ = writeln!(out, "- {} ({}): {e}", case.ids, case.scenes);
             }
         }
-    }
-    let _ = writeln!(out, "\n## Asserted by the test suite alone (not yet in this report)\n");
-    for (ids, test) in TESTED_ELSEWHERE {
-        let _ = writeln!(out, "- {ids}: {test}");
     }
     out
 }

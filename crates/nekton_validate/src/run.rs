@@ -6,7 +6,7 @@ use nekton_core::Engine;
 use nekton_scene::{Assignment, LoadedScene, Registry, SceneSource, assign, load_scene_str};
 
 /// Every scene a case runs: its path in the repository and its text.
-const SCENES: [(&str, &str); 14] = [
+const SCENES: [(&str, &str); 18] = [
     ("scenes/a1_sphere_release.ron", include_str!("../../../scenes/a1_sphere_release.ron")),
     ("scenes/a2_falling_sphere.ron", include_str!("../../../scenes/a2_falling_sphere.ron")),
     ("scenes/a3_pendulum.ron", include_str!("../../../scenes/a3_pendulum.ron")),
@@ -15,17 +15,17 @@ const SCENES: [(&str, &str); 14] = [
     ("scenes/a6_labriform_body.ron", include_str!("../../../scenes/a6_labriform_body.ron")),
     ("scenes/a7_cylinder_roll.ron", include_str!("../../../scenes/a7_cylinder_roll.ron")),
     ("scenes/a8_light_plate.ron", include_str!("../../../scenes/a8_light_plate.ron")),
+    ("scenes/a9_lighthill_towed.ron", include_str!("../../../scenes/a9_lighthill_towed.ron")),
+    ("scenes/a9_lighthill_towed_rig.ron", include_str!("../../../scenes/a9_lighthill_towed_rig.ron")),
     ("scenes/p000_three_link_fish.ron", include_str!("../../../scenes/p000_three_link_fish.ron")),
     ("scenes/p002_labriform_rower.ron", include_str!("../../../scenes/p002_labriform_rower.ron")),
     ("scenes/p003_anguilliform.ron", include_str!("../../../scenes/p003_anguilliform.ron")),
     ("scenes/p003_carangiform.ron", include_str!("../../../scenes/p003_carangiform.ron")),
+    ("scenes/p003_combined.ron", include_str!("../../../scenes/p003_combined.ron")),
     ("scenes/p004_sealion.ron", include_str!("../../../scenes/p004_sealion.ron")),
     ("scenes/p004_sealion_pitch_manoeuvre.ron", include_str!("../../../scenes/p004_sealion_pitch_manoeuvre.ron")),
+    ("scenes/p004_sealion_yaw_manoeuvre.ron", include_str!("../../../scenes/p004_sealion_yaw_manoeuvre.ron")),
 ];
-
-/// The yaw manoeuvre (beyond the array's length so that the array stays one per line).
-const YAW_MANOEUVRE: (&str, &str) =
-    ("scenes/p004_sealion_yaw_manoeuvre.ron", include_str!("../../../scenes/p004_sealion_yaw_manoeuvre.ron"));
 
 /// A shipped scene, with values set by path (`--set`'s assignments), read and built.
 pub(crate) fn load(
@@ -33,12 +33,7 @@ pub(crate) fn load(
     path: &'static str,
     sets: &[(&str, String)],
 ) -> Result<(LoadedScene, Engine), ValidateError> {
-    let text = SCENES
-        .iter()
-        .chain(std::iter::once(&YAW_MANOEUVRE))
-        .find(|(p, _)| *p == path)
-        .map(|(_, text)| *text)
-        .ok_or(ValidateError::NoScene { path })?;
+    let text = SCENES.iter().find(|(p, _)| *p == path).map(|(_, text)| *text).ok_or(ValidateError::NoScene { path })?;
     let assignments: Vec<Assignment> =
         sets.iter().map(|(p, v)| Assignment { path: (*p).to_owned(), value: v.clone() }).collect();
     let source = assign(&SceneSource::new(path, text), &assignments).map_err(|e| ValidateError::scene(path, &e))?;

@@ -1,4 +1,5 @@
 //! The cases, by section of docs/validation.md.
 
 pub(crate) mod closed_form;
+pub(crate) mod lighthill;
 pub(crate) mod papers;

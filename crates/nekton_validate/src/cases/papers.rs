@@ -159,3 +159,77 @@ pub(crate) fn c6(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     }
     Ok(checks)
 }
+
+/// C2: rigid-body fitting errs less than curve fitting for Table 4's 1 to 4 links.
+pub(crate) fn c2(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    // Paper 000, Table 4: the rigid-body method's linear and square errors (eqs. 8-9) are below
+    // curve fitting's for every number of links. The wave is the scene's; the ratios are Table
+    // 4's (1; 1:0.5; 1:0.75:0.5; 1:0.8:0.4:0.2) scaled to the scene's 0.2 m oscillating part.
+    use nekton_core::gait::{Fitting, mean_errors};
+    let (_, engine) = load(registry, "scenes/p000_three_link_fish.ron", &[])?;
+    let Some(nekton_core::Gait::BodyWave { wave, .. }) = engine.gait("fish000") else {
+        return Err(missing("fish000's body wave"));
+    };
+    let mut checks = Vec::new();
+    for ratios in [vec![1.0], vec![1.0, 0.5], vec![1.0, 0.75, 0.5], vec![1.0, 0.8, 0.4, 0.2]] {
+        let total: f64 = ratios.iter().sum();
+        let lengths: Vec<f64> = ratios.iter().map(|r| 0.2 * r / total).collect();
+        let (lc, sc) = mean_errors(wave, &lengths, Fitting::Curve, 64);
+        let (lr, sr) = mean_errors(wave, &lengths, Fitting::RigidBody, 64);
+        let n = ratios.len();
+        checks.push(Check::new(
+            "C2",
+            format!("{n} links: rigid-body linear error, below curve fitting's, m^2"),
+            lc,
+            lr,
+            Band::Below,
+        ));
+        checks.push(Check::new(
+            "C2",
+            format!("{n} links: rigid-body square error, below curve fitting's, m^3"),
+            sc,
+            sr,
+            Band::Below,
+        ));
+    }
+    Ok(checks)
+}
+
+/// B5: a smooth switch from anguilliform to carangiform, and a cheaper carangiform mode.
+pub(crate) fn b5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    // The switch at 30 s over 2 s, the fin deploying: the largest change of a joint target in one
+    // step stays below 0.01 rad (the fastest target moves 2 pi f A = 4.4 rad/s, 4.4e-3 rad a
+    // step; a jump would be tenths of a radian); the cost of transport of the cycles after 40 s
+    // is below that of the cycles ending by 30 s.
+    let path = "scenes/p003_combined.ron";
+    let (scene, mut engine) = load(registry, path, &[])?;
+    let dry_mass: f64 = scene.robots.first().map(|r| r.links.iter().map(|l| l.mass).sum()).unwrap_or(f64::NAN);
+    let targets = |e: &Engine| -> Vec<f64> {
+        e.robot_reports().first().map(|r| r.joints.iter().skip(1).map(|j| j.target.angle).collect()).unwrap_or_default()
+    };
+    let mut previous = targets(&engine);
+    let mut largest: f64 = 0.0;
+    for _ in 0..(scene.duration / scene.settings.dt).round() as u64 {
+        crate::run::steps(&mut engine, 1, path)?;
+        let now = targets(&engine);
+        largest = previous.iter().zip(&now).map(|(a, b)| (a - b).abs()).fold(largest, f64::max);
+        previous = now;
+    }
+    let (_, cycles) = engine.cycles().into_iter().next().ok_or_else(|| missing("the robot's cycles"))?;
+    let cost = |keep: &dyn Fn(&nekton_core::CycleRecord) -> bool| {
+        let (work, surge) =
+            cycles.iter().filter(|c| keep(c)).fold((0.0, 0.0), |(w, s), c| (w + c.positive_work, s + c.surge));
+        work / (dry_mass * 9.81 * surge)
+    };
+    let (before, after) = (cost(&|c| c.end <= 30.0), cost(&|c| c.start >= 40.0));
+    Ok(vec![
+        Check::new("B5", "largest change of a joint target in one step, rad", 0.01, largest, Band::Below),
+        Check::new(
+            "B5",
+            "COT after the switch (from 40 s), below the COT before it (to 30 s)",
+            before,
+            after,
+            Band::Below,
+        ),
+    ])
+}
