@@ -132,6 +132,11 @@ fn the_shipped_report_is_what_validate_writes_and_bad_case_ids_are_refused() {
     let written = std::fs::read_to_string(dir.join("validation_report.md")).expect("the report");
     let shipped = std::fs::read_to_string(crate::support::root().join("docs/validation_report.md")).expect("shipped");
     assert_eq!(written, shipped, "docs/validation_report.md is stale: run `nekton validate --out docs`");
+    // Its figure, every check's error in units of its band, beside it (the same bytes as shipped).
+    let figure = std::fs::read(dir.join("validation_errors.png")).expect("the figure");
+    assert_eq!(&figure[..8], b"\x89PNG\r\n\x1a\n");
+    let shipped_figure = std::fs::read(crate::support::root().join("docs/validation_errors.png")).expect("shipped");
+    assert!(figure == shipped_figure, "docs/validation_errors.png is stale: run `nekton validate --out docs`");
     let summary = shipped.lines().nth(2).expect("the report's summary line");
     let readme = std::fs::read_to_string(crate::support::root().join("README.md")).expect("README.md");
     assert!(readme.contains(summary), "the README shows the report's summary: {summary}");

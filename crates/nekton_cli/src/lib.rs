@@ -22,6 +22,7 @@ mod plot;
 mod run;
 mod sweep;
 mod validate;
+mod validate_figure;
 
 pub use args::{Cli, Command};
 pub use run::{VIEWING_HZ, summary_table};

@@ -108,6 +108,15 @@ fn series(csv: &str, args: &PlotArgs) -> Result<Series> {
     Ok(out)
 }
 
+/// Registers the built-in font as plotters' `sans-serif`.
+///
+/// # Errors
+/// The font does not load.
+pub(crate) fn register_font() -> Result<()> {
+    plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
+        .map_err(|_| anyhow!("the built-in font does not load"))
+}
+
 /// The range of `values`, widened by 5 % (and around a single value).
 fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
@@ -202,8 +211,7 @@ fn stem(args: &PlotArgs) -> String {
 fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
     let series = all_series(args)?;
     let reference = args.reference.as_deref().map(references).transpose()?.unwrap_or_default();
-    plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
-        .map_err(|_| anyhow!("the built-in font does not load"))?;
+    register_font()?;
     let dir = args.out.as_ref().unwrap_or(&args.dirs[0]);
     std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
     let (png, svg) = (dir.join(format!("{}.png", stem(args))), dir.join(format!("{}.svg", stem(args))));

@@ -1,4 +1,5 @@
-//! `nekton validate`: every validation case the engine runs, in parallel, as a Markdown report.
+//! `nekton validate`: every validation case the engine runs, in parallel, as a Markdown report
+//! (with, in a folder, the figure of every check's error against its band).
 
 use crate::args::ValidateArgs;
 use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
@@ -24,12 +25,20 @@ pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
         .collect();
     let results: Vec<(&Case, Result<Vec<Check>, ValidateError>)> =
         chosen.par_iter().map(|case| (*case, case.run(registry))).collect();
-    let text = markdown(&results);
+    let mut text = markdown(&results);
     match &args.out {
         Some(dir) => {
             let path = dir.join("validation_report.md");
+            let checks: Vec<&Check> = results.iter().filter_map(|(_, r)| r.as_ref().ok()).flatten().collect();
+            let figure = dir.join(crate::validate_figure::FIGURE);
+            text.push_str(&format!(
+                "\n## Every check against its band\n\n![each check's error in units of its band]({})\n",
+                crate::validate_figure::FIGURE
+            ));
             let written = std::fs::create_dir_all(dir)
-                .and_then(|()| std::fs::write(&path, &text))
+                .map_err(anyhow::Error::from)
+                .and_then(|()| crate::validate_figure::draw(&checks, &figure))
+                .and_then(|()| std::fs::write(&path, &text).map_err(anyhow::Error::from))
                 .with_context(|| format!("cannot write {}", path.display()));
             if let Err(e) = written {
                 report(&e);

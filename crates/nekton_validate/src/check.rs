@@ -68,6 +68,22 @@ impl Check {
         }
     }
 
+    /// The error in units of the band: within `[-1, 1]` passes (for `Below`, the simulated value
+    /// over its limit, below 1 passing); `None` for a property that holds or not, or a value that
+    /// is not finite.
+    #[must_use]
+    pub fn scaled_error(&self) -> Option<f64> {
+        let (e, s) = (self.expected, self.simulated);
+        let scaled = match self.band {
+            Band::Relative(r) | Band::Printed(r) => (s - e) / (r * e.abs()),
+            Band::Absolute(a) => (s - e) / a,
+            Band::Within(lo, hi) => (s - 0.5 * (lo + hi)) / (0.5 * (hi - lo)),
+            Band::Below if e > 0.0 => s / e,
+            Band::Below | Band::Holds => return None,
+        };
+        scaled.is_finite().then_some(scaled)
+    }
+
     /// The error as the band reads it: relative in %, absolute, or none.
     #[must_use]
     pub fn error_text(&self) -> String {
@@ -119,5 +135,15 @@ mod tests {
         assert_eq!(Check::new("A", "x", 1.0, 9.0, Band::Printed(0.3)).passed(), None);
         assert_eq!(Check::new("A", "x", 1.0, f64::NAN, Band::Relative(0.5)).passed(), Some(false));
         assert_eq!(Check::new("A", "x", 0.25, 0.2, Band::Relative(0.5)).error_text(), "-20.00 %");
+        // In units of the band: -20 % of a 50 % band is -0.4; 0.35 in [0.2, 0.4] is 0.5; 0.1
+        // below a limit of 0.2 is 0.5.
+        assert!(
+            (Check::new("A", "x", 0.25, 0.2, Band::Relative(0.5)).scaled_error().unwrap_or(0.0) + 0.4).abs() < 1e-12
+        );
+        assert!(
+            (Check::new("A", "x", 0.3, 0.35, Band::Within(0.2, 0.4)).scaled_error().unwrap_or(0.0) - 0.5).abs() < 1e-12
+        );
+        assert!((Check::new("A", "x", 0.2, 0.1, Band::Below).scaled_error().unwrap_or(0.0) - 0.5).abs() < 1e-12);
+        assert_eq!(Check::holds("A", "x", true).scaled_error(), None);
     }
 }
