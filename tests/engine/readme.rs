@@ -39,3 +39,16 @@ fn readme_lists_the_force_model_table() {
         .collect();
     assert_eq!(readme_force_models(), engine, "the README's force-model table and the engine's differ");
 }
+
+#[test]
+fn the_quick_start_output_in_the_readme_is_what_the_run_prints() {
+    // The README's first example: `cargo run -- run scenes/swimmer.ron`, its output verbatim.
+    let readme = std::fs::read_to_string(crate::support::root().join("README.md")).expect("README.md");
+    let command = "$ cargo run -- run scenes/swimmer.ron\n";
+    let start = readme.find(command).expect("the README shows the quick start's run") + command.len();
+    let shown = &readme[start..start + readme[start..].find("```").expect("the block ends")];
+    let scene = crate::support::root().join("scenes/swimmer.ron");
+    let (code, out, err) = crate::bad_input::nekton(&["run", &scene.to_string_lossy(), "--quiet"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(shown, out, "the README's quick-start output is stale");
+}

@@ -169,8 +169,11 @@ fn slurm(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usiz
             merge_path.display()
         ));
     }
-    let job = submit(&array_path, None)?;
-    let merge_job = submit(&merge_path, Some(&job))?;
+    let written = |e: anyhow::Error| {
+        e.context(format!("the scripts are written in {}: submit them where Slurm runs", dir.display()))
+    };
+    let job = submit(&array_path, None).map_err(written)?;
+    let merge_job = submit(&merge_path, Some(&job)).map_err(written)?;
     Ok(format!(
         "submitted job array {job} ({points} points in {shards} shards) and merge job {merge_job}; when they end, the \
          results are in {} (squeue -j {job},{merge_job} shows them)",
