@@ -194,6 +194,11 @@ fn slurm_scripts_run_the_shards_and_the_merge() {
     }
     assert!(array.contains("--shard \"${SLURM_ARRAY_TASK_ID}/2\""), "{array}");
     assert!(!job.join("results.csv").exists(), "--slurm runs nothing here");
+    // Submitting into a folder that has its scripts already (a job may be queued or running):
+    // refused before sbatch is asked, so that no second array writes the same shards' folders.
+    let (code, _, err) = sweep(&job, &["--slurm", "2", "--sbatch=--time=00:10:00", "--submit"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("already holds this sweep's job scripts, perhaps submitted"), "{err}");
     // Each array task as Slurm would start it, then the merge.
     for task in 1..=2 {
         run_script(&job.join("sweep.sbatch"), Some(task));

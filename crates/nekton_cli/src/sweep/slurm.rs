@@ -157,6 +157,16 @@ fn slurm(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usiz
     let dir = job_folder(out)?;
     let (array, merge) = scripts(args, shards, &scene, &dir)?;
     let (array_path, merge_path) = (dir.join(SWEEP_SCRIPT), dir.join(MERGE_SCRIPT));
+    if args.submit && array_path.exists() {
+        // Its jobs may be queued or running: a second array would write the same shards' folders.
+        bail!(
+            "{} already holds this sweep's job scripts, perhaps submitted: check `squeue`, then submit them by hand \
+             (job=$(sbatch --parsable {}); sbatch --dependency=afterany:$job {}) or give another --out",
+            dir.display(),
+            array_path.display(),
+            merge_path.display()
+        );
+    }
     write_script(&array_path, &array)?;
     write_script(&merge_path, &merge)?;
     if !args.submit {
