@@ -111,7 +111,7 @@ fn c6_head_and_pelvis_manoeuvres_printed() {
 fn every_case_of_the_validation_page_is_in_the_library() {
     // docs/validation.md's cases A1-A9, B1-B5, C1-C6: each is run by the library, once.
     let mut ids: Vec<String> =
-        cases().iter().flat_map(|c| c.ids.split(", ").map(str::to_owned).collect::<Vec<_>>()).collect();
+        cases().iter().flat_map(|c| c.each_id().map(str::to_owned).collect::<Vec<_>>()).collect();
     ids.sort();
     let all = [
         "A1", "A2", "A3", "A4", "A5", "A6", "A7", "A8", "A9", "B1", "B2", "B3", "B4", "B5", "C1", "C2", "C3", "C4",

@@ -6,7 +6,7 @@ use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::RobotSummary;
 use nekton_run::{CsvRecorder, Recorder, RunControl, RunOutcome, record_every, run_scene};
-use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene_str, load_scene_with};
+use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene_with};
 use std::io::IsTerminal;
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -35,8 +35,7 @@ pub(crate) fn load(args: &RunArgs, registry: &Registry) -> Result<LoadedScene> {
     match &args.scene {
         Some(path) => Ok(load_scene_with(&path.to_string_lossy(), registry, &args.set)?),
         None => {
-            let demo = nekton_scene::assign(&SceneSource::new(DEMO_SCENE_NAME, DEMO_SCENE), &args.set)?;
-            Ok(load_scene_str(demo, registry)?)
+            Ok(nekton_scene::load_source_with(&SceneSource::new(DEMO_SCENE_NAME, DEMO_SCENE), registry, &args.set)?)
         }
     }
 }

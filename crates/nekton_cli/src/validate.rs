@@ -13,15 +13,15 @@ use std::process::ExitCode;
 pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
     let all = cases();
     let unknown: Vec<&String> =
-        args.cases.iter().filter(|id| !all.iter().any(|c| c.ids.split(", ").any(|i| i == id.as_str()))).collect();
+        args.cases.iter().filter(|id| !all.iter().any(|c| c.each_id().any(|i| i == id.as_str()))).collect();
     if !unknown.is_empty() {
-        let ids: Vec<&str> = all.iter().flat_map(|c| c.ids.split(", ")).collect();
+        let ids: Vec<&str> = all.iter().flat_map(Case::each_id).collect();
         report(&anyhow!("--cases: no case {:?}; the cases are {}", unknown, ids.join(", ")));
         return ExitCode::from(EXIT_BAD_INPUT);
     }
     let chosen: Vec<&Case> = all
         .iter()
-        .filter(|c| args.cases.is_empty() || c.ids.split(", ").any(|i| args.cases.iter().any(|a| a == i)))
+        .filter(|c| args.cases.is_empty() || c.each_id().any(|i| args.cases.iter().any(|a| a == i)))
         .collect();
     let results: Vec<(&Case, Result<Vec<Check>, ValidateError>)> =
         chosen.par_iter().map(|case| (*case, case.run(registry))).collect();

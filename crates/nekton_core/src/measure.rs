@@ -123,7 +123,8 @@ pub struct RobotMetrics {
     pub tow_impulse: Option<f64>,
     /// Whole cycles after settling.
     pub cycles: Vec<CycleRecord>,
-    /// The root's pitch at the last step (at the start, that of the initial heading), degrees.
+    /// The root's pitch at the last step of a robot with a period (at the start, that of the
+    /// initial heading), degrees.
     pitch: f64,
     open: Option<OpenCycle>,
 }
@@ -170,11 +171,12 @@ impl RobotMetrics {
         self.path_length += (position - self.position).length();
         self.position = position;
         self.max_speed = self.max_speed.max(speed);
+        let Some(period) = self.spec.period else { return };
+        // The pitch every step (settling too), for its rate from step to step.
         let x_axis = root.rotation_f64() * DVec3::X;
         let pitch = x_axis.z.clamp(-1.0, 1.0).asin().to_degrees();
         let (pitch_before, pitch_rate) = (self.pitch, (pitch - self.pitch) / dt);
         self.pitch = pitch;
-        let Some(period) = self.spec.period else { return };
         if t + 0.5 * dt < self.spec.settling {
             return;
         }

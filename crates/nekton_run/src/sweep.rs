@@ -4,7 +4,7 @@
 //! them).
 
 use nekton_core::RobotSummary;
-use nekton_scene::{Assignment, LoadedScene, Registry, SceneError, SceneSource, assign, load_scene_str};
+use nekton_scene::{Assignment, LoadedScene, Registry, SceneError, SceneSource, load_source_with};
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::str::FromStr;
@@ -229,7 +229,7 @@ pub fn load_points(
         .iter()
         .enumerate()
         .map(|(index, point)| {
-            assign(source, point).and_then(|text| load_scene_str(text, registry)).map_err(|error| SweepError::Point {
+            load_source_with(source, registry, point).map_err(|error| SweepError::Point {
                 index,
                 values: describe(point),
                 error,

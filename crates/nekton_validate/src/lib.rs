@@ -70,6 +70,11 @@ pub struct Case {
 }
 
 impl Case {
+    /// Each case id it gives checks for.
+    pub fn each_id(&self) -> impl Iterator<Item = &'static str> {
+        self.ids.split(", ")
+    }
+
     /// Runs the case's scenes and returns its checks.
     ///
     /// # Errors

@@ -33,7 +33,7 @@ pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> Strin
         out,
         "{} checks in {} cases: {} pass, {failed} fail, {printed} printed (held to their band once calibration lands), {} cases could not run. The cases are docs/validation.md's; `nekton validate` wrote this.\n",
         checks.len(),
-        results.iter().map(|(c, _)| c.ids.split(", ").count()).sum::<usize>(),
+        results.iter().map(|(c, _)| c.each_id().count()).sum::<usize>(),
         checks.len() - failed - printed,
         broken.len()
     );

@@ -3,7 +3,7 @@
 
 use crate::ValidateError;
 use nekton_core::Engine;
-use nekton_scene::{Assignment, LoadedScene, Registry, SceneSource, assign, load_scene_str};
+use nekton_scene::{Assignment, LoadedScene, Registry, SceneSource, load_source_with};
 
 /// Every scene a case runs: its path in the repository and its text.
 const SCENES: [(&str, &str); 18] = [
@@ -36,8 +36,8 @@ pub(crate) fn load(
     let text = SCENES.iter().find(|(p, _)| *p == path).map(|(_, text)| *text).ok_or(ValidateError::NoScene { path })?;
     let assignments: Vec<Assignment> =
         sets.iter().map(|(p, v)| Assignment { path: (*p).to_owned(), value: v.clone() }).collect();
-    let source = assign(&SceneSource::new(path, text), &assignments).map_err(|e| ValidateError::scene(path, &e))?;
-    let scene = load_scene_str(source, registry).map_err(|e| ValidateError::scene(path, &e))?;
+    let scene = load_source_with(&SceneSource::new(path, text), registry, &assignments)
+        .map_err(|e| ValidateError::scene(path, &e))?;
     let engine = scene.build_engine().map_err(|e| ValidateError::scene(path, &e))?;
     Ok((scene, engine))
 }

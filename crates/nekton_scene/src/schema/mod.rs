@@ -107,7 +107,19 @@ pub fn load_scene(path: &str, registry: &Registry) -> Result<LoadedScene, SceneE
 /// [`assign`](crate::assign)), and validates it.
 pub fn load_scene_with(path: &str, registry: &Registry, assignments: &[Assignment]) -> Result<LoadedScene, SceneError> {
     let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io { path: path.to_owned(), source })?;
-    load_scene_str(crate::assign(&SceneSource::new(path, text), assignments)?, registry)
+    load_source_with(&SceneSource::new(path, text), registry, assignments)
+}
+
+/// Validates a scene given as text, with `assignments` applied first (in order).
+///
+/// # Errors
+/// As [`load_scene_with`], but for reading the file.
+pub fn load_source_with(
+    source: &SceneSource,
+    registry: &Registry,
+    assignments: &[Assignment],
+) -> Result<LoadedScene, SceneError> {
+    load_scene_str(crate::assign(source, assignments)?, registry)
 }
 
 /// Validates a scene given as text.
