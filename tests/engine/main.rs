@@ -33,6 +33,7 @@ mod readme;
 mod recording;
 mod run_library;
 mod scenery;
+mod servo_limits;
 mod shards;
 mod soak;
 mod strip_coupling;

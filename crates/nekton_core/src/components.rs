@@ -149,8 +149,23 @@ pub struct JointState {
     pub rate: f64,
     /// Torque the servo applied this step, N m.
     pub torque: f64,
-    /// The servo was at its torque limit this step.
+    /// The servo was at its motor's limit this step (its stall torque, or its torque-speed line).
     pub saturated: bool,
     /// Integral of the angle error, rad s (a PID servo's memory).
     pub error_integral: f64,
+    /// What of the servo's law rapier integrated implicitly this step.
+    pub implicit: ImplicitServo,
+}
+
+/// The part of a servo's law that rapier integrates implicitly in one step: a joint spring of
+/// `stiffness` toward `rest` and a joint damping, `tau = stiffness (rest - q) - damping qd` at
+/// the end-of-step state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ImplicitServo {
+    /// Spring stiffness, N m/rad.
+    pub stiffness: f64,
+    /// Spring rest angle, rad.
+    pub rest: f64,
+    /// Damping, N m s/rad.
+    pub damping: f64,
 }

@@ -22,7 +22,7 @@ mod validate;
 mod water;
 
 pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec, RobotContacts};
-pub use components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
+pub use components::{ImplicitServo, Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 pub use control::{Deployable, Deployment, Gait, GaitLaw, Retractable, RobotGait, Track};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, ModelReport, RobotReport};
 pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};

@@ -61,12 +61,39 @@ pub enum CoefficientLaw {
     /// A table of `(alpha, C_L, C_D)` rows, alpha in rad and increasing; linear between rows,
     /// held beyond the ends.
     Table(Vec<(f64, f64, f64)>),
+    /// One law where the water meets the fin's front face (the side its normal points to: the
+    /// element moves along `+n` through the water) and another where it meets its back: a cupped
+    /// fin drags more concave side first (Hoerner 1965, ch. 3: a hollow hemisphere has
+    /// `C_D = 1.42` concave side first, 0.38 convex side first, a flat disk 1.17).
+    Sided {
+        /// Where the water meets the front face.
+        front: Box<CoefficientLaw>,
+        /// Where it meets the back face.
+        back: Box<CoefficientLaw>,
+    },
+    /// A law's lift and drag coefficients, both times `factor`.
+    Scaled {
+        /// The law.
+        law: Box<CoefficientLaw>,
+        /// The factor (at least 0).
+        factor: f64,
+    },
+}
+
+/// The face of a fin the water meets: the one its normal points out of, or the other.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Face {
+    /// The side the normal points to.
+    Front,
+    /// The other side.
+    Back,
 }
 
 impl CoefficientLaw {
-    /// `(C_L, C_D)` at angle of attack `alpha` (rad, in [0, pi/2]).
+    /// `(C_L, C_D)` at angle of attack `alpha` (rad, in [0, pi/2]) with the water meeting the
+    /// fin's face `face` (which only [`CoefficientLaw::Sided`] tells apart).
     #[must_use]
-    pub fn coefficients(&self, alpha: f64) -> (f64, f64) {
+    pub fn coefficients(&self, alpha: f64, face: Face) -> (f64, f64) {
         let plate = |cn_max: f64, cd0: f64| {
             let (s, c) = alpha.sin_cos();
             (cn_max * s * c, cd0 * c * c + cn_max * s * s)
@@ -109,6 +136,14 @@ impl CoefficientLaw {
                 }
                 let last = rows[rows.len() - 1];
                 (last.1, last.2)
+            }
+            CoefficientLaw::Sided { front, back } => match face {
+                Face::Front => front.coefficients(alpha, face),
+                Face::Back => back.coefficients(alpha, face),
+            },
+            CoefficientLaw::Scaled { law, factor } => {
+                let (cl, cd) = law.coefficients(alpha, face);
+                (factor * cl, factor * cd)
             }
         }
     }
@@ -297,7 +332,8 @@ impl BladeFin {
         let v_hat = vj / speed2.sqrt();
         let normal_component = v_hat.dot(self.normal);
         let alpha = normal_component.abs().clamp(0.0, 1.0).asin().min(FRAC_PI_2);
-        let (cl, cd) = self.law.coefficients(alpha);
+        let face = if normal_component < 0.0 { Face::Back } else { Face::Front };
+        let (cl, cd) = self.law.coefficients(alpha, face);
         let q = 0.5 * density * speed2 * area;
         total.drag += Wrench::force_at(-cd * q * v_hat, point);
         let n_perp = self.normal - normal_component * v_hat;
@@ -331,6 +367,20 @@ mod tests {
         let f = fin(CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 });
         let w = f.wrench(1000.0, &BodyVelocity { linear: DVec3::new(1.0, 0.0, 0.0), angular: DVec3::ZERO });
         assert!((w.force - DVec3::new(-5.0, 0.0, 0.0)).length() < 1e-9, "{:?}", w.force);
+    }
+
+    #[test]
+    fn a_sided_fin_feels_its_front_law_moving_along_its_normal_and_its_back_law_the_other_way() {
+        // The fin of the test above, with C_N,max = 2 in front and 0.5 behind: 5 N moving along +x
+        // (its normal), 1/2 1000 0.5 1 0.005 = 1.25 N moving along -x.
+        let law = CoefficientLaw::Sided {
+            front: Box::new(CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.0 }),
+            back: Box::new(CoefficientLaw::FlatPlate { cn_max: 0.5, cd0: 0.0 }),
+        };
+        let f = fin(law);
+        let push = |x: f64| f.wrench(1000.0, &BodyVelocity { linear: DVec3::new(x, 0.0, 0.0), angular: DVec3::ZERO });
+        assert!((push(1.0).force - DVec3::new(-5.0, 0.0, 0.0)).length() < 1e-9);
+        assert!((push(-1.0).force - DVec3::new(1.25, 0.0, 0.0)).length() < 1e-9);
     }
 
     #[test]
@@ -413,12 +463,12 @@ mod tests {
     fn coefficient_laws_by_hand() {
         // Deng's fit at 30 deg: C_N = 1.7, C_T = 0.4 * 0.25 = 0.1; C_L = 1.7 cos 30 - 0.1 sin 30
         // = 1.422243, C_D = 1.7 sin 30 + 0.1 cos 30 = 0.936603.
-        let (cl, cd) = CoefficientLaw::Labriform.coefficients(30f64.to_radians());
+        let (cl, cd) = CoefficientLaw::Labriform.coefficients(30f64.to_radians(), Face::Front);
         assert!((cl - 1.422_243).abs() < 1e-6 && (cd - 0.936_603).abs() < 1e-6);
         // Broadside: the fit gives no lift and C_D = 3.4; the printed form, lift 3.4 and no drag.
-        let (cl, cd) = CoefficientLaw::Labriform.coefficients(FRAC_PI_2);
+        let (cl, cd) = CoefficientLaw::Labriform.coefficients(FRAC_PI_2, Face::Front);
         assert!(cl.abs() < 1e-12 && (cd - 3.4).abs() < 1e-12);
-        assert!((CoefficientLaw::LabriformAsPrinted.coefficients(FRAC_PI_2).0 - 3.4).abs() < 1e-12);
+        assert!((CoefficientLaw::LabriformAsPrinted.coefficients(FRAC_PI_2, Face::Front).0 - 3.4).abs() < 1e-12);
         // Thin airfoil, AR = 4, 5 deg: C_L = 2 pi 0.087266 * 4/6 = 0.365540.
         let foil = CoefficientLaw::ThinAirfoil {
             aspect_ratio: 4.0,
@@ -427,15 +477,27 @@ mod tests {
             stall: 15f64.to_radians(),
             cn_max: 1.2,
         };
-        let (cl, cd) = foil.coefficients(5f64.to_radians());
+        let (cl, cd) = foil.coefficients(5f64.to_radians(), Face::Front);
         assert!((cl - 0.365_540).abs() < 1e-6);
         assert!((cd - (0.01 + 0.365_540f64.powi(2) / (PI * 0.9 * 4.0))).abs() < 1e-6);
         // Past stall and blend it is the plate.
         let plate = CoefficientLaw::FlatPlate { cn_max: 1.2, cd0: 0.01 };
-        assert_eq!(foil.coefficients(40f64.to_radians()), plate.coefficients(40f64.to_radians()));
+        assert_eq!(
+            foil.coefficients(40f64.to_radians(), Face::Back),
+            plate.coefficients(40f64.to_radians(), Face::Back)
+        );
         // A table, halfway between rows.
         let table = CoefficientLaw::Table(vec![(0.0, 0.0, 0.1), (0.2, 1.0, 0.3)]);
-        assert_eq!(table.coefficients(0.1), (0.5, 0.2));
+        assert_eq!(table.coefficients(0.1, Face::Front), (0.5, 0.2));
+        // A cupped plate: the front law where the water meets the front, the back law (scaled)
+        // behind: broadside 2.0 in front, 0.5 x 2.0 = 1.0 behind.
+        let plate = || Box::new(CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.0 });
+        let cupped = CoefficientLaw::Sided {
+            front: plate(),
+            back: Box::new(CoefficientLaw::Scaled { law: plate(), factor: 0.5 }),
+        };
+        assert_eq!(cupped.coefficients(FRAC_PI_2, Face::Front).1, 2.0);
+        assert_eq!(cupped.coefficients(FRAC_PI_2, Face::Back).1, 1.0);
     }
 
     #[test]

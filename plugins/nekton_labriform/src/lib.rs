@@ -8,7 +8,7 @@
 //!             yaw_damping: 1.52e-3, buoyancy_offset: 0.005),
 //!      fin: (span: 0.05, area: 8.31e-4, mass: 0.00282, thickness: 0.002,
 //!            mount: (0.04, 0.03, 0.0), law: Labriform, strips: 10),
-//!      servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.3, integral: 2.0),
+//!      servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.353, integral: 2.0, no_load_speed: 6.98),
 //!  ))
 //! ```
 //!
@@ -25,7 +25,7 @@
 //!   rate makes no physical sense: the scene's power stroke turns a fin at up to 16.6 rad/s
 //!   (100 deg at 1.515 Hz with R_F = 3), where `C_M w^2 = 0.42 N m`, 35 times the blade
 //!   elements' own drag moment about the shoulder (1/2 rho 3.4 w^2 c r^4/4 = 0.0122 N m) and more
-//!   than the servo's 0.3 N m. So `w_Fin` is read as the body's yaw rate `r`, the moment as the
+//!   than the servo's stall torque, 0.353 N m. So `w_Fin` is read as the body's yaw rate `r`, the moment as the
 //!   body's yaw damping (the fins' own resistance to turning is their blade elements');
 //! - two fins, `fin_left` and `fin_right` (in that joint order: a mirrored gait turns the right
 //!   one the other way), each a thin vertical plate whose span points out of the body's side from
@@ -33,7 +33,10 @@
 //!   vertical axis at the root; each with rectangular blade elements of the given span and area
 //!   and coefficient law, and flat-plate added mass normal to it (strip theory, Brennen's
 //!   factor). The fin's concavity lives in its law (paper 002's is Deng's fit to a revolving
-//!   wing).
+//!   wing) and in `cupped: (power: .., recovery: ..)` (optional): the law's coefficients times
+//!   `power` where the water meets the fin's concave face, which leads in the power stroke (the
+//!   face away from the fin's normal, which points forward at the joint's zero), and times
+//!   `recovery` where it meets the convex face, in the recovery stroke.
 
 use glam::DVec3;
 use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
@@ -96,8 +99,20 @@ struct FinParams {
     thickness: f64,
     mount: (f64, f64, f64),
     law: Law,
+    #[serde(default)]
+    cupped: Option<Cupped>,
     #[serde(default = "ten")]
     strips: usize,
+}
+
+/// A cupped fin's factors on its law, by the face the water meets.
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct Cupped {
+    /// On the concave face, which leads in the power stroke.
+    power: f64,
+    /// On the convex face, which leads in the recovery stroke.
+    recovery: f64,
 }
 
 fn thin() -> f64 {
@@ -157,6 +172,12 @@ impl Morphology for Labriform {
             errors.take(c.positive(&format!("fin.{field}"), value));
         }
         errors.take(c.rule("fin.strips", nekton_core::rules::strips(f.strips)));
+        if let Some(cup) = f.cupped {
+            for (field, value) in [("power", cup.power), ("recovery", cup.recovery)] {
+                let bound = nekton_core::rules::bounded_non_negative(value, nekton_core::rules::MAX_COEFFICIENT, "");
+                errors.take(c.rule(&format!("fin.cupped.{field}"), bound));
+            }
+        }
         errors.finish()?;
         let rho = ctx.water.density;
 
@@ -184,10 +205,18 @@ impl Morphology for Labriform {
         let fin_shape = Shape::Box { half_extents: DVec3::new(0.5 * f.thickness, 0.5 * f.span, 0.5 * chord) };
         let fin_added_mass = flat_plate_oriented(rho, chord, f.span, factors, Axis::X, Axis::Y)
             .expect("normal x and span y are different axes");
-        let law = match f.law {
+        let flat = match f.law {
             Law::Labriform => CoefficientLaw::Labriform,
             Law::LabriformAsPrinted => CoefficientLaw::LabriformAsPrinted,
             Law::FlatPlate => CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 },
+        };
+        // The power stroke moves the fin along minus its normal: the water meets its back face.
+        let law = match f.cupped {
+            Some(cup) => CoefficientLaw::Sided {
+                front: Box::new(CoefficientLaw::Scaled { law: Box::new(flat.clone()), factor: cup.recovery }),
+                back: Box::new(CoefficientLaw::Scaled { law: Box::new(flat), factor: cup.power }),
+            },
+            None => flat,
         };
         let servo = p.servo.check(&c, "servo")?;
         let mut links = vec![body];

@@ -335,12 +335,7 @@ impl Morphology for Sealion {
                         DVec3::Z,
                     );
                     // The passive hinge: a spring-damper about the chord (x) with no track driving it.
-                    let hinge = PdGains {
-                        stiffness: s.hinge_stiffness,
-                        damping: s.hinge_damping,
-                        max_torque: 1e3,
-                        integral: 0.0,
-                    };
+                    let hinge = PdGains::pd(s.hinge_stiffness, s.hinge_damping, 1e3);
                     b.joint(&format!("fore_{side}_hinge"), upper, lower, DVec3::X, (-root, lower_root), hinge);
                 }
             }

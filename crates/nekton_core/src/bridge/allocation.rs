@@ -42,7 +42,7 @@ fn chain(name: &str, x: f64) -> RobotSpec {
             }
         })
         .collect();
-    let servo = PdGains { stiffness: 2.0, damping: 0.02, max_torque: 1.0, integral: 0.0 };
+    let servo = PdGains::pd(2.0, 0.02, 1.0);
     let joints = (1..4)
         .map(|k| JointSpec {
             name: format!("j{k}"),

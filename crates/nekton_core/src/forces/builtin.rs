@@ -95,6 +95,12 @@ impl ModelParameters for JointServo {
             Parameter::number("damping", g.damping, "N m s/rad"),
             Parameter::number("max torque", g.max_torque, "N m"),
             Parameter::number("integral", g.integral, "N m/(rad s)"),
+            match g.no_load_speed {
+                Some(speed) => Parameter::number("no-load speed", speed, "rad/s"),
+                None => Parameter::text("no-load speed", "none (torque limit only)"),
+            },
+            Parameter::number("rotor inertia", g.rotor_inertia, "kg m^2"),
+            Parameter::number("deadband", g.deadband, "rad"),
         ]
     }
 }
@@ -122,16 +128,25 @@ impl ModelParameters for TrailingEdge {
     }
 }
 
+/// A fin law as the model table names it.
+fn law_name(law: &CoefficientLaw) -> String {
+    match law {
+        CoefficientLaw::FlatPlate { cn_max, cd0 } => format!("flat plate, C_N,max = {cn_max}, C_D0 = {cd0}"),
+        CoefficientLaw::ThinAirfoil { aspect_ratio, .. } => format!("thin airfoil, AR = {aspect_ratio}"),
+        CoefficientLaw::Labriform => "labriform (Deng's normal/tangential fit)".to_owned(),
+        CoefficientLaw::LabriformAsPrinted => "labriform as printed (paper 002, eq. 21)".to_owned(),
+        CoefficientLaw::Table(rows) => format!("table of {} rows", rows.len()),
+        CoefficientLaw::Sided { front, back } => {
+            format!("front face: {}; back face: {}", law_name(front), law_name(back))
+        }
+        CoefficientLaw::Scaled { law, factor } => format!("{factor} x {}", law_name(law)),
+    }
+}
+
 impl ModelParameters for Fin {
     fn parameters(&self) -> Vec<Parameter> {
         let fin = &self.0;
-        let law = match &fin.law {
-            CoefficientLaw::FlatPlate { cn_max, cd0 } => format!("flat plate, C_N,max = {cn_max}, C_D0 = {cd0}"),
-            CoefficientLaw::ThinAirfoil { aspect_ratio, .. } => format!("thin airfoil, AR = {aspect_ratio}"),
-            CoefficientLaw::Labriform => "labriform (Deng's normal/tangential fit)".to_owned(),
-            CoefficientLaw::LabriformAsPrinted => "labriform as printed (paper 002, eq. 21)".to_owned(),
-            CoefficientLaw::Table(rows) => format!("table of {} rows", rows.len()),
-        };
+        let law = law_name(&fin.law);
         vec![
             Parameter::text("law", law),
             Parameter::number("strips", fin.strips.len() as f64, ""),

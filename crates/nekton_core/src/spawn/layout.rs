@@ -179,7 +179,7 @@ mod tests {
     use crate::spawn::spec::Mount;
     use nekton_gait::PdGains;
 
-    const SERVO: PdGains = PdGains { stiffness: 1.0, damping: 0.1, max_torque: 1.0, integral: 0.0 };
+    const SERVO: PdGains = PdGains::pd(1.0, 0.1, 1.0);
 
     fn joint(name: &str, parent: usize, child: usize, parent_x: f64, child_x: f64) -> JointSpec {
         JointSpec {

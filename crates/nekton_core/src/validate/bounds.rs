@@ -40,6 +40,13 @@ pub const MAX_COEFFICIENT: f64 = 1.0e3;
 /// light link leaves rapier's f32 joint-space matrix without the link's own inertia.
 pub const MAX_GAIN: f64 = 1.0e6;
 
+/// Fastest servo motor, rad/s (a no-load speed): about 100 000 rev/min, ten times a hobby
+/// servo's motor before its gearbox.
+pub const MAX_JOINT_SPEED: f64 = 1.0e4;
+
+/// Widest servo deadband, rad: a quarter turn (hobby servos have under a degree).
+pub const MAX_DEADBAND: f64 = std::f64::consts::FRAC_PI_2;
+
 /// Largest prescribed load, N or N m: 100 t at ten times the Earth's gravity.
 pub const MAX_LOAD: f64 = 1.0e7;
 
@@ -121,6 +128,14 @@ pub fn fin_law(law: &CoefficientLaw) -> Result<(), Problem> {
             coefficient(*cn_max)
         }
         CoefficientLaw::Labriform | CoefficientLaw::LabriformAsPrinted => Ok(()),
+        CoefficientLaw::Sided { front, back } => {
+            fin_law(front)?;
+            fin_law(back)
+        }
+        CoefficientLaw::Scaled { law, factor } => {
+            coefficient(*factor)?;
+            fin_law(law)
+        }
         CoefficientLaw::Table(rows) => {
             super::rules::count(rows.len(), 1, MAX_TABLE_ROWS, "table rows")?;
             rows.iter().try_for_each(|&(alpha, cl, cd)| {

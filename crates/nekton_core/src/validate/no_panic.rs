@@ -42,11 +42,25 @@ fn shape() -> impl Strategy<Value = Shape> {
     ]
 }
 
+/// A servo's no-load speed: mostly none (the generator keeps about as many valid specs as before
+/// the motor's limits came).
+fn motor() -> impl Strategy<Value = Option<f64>> {
+    proptest::option::weighted(0.1, number())
+}
+
+/// A servo's rotor inertia or deadband: mostly 0.
+fn motor_extra() -> impl Strategy<Value = f64> {
+    prop_oneof![20 => Just(0.0), 1 => number()]
+}
+
 fn link() -> impl Strategy<Value = LinkSpec> {
     (shape(), number(), vector(), number(), vector(), vector()).prop_map(
         |(shape, mass, inertia, volume, added, drag)| {
+            // A principal inertia plus its largest component keeps the triangle inequality (a
+            // random one mostly breaks it, and would leave few specs valid); the generator's
+            // non-finite and negative numbers still make invalid ones.
             LinkSpec::new("l", shape, mass)
-                .with_inertia(inertia)
+                .with_inertia(inertia + DVec3::splat(inertia.max_element()))
                 .with_volume(volume)
                 .with_added_mass(AddedMassMatrices::diagonal(added, added * 1e-3), "random")
                 .with_drag(vec![DragLaw::Quadratic(QuadraticDrag { linear: drag, angular: DVec3::ZERO })])
@@ -63,7 +77,7 @@ fn joint() -> impl Strategy<Value = (bool, JointSpec)> {
         0u8..4,
         vector(),
         vector(),
-        proptest::option::of((number(), number(), number())),
+        proptest::option::of((number(), number(), number(), motor(), motor_extra(), motor_extra())),
     )
         .prop_map(|(tree, parent, child, kind, axis, anchor, servo)| {
             (
@@ -80,11 +94,13 @@ fn joint() -> impl Strategy<Value = (bool, JointSpec)> {
                     },
                     parent_anchor: anchor * 0.1,
                     child_anchor: -anchor * 0.1,
-                    servo: servo.map(|(stiffness, damping, max_torque)| PdGains {
-                        stiffness,
-                        damping,
-                        max_torque,
-                        integral: 0.0,
+                    servo: servo.map(|(stiffness, damping, max_torque, no_load_speed, rotor_inertia, deadband)| {
+                        PdGains {
+                            no_load_speed,
+                            rotor_inertia,
+                            deadband,
+                            ..PdGains::pd(stiffness, damping, max_torque)
+                        }
                     }),
                 },
             )

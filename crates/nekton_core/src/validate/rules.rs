@@ -5,9 +5,9 @@
 
 use super::Problem;
 pub use super::bounds::{
-    MAX_ANGLE_DEG, MAX_COEFFICIENT, MAX_DENSITY, MAX_GAIN, MAX_GRAVITY, MAX_INERTIA, MAX_LOAD, MAX_MASS, MAX_PER_METRE,
-    MAX_SPEED, MAX_TABLE_ROWS, MAX_VISCOSITY, MAX_VOLUME, bounded, bounded_non_negative, bounded_non_negative_vector,
-    bounded_positive, bounded_vector, fin_law,
+    MAX_ANGLE_DEG, MAX_COEFFICIENT, MAX_DEADBAND, MAX_DENSITY, MAX_GAIN, MAX_GRAVITY, MAX_INERTIA, MAX_JOINT_SPEED,
+    MAX_LOAD, MAX_MASS, MAX_PER_METRE, MAX_SPEED, MAX_TABLE_ROWS, MAX_VISCOSITY, MAX_VOLUME, bounded,
+    bounded_non_negative, bounded_non_negative_vector, bounded_positive, bounded_vector, fin_law,
 };
 use glam::DVec3;
 use nekton_gait::{BodyWave, PdGains};
@@ -283,15 +283,23 @@ pub fn axis(v: DVec3) -> Result<DVec3, Problem> {
 }
 
 /// Servo gains: stiffness, damping and integral gain >= 0, a positive torque limit, each at most
-/// [`MAX_GAIN`]. The error names the field.
+/// [`MAX_GAIN`]; a no-load speed (if any) above 0 and at most [`MAX_JOINT_SPEED`]; a rotor
+/// inertia from 0 to [`MAX_INERTIA`]; a deadband from 0 to [`MAX_DEADBAND`]. The error names the
+/// field.
 ///
 /// # Errors
-/// The field (`stiffness`, `damping`, `max_torque`, `integral`) and its problem.
+/// The field (`stiffness`, `damping`, `max_torque`, `integral`, `no_load_speed`,
+/// `rotor_inertia`, `deadband`) and its problem.
 pub fn servo(gains: &PdGains) -> Result<(), (&'static str, Problem)> {
     bounded_non_negative(gains.stiffness, MAX_GAIN, "N m/rad").map_err(|p| ("stiffness", p))?;
     bounded_non_negative(gains.damping, MAX_GAIN, "N m s/rad").map_err(|p| ("damping", p))?;
     bounded_positive(gains.max_torque, MAX_GAIN, "N m").map_err(|p| ("max_torque", p))?;
     bounded_non_negative(gains.integral, MAX_GAIN, "N m/(rad s)").map_err(|p| ("integral", p))?;
+    if let Some(speed) = gains.no_load_speed {
+        bounded_positive(speed, MAX_JOINT_SPEED, "rad/s").map_err(|p| ("no_load_speed", p))?;
+    }
+    bounded_non_negative(gains.rotor_inertia, MAX_INERTIA, "kg m^2").map_err(|p| ("rotor_inertia", p))?;
+    bounded_non_negative(gains.deadband, MAX_DEADBAND, "rad").map_err(|p| ("deadband", p))?;
     Ok(())
 }
 

@@ -551,7 +551,7 @@ mod tests {
     fn a_servo_needs_a_joint_that_can_take_one() {
         let mut spec = chain();
         spec.joints[0].kind = JointKind::Spherical;
-        spec.joints[0].servo = Some(PdGains { stiffness: 1.0, damping: 0.1, max_torque: 1.0, integral: 0.0 });
+        spec.joints[0].servo = Some(PdGains::pd(1.0, 0.1, 1.0));
         assert_eq!(
             errors(&spec),
             [(joint(0, "j1"), "servo".to_owned(), Problem::ServoNeedsRevolute { kind: "spherical" })]

@@ -91,6 +91,21 @@ pub enum LawSpec {
         /// Rows.
         rows: Vec<(f64, f64, f64)>,
     },
+    /// `Sided(front: LAW, back: LAW)`: one law where the water meets the face the fin's `normal`
+    /// points out of, another where it meets the other face (a cupped fin).
+    Sided {
+        /// Where the water meets the front face.
+        front: Box<LawSpec>,
+        /// Where it meets the back face.
+        back: Box<LawSpec>,
+    },
+    /// `Scaled(law: LAW, factor: ..)`: a law's lift and drag coefficients times `factor`.
+    Scaled {
+        /// The law.
+        law: Box<LawSpec>,
+        /// The factor, at least 0.
+        factor: f64,
+    },
 }
 
 fn oswald() -> f64 {
@@ -100,7 +115,7 @@ fn oswald() -> f64 {
 /// The blade-element fin of a link, checked: a positive finite outline with an area, unit span
 /// and normal axes at right angles, at least one strip, a table increasing in angle.
 pub fn build_fin(spec: &FinSpec, c: &Checker<'_>) -> Result<nekton_hydro::fin::BladeFin, SceneError> {
-    use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
+    use nekton_hydro::fin::{BladeFin, Planform};
     let planform = match &spec.planform {
         PlanformSpec::Rectangle { span, chord } => {
             Planform::Rectangle { span: c.positive("fin", *span)?, chord: c.positive("fin", *chord)? }
@@ -128,7 +143,14 @@ pub fn build_fin(spec: &FinSpec, c: &Checker<'_>) -> Result<nekton_hydro::fin::B
     if span_axis.dot(normal).abs() > 1e-6 {
         return Err(c.error("fin", "expected the fin's normal at right angles to its span axis"));
     }
-    let law = match &spec.law {
+    let law = build_law(&spec.law, c)?;
+    Ok(BladeFin::new(&planform, c.finite_vec("fin", spec.root)?, span_axis, normal, law, spec.strips))
+}
+
+/// A fin's coefficient law, checked (errors at the field `fin`).
+fn build_law(spec: &LawSpec, c: &Checker<'_>) -> Result<nekton_hydro::fin::CoefficientLaw, SceneError> {
+    use nekton_hydro::fin::CoefficientLaw;
+    Ok(match spec {
         LawSpec::FlatPlate { cn_max, cd0 } => {
             CoefficientLaw::FlatPlate { cn_max: c.positive("fin", *cn_max)?, cd0: c.non_negative("fin", *cd0)? }
         }
@@ -150,6 +172,11 @@ pub fn build_fin(spec: &FinSpec, c: &Checker<'_>) -> Result<nekton_hydro::fin::B
             }
             CoefficientLaw::Table(rows.iter().map(|r| (r.0.to_radians(), r.1, r.2)).collect())
         }
-    };
-    Ok(BladeFin::new(&planform, c.finite_vec("fin", spec.root)?, span_axis, normal, law, spec.strips))
+        LawSpec::Sided { front, back } => {
+            CoefficientLaw::Sided { front: Box::new(build_law(front, c)?), back: Box::new(build_law(back, c)?) }
+        }
+        LawSpec::Scaled { law, factor } => {
+            CoefficientLaw::Scaled { law: Box::new(build_law(law, c)?), factor: c.non_negative("fin", *factor)? }
+        }
+    })
 }

@@ -43,17 +43,20 @@ pub(crate) fn c1_b1_b2(registry: &Registry) -> Result<Vec<Check>, ValidateError>
 /// C3 with B3: paper 002's rower at R_F = 3 and at R_F = 1.
 pub(crate) fn c3_b3(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     // C3 (paper 002, Table III, experiment): 0.0735 m/s at R_F = 3; +-40 %. B3: |U(R_F = 1)| <
-    // 0.2 U(R_F = 3).
+    // 0.2 U(R_F = 3) for a fin the same both ways (its cup off): a symmetric stroke of a symmetric
+    // fin undoes itself. (A cupped fin rows forward at R_F = 1 too, as a cup anemometer turns.)
     let path = "scenes/p002_labriform_rower.ron";
     let fast = summary(registry, path, &[("robots[rower].gait.ratio", "3.0".to_owned())])?;
-    let even = summary(registry, path, &[("robots[rower].gait.ratio", "1.0".to_owned())])?;
+    let flat = ("robots[rower].params.fin.cupped", "(power: 1.0, recovery: 1.0)".to_owned());
+    let flat_fast = summary(registry, path, &[("robots[rower].gait.ratio", "3.0".to_owned()), flat.clone()])?;
+    let flat_even = summary(registry, path, &[("robots[rower].gait.ratio", "1.0".to_owned()), flat])?;
     Ok(vec![
         Check::new("C3", "U at R_F = 3, m/s", 0.0735, fast.forward_speed, Band::Relative(0.4)),
         Check::new(
             "B3",
-            "|U(R_F = 1)| / U(R_F = 3)",
+            "|U(R_F = 1)| / U(R_F = 3), fin without its cup",
             0.2,
-            (even.forward_speed / fast.forward_speed).abs(),
+            (flat_even.forward_speed / flat_fast.forward_speed).abs(),
             Band::Below,
         ),
     ])

@@ -20,9 +20,10 @@ pub(super) fn reach(link: &MultibodyLink, n: usize) -> usize {
     (link.assembly_id() + link.joint().ndofs()).min(n)
 }
 
-/// rapier's matrix `M~ = sum_i (m_i J_v,i^T J_v,i + J_w,i^T I_w,i J_w,i) + dt D + dt^2 K` of a
-/// multibody at its current pose: the links' masses and inertias through their Jacobians, and the
-/// implicit damping and joint-spring stiffness of servos and carriages on their diagonal entries.
+/// rapier's matrix `M~ = sum_i (m_i J_v,i^T J_v,i + J_w,i^T I_w,i J_w,i) + dt D + J_r + dt^2 K` of
+/// a multibody at its current pose: the links' masses and inertias through their Jacobians, and
+/// the implicit damping, rotor inertia (armature) and joint-spring stiffness of servos and
+/// carriages on their diagonal entries.
 pub(super) fn assemble_mass(mb: &Multibody, bodies: &RigidBodySet, dt: f64, out: &mut DMatrix<f64>) {
     let n = mb.ndofs();
     out.fill(0.0);
@@ -48,7 +49,7 @@ pub(super) fn assemble_mass(mb: &Multibody, bodies: &RigidBodySet, dt: f64, out:
         }
     }
     for i in 0..n {
-        out[(i, i)] += dt * f64::from(mb.damping()[i]);
+        out[(i, i)] += dt * f64::from(mb.damping()[i]) + f64::from(mb.armature()[i]);
     }
     // Each joint's free axes in rapier's order (linear, then angular), as its degrees of freedom.
     for id in 0..mb.num_links() {
