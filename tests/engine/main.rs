@@ -16,6 +16,7 @@ mod fin_rotation;
 mod fuzz;
 mod geometry;
 mod ideal_fluid;
+mod initial_velocity;
 mod limits;
 mod metrics;
 mod mixed_pool;

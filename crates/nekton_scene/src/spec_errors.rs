@@ -49,7 +49,7 @@ pub(crate) fn locate(error: &SpecError, robot: &RobotSource<'_>, body: &RobotBod
         SpecPlace::Link { index, name } => entry_or_params(&body.link_sources, *index, "links", name),
         SpecPlace::Joint { index, name } => entry_or_params(&body.joint_sources, *index, "joints", name),
         SpecPlace::Robot => match error.field.as_str() {
-            "position" | "rotation" => on_robot("pose", format!("pose.{}", error.field)),
+            "position" | "rotation" | "velocity" => on_robot("pose", format!("pose.{}", error.field)),
             "links" => on_robot("params", "params".to_owned()),
             other => on_robot(other, other.to_owned()),
         },

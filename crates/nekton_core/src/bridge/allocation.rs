@@ -82,6 +82,7 @@ fn free(name: &str, x: f64, links: Vec<LinkSpec>, joints: Vec<JointSpec>) -> Rob
         morphology: "chain".to_owned(),
         position: DVec3::new(x, 0.0, 1.0),
         rotation: DQuat::IDENTITY,
+        velocity: DVec3::ZERO,
         mount: Mount::Free,
         links,
         joints,

@@ -201,6 +201,7 @@ mod tests {
             morphology: "test".to_owned(),
             position: DVec3::new(0.0, 0.0, 0.5),
             rotation: DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2),
+            velocity: DVec3::ZERO,
             mount: Mount::Free,
             links: vec![
                 LinkSpec::new("head", Shape::Sphere { radius: 0.02 }, 0.03),

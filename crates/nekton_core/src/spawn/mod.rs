@@ -168,6 +168,9 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     if let Some(towing) = &towing {
         start_on_the_rig(world, towing, &links, &spec);
     }
+    if spec.velocity != DVec3::ZERO {
+        start_moving(world, spec.velocity, &links);
+    }
     let motion = Motion { prescribed, towing };
     finish_robot(world, spec, RobotEntities { robot, links, joints }, &poses, motion, spawn_order);
     Ok(robot)
@@ -371,8 +374,23 @@ fn start_on_the_rig(world: &mut World, towing: &crate::towing::Towing, links: &[
         }
     }
     world.resource_mut::<PhysicsBridge>().set_joint_motion(&motion);
+    read_back_link_states(world, links);
+}
+
+/// A free robot starts moving with `velocity` (world frame) at t = 0: its root's free joint gets
+/// that velocity and every other joint none, so that every link moves with it; every link's state
+/// is then read back from rapier.
+fn start_moving(world: &mut World, velocity: DVec3, links: &[Entity]) {
+    let root = world.get::<LinkBody>(links[0]).expect("just spawned").0;
+    let rates = vec![velocity.x, velocity.y, velocity.z, 0.0, 0.0, 0.0];
+    world.resource_mut::<PhysicsBridge>().set_joint_motion(&[(root, vec![0.0; 6], rates)]);
+    read_back_link_states(world, links);
+}
+
+/// Every link's [`LinkState`] as rapier holds it.
+fn read_back_link_states(world: &mut World, links: &[Entity]) {
     for &link in links {
-        let handle = body(world, link);
+        let handle = world.get::<LinkBody>(link).expect("just spawned").0;
         let Some((position, rotation, v, w)) = world.resource::<PhysicsBridge>().link_state(handle) else { continue };
         if let Some(mut state) = world.get_mut::<LinkState>(link) {
             *state = LinkState { position, rotation, linear_velocity: v, angular_velocity: w, ..LinkState::default() };

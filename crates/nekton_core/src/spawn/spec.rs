@@ -268,6 +268,9 @@ pub struct RobotSpec {
     pub position: DVec3,
     /// World orientation of the root link.
     pub rotation: DQuat,
+    /// Initial velocity of the whole robot, world frame, m/s: every link starts moving with it
+    /// (a free robot only; zero otherwise).
+    pub velocity: DVec3,
     /// How the root is held.
     pub mount: Mount,
     /// Links; link 0 is the root.

@@ -186,6 +186,8 @@ pub enum Problem {
         /// The mount.
         mount: &'static str,
     },
+    /// An initial velocity on a robot that is not free (its mount holds its root).
+    VelocityOnAMount,
     /// A link that a gait deploys or retracts without its retracted added mass.
     NoRetractedAddedMass {
         /// The link.
@@ -329,6 +331,9 @@ impl fmt::Display for Problem {
                  up axis (0, 0, 1) or (0, 0, -1); this one {lacks}"
             ),
             Problem::NoEffect { because } => write!(f, "has no effect: {because}"),
+            Problem::VelocityOnAMount => {
+                write!(f, "an initial velocity needs a free robot (`mount: Free`): this robot's mount holds its root")
+            }
             Problem::GaitWithMotion { mount } => write!(
                 f,
                 "the {mount} moves this robot's joints, so a gait would have no effect: remove the gait (or the mount's wave)"

@@ -138,6 +138,7 @@ fn robot() -> impl Strategy<Value = RobotSpec> {
                 morphology: "random".to_owned(),
                 position,
                 rotation: DQuat::IDENTITY,
+                velocity: DVec3::ZERO,
                 mount: match mount {
                     0 => Mount::Free,
                     1 => Mount::Fixed,

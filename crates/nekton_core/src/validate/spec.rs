@@ -134,6 +134,10 @@ impl RobotSpec {
             report.check(&place, "links", rules::count(self.expanded_links(), 1, rules::MAX_LINKS, "links"));
         }
         report.check(&place, "position", rules::coordinate(self.position));
+        report.check(&place, "velocity", rules::bounded_vector(self.velocity, rules::MAX_SPEED, "m/s"));
+        if self.velocity != DVec3::ZERO && !matches!(self.mount, Mount::Free) {
+            report.add(&place, "velocity", Problem::VelocityOnAMount);
+        }
         let q = self.rotation;
         if !(q.is_finite() && (q.length() - 1.0).abs() < 1e-9) {
             report.add(&place, "rotation", Problem::NotUnitRotation);
@@ -480,6 +484,7 @@ mod tests {
             morphology: "test".to_owned(),
             position: DVec3::new(0.0, 0.0, 0.5),
             rotation: DQuat::IDENTITY,
+            velocity: DVec3::ZERO,
             mount: Mount::Free,
             links: vec![link("a"), link("b"), link("c")],
             joints: vec![hinge("j1", 0, 1), hinge("j2", 1, 2)],

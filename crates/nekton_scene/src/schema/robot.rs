@@ -58,7 +58,7 @@ pub(super) fn read(
     let mut body = morphology.build(entry.params, &ctx)?;
     apply_overrides(&mut body, &entry.overrides, &c, scene.water.density)?;
     attach_models(&mut body, &entry.attach, &c, scene)?;
-    let (position, rotation) = entry.pose.check(&c)?;
+    let pose = entry.pose.check(&c)?;
     let (gait, deployment) = match entry.gait {
         Some(raw_gait) => read_gait(raw_gait, &body, &c, scene)?,
         None => (None, None),
@@ -66,8 +66,9 @@ pub(super) fn read(
     let spec = RobotSpec {
         name: entry.name.clone(),
         morphology: entry.morphology.clone(),
-        position,
-        rotation,
+        position: pose.position,
+        rotation: pose.rotation,
+        velocity: pose.velocity,
         mount: read_mount(entry.mount, &c)?,
         links: body.links.clone(),
         joints: body.joints.clone(),

@@ -23,16 +23,33 @@ pub struct PoseSpec {
     /// Roll about x, degrees.
     #[serde(default)]
     pub roll_deg: f64,
+    /// Initial velocity in the robot's own frame as posed (forward, left, up of its root), m/s:
+    /// every link starts moving with it (a free robot only).
+    #[serde(default)]
+    pub velocity: Vec3Spec,
+}
+
+/// A pose as checked: position, orientation and initial velocity (world frame).
+pub struct Pose {
+    /// Position, m.
+    pub position: DVec3,
+    /// Orientation.
+    pub rotation: DQuat,
+    /// Initial velocity, world frame, m/s.
+    pub velocity: DVec3,
 }
 
 impl PoseSpec {
-    /// The position and the orientation from finite angles (the position is the validator's).
-    pub fn check(&self, c: &Checker<'_>) -> Result<(DVec3, DQuat), SceneError> {
+    /// The position and the orientation from finite angles, and the velocity turned into the
+    /// world (the position's and the velocity's bounds are the validator's).
+    pub fn check(&self, c: &Checker<'_>) -> Result<Pose, SceneError> {
         let position = vec3(self.position);
         let yaw = c.finite("pose.yaw_deg", self.yaw_deg)?.to_radians();
         let pitch = c.finite("pose.pitch_deg", self.pitch_deg)?.to_radians();
         let roll = c.finite("pose.roll_deg", self.roll_deg)?.to_radians();
-        Ok((position, DQuat::from_rotation_z(yaw) * DQuat::from_rotation_y(pitch) * DQuat::from_rotation_x(roll)))
+        let rotation = DQuat::from_rotation_z(yaw) * DQuat::from_rotation_y(pitch) * DQuat::from_rotation_x(roll);
+        let velocity = rotation * c.finite_vec("pose.velocity", self.velocity)?;
+        Ok(Pose { position, rotation, velocity })
     }
 }
 
