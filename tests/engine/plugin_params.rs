@@ -47,10 +47,16 @@ fn the_sea_lions_parameters_are_checked_at_their_field() {
         ),
         ("added_mass: 0.725", "added_mass: NaN", "hind_flipper.added_mass", "got NaN"),
         (
-            "cd: (0.2, 0.6, 0.6),\n",
-            "cd: (-0.2, 0.6, 0.6),\n",
+            "cd: (0.2, 0.0, 0.0),\n",
+            "cd: (-0.2, 0.0, 0.0),\n",
             "main_body.cd",
-            "expected three numbers >= 0, got (-0.2, 0.6, 0.6)",
+            "expected three numbers >= 0, got (-0.2, 0, 0)",
+        ),
+        (
+            "cd_y: 0.5232, area_y: 0.024875",
+            "cd_y: -0.5232, area_y: 0.024875",
+            "main_body.strips[0].cd_y",
+            "got -0.5232",
         ),
         ("buoyancy_offset: 0.002", "buoyancy_offset: inf", "buoyancy_offset", "expected a finite number, got inf"),
     ] {
@@ -60,7 +66,7 @@ fn the_sea_lions_parameters_are_checked_at_their_field() {
     }
     // The passive hinge's gains of a segmented flipper (the flow-tank rig).
     let (field, message) =
-        broken_scene("tests/scenes/sealion_flow_tank.ron", "hinge_stiffness: 1e-5", "hinge_stiffness: NaN");
+        broken_scene("tests/scenes/sealion_flow_tank.ron", "hinge_stiffness: 5.73e-4", "hinge_stiffness: NaN");
     assert_eq!(field, "robots[rig].params.foreflipper.segmented.hinge_stiffness");
     assert!(message.contains("got NaN"), "{message}");
 }

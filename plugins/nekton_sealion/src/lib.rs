@@ -1,9 +1,20 @@
 //! The `sealion` morphology: SEAMOUR, the bio-robotic California sea lion of paper 004.
 //!
 //! The tree (paper 004, its Fig. 3): a main body (the root, free); a head and a pelvis, each on a
-//! two-degree-of-freedom neck (yaw, then pitch); two foreflippers, each on three revolutes (yaw,
-//! then pitch, then roll: the SNAME order, `Rz Ry Rx`), optionally in two segments joined by a
-//! passive hinge; two hind flippers on the pelvis, each on two revolutes (yaw, then roll). The
+//! two-degree-of-freedom neck (yaw, then pitch); two foreflippers, each on three revolutes,
+//! optionally in two segments joined by a passive hinge; two hind flippers on the pelvis, each on
+//! two revolutes (yaw, then roll).
+//!
+//! The foreflippers follow the group's public Simscape model (github.com/ad892-Drexel/SEAMOUR,
+//! `SEAMOUR_Sim.slx`: its body frame is ours, x forward, y left, z up). At every joint's zero a
+//! foreflipper is a vertical plate lying along the flank and pointing aft: its span along -x, its
+//! face normal along +-y (outward here), its chord vertical, the adducted pose at the end of a
+//! stroke (streamlined). From the body out its revolutes are `pitch` about the body's +x (the
+//! model's MOTOR 2 joint), `yaw` about -z (MOTOR 3), and `roll` about the flipper's own span, -x at
+//! zero (the flipper's joint: feathering). Both sides' axes point the same way in the body, so a
+//! mirrored stroke drives the right flipper with the opposite signs: the model's
+//! `Test_Sealion_Gaits.m` sends the left one (-pitch, +yaw, -roll) of its tables and the right one
+//! (+pitch, -yaw, +roll). A segmented flipper's passive hinge turns about the chord (-z at zero). The
 //! revolutes of one multi-axis joint are chained through small intermediate links (a thousandth of
 //! the next link's mass), since rapier's multibody takes no joint with exactly two free angular
 //! degrees of freedom. Every link is neutrally buoyant with its centre of buoyancy `buoyancy_offset`
@@ -19,7 +30,7 @@
 use glam::DVec3;
 use nekton_core::gait::PdGains;
 use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec, rules};
-use nekton_hydro::drag::QuadraticDrag;
+use nekton_hydro::drag::{DragStrip, QuadraticDrag};
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
 use nekton_hydro::{AddedMassMatrices, Shape, added_mass};
 use nekton_scene::{
@@ -61,7 +72,7 @@ struct Params {
     buoyancy_offset: f64,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+#[derive(Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 struct Segment {
     semi_axes: V3,
@@ -69,6 +80,23 @@ struct Segment {
     cd: V3,
     #[serde(default)]
     added_mass: Option<V3>,
+    #[serde(default)]
+    strips: Vec<SideStrip>,
+}
+
+/// A strip of a segment for its sway and heave drag (paper 004, section 2.4: the model cut into
+/// eight segments, each pushed back at its centre in y and z by `1/2 rho C_D A v |v|`).
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+struct SideStrip {
+    /// Centre along the segment's x, m.
+    x: f64,
+    /// Sway drag coefficient and its area, m^2.
+    cd_y: f64,
+    area_y: f64,
+    /// Heave drag coefficient and its area, m^2.
+    cd_z: f64,
+    area_z: f64,
 }
 
 #[derive(Deserialize, Clone, Copy)]
@@ -97,6 +125,18 @@ struct Segmented {
 
 fn v(t: V3) -> DVec3 {
     DVec3::new(t.0, t.1, t.2)
+}
+
+/// The body axis a unit axis vector lies along.
+fn axis_of(d: DVec3) -> added_mass::Axis {
+    let a = d.abs();
+    if a.x >= a.y && a.x >= a.z {
+        added_mass::Axis::X
+    } else if a.y >= a.z {
+        added_mass::Axis::Y
+    } else {
+        added_mass::Axis::Z
+    }
 }
 
 struct Builder {
@@ -194,7 +234,15 @@ impl Builder {
             None => (added_mass::ellipsoid(self.rho, shape.enclosing_ellipsoid()), basis_when_auto),
         };
         let drag = QuadraticDrag::from_coefficients(self.rho, v(s.cd), shape.projected_areas());
-        self.link(name, shape, s.mass, (added, basis), (vec![DragLaw::Quadratic(drag)], None))
+        let mut laws = vec![DragLaw::Quadratic(drag)];
+        if !s.strips.is_empty() {
+            let strip = |t: &SideStrip| DragStrip {
+                centre: DVec3::new(t.x, 0.0, 0.0),
+                coefficients: 0.5 * self.rho * DVec3::new(0.0, t.cd_y * t.area_y, t.cd_z * t.area_z),
+            };
+            laws.push(DragLaw::Strips(s.strips.iter().map(strip).collect()));
+        }
+        self.link(name, shape, s.mass, (added, basis), (laws, None))
     }
 
     /// A flat flipper plate extending from its root along `span_axis`, normal `normal`.
@@ -211,7 +259,19 @@ impl Builder {
         let half = span_axis.abs() * 0.5 * length + chord_axis.abs() * 0.5 * f.chord + normal.abs() * 0.5 * f.thickness;
         let shape = Shape::Box { half_extents: half };
         let root = -span_axis * 0.5 * length;
-        let added = AddedMassMatrices::diagonal(normal.abs() * f.added_mass * length / f.length, DVec3::ZERO);
+        // Strip theory's plate (translation and rotation, docs/physics.md 2.5) scaled so that its
+        // normal added mass is the table's share of this length: the rotational terms keep their
+        // ratio to it (about the chord, m_a L^2 / 12 for a long plate).
+        let plate = added_mass::flat_plate_oriented(
+            self.rho,
+            f.chord,
+            length,
+            added_mass::PlateFactors::rectangle(length / f.chord),
+            axis_of(normal),
+            axis_of(span_axis),
+        )
+        .expect("a plate's normal and span are different axes");
+        let added = plate.scaled(f.added_mass * length / f.length / plate.translational.dot(normal.abs()));
         let fin = BladeFin::new(
             &Planform::Rectangle { span: length, chord: f.chord },
             root,
@@ -224,7 +284,7 @@ impl Builder {
             name,
             shape,
             mass,
-            (added, "flat plate (paper 004, Table 1), in proportion to length"),
+            (added, "flat plate (paper 004, Table 1), in proportion to length; rotation by strip theory scaled to it"),
             (Vec::new(), Some(fin)),
         );
         (index, root)
@@ -253,6 +313,15 @@ impl Morphology for Sealion {
             errors.take(c.rule(&format!("{key}.cd"), rules::non_negative_vector(v(s.cd))));
             if let Some(added) = s.added_mass {
                 errors.take(c.rule(&format!("{key}.added_mass"), rules::non_negative_vector(v(added))));
+            }
+            errors.take(
+                c.rule(&format!("{key}.strips"), rules::count(s.strips.len(), 0, rules::MAX_TABLE_ROWS, "strips")),
+            );
+            for (i, t) in s.strips.iter().enumerate() {
+                errors.take(c.rule(&format!("{key}.strips[{i}].x"), rules::coordinate(DVec3::new(t.x, 0.0, 0.0))));
+                for (field, value) in [("cd_y", t.cd_y), ("area_y", t.area_y), ("cd_z", t.cd_z), ("area_z", t.area_z)] {
+                    errors.take(c.non_negative(&format!("{key}.strips[{i}].{field}"), value));
+                }
             }
         }
         for (key, f) in [("foreflipper", &p.foreflipper), ("hind_flipper", &p.hind_flipper)] {
@@ -308,22 +377,23 @@ impl Morphology for Sealion {
 
         for (side, sign) in [("left", 1.0), ("right", -1.0)] {
             let f = p.foreflipper;
-            let span_axis = DVec3::new(0.0, sign, 0.0);
+            // The Simscape model's zero pose: pointing aft, its face outward (see the module doc).
+            let (span_axis, normal) = (DVec3::NEG_X, DVec3::new(0.0, sign, 0.0));
             let mount = DVec3::new(f.mount.0, sign * f.mount.1.abs(), f.mount.2);
             let names = [
-                (format!("fore_{side}_yaw"), DVec3::Z),
-                (format!("fore_{side}_pitch"), DVec3::Y),
-                (format!("fore_{side}_roll"), DVec3::X),
+                (format!("fore_{side}_pitch"), DVec3::X),
+                (format!("fore_{side}_yaw"), DVec3::NEG_Z),
+                (format!("fore_{side}_roll"), DVec3::NEG_X),
             ];
             let named: Vec<(&str, DVec3)> = names.iter().map(|(n, a)| (n.as_str(), *a)).collect();
             match f.segmented {
                 None => {
-                    let (plate, root) = b.plate(&format!("fore_{side}"), &f, f.length, f.mass, span_axis, DVec3::Z);
+                    let (plate, root) = b.plate(&format!("fore_{side}"), &f, f.length, f.mass, span_axis, normal);
                     b.chain(&named, body, mount, plate, root, fs);
                 }
                 Some(s) => {
                     let (upper, root) =
-                        b.plate(&format!("fore_{side}_upper"), &f, s.upper_length, s.upper_mass, span_axis, DVec3::Z);
+                        b.plate(&format!("fore_{side}_upper"), &f, s.upper_length, s.upper_mass, span_axis, normal);
                     b.chain(&named, body, mount, upper, root, fs);
                     let lower_length = f.length - s.upper_length;
                     let (lower, lower_root) = b.plate(
@@ -332,11 +402,11 @@ impl Morphology for Sealion {
                         lower_length,
                         f.mass - s.upper_mass,
                         span_axis,
-                        DVec3::Z,
+                        normal,
                     );
-                    // The passive hinge: a spring-damper about the chord (x) with no track driving it.
+                    // The passive hinge: a spring-damper about the chord (-z) with no track driving it.
                     let hinge = PdGains::pd(s.hinge_stiffness, s.hinge_damping, 1e3);
-                    b.joint(&format!("fore_{side}_hinge"), upper, lower, DVec3::X, (-root, lower_root), hinge);
+                    b.joint(&format!("fore_{side}_hinge"), upper, lower, DVec3::NEG_Z, (-root, lower_root), hinge);
                 }
             }
             let h = p.hind_flipper;

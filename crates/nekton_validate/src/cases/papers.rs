@@ -121,10 +121,15 @@ pub(crate) fn c4_c5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     }
     let surge: f64 = cycles.iter().map(|c| c.surge).sum();
     checks.push(Check::new("C5", "surge after three cycles, m", 1.79, surge, Band::Printed(0.2)));
+    // Mirror symmetry keeps the body's left axis where it was and its path in the x-z plane. (Its
+    // heading's yaw is no measure once the body pitches past 90 deg, as the uncalibrated robot does
+    // in its third cycle.)
+    let body = engine.link_state("seamour", "main_body").ok_or_else(|| missing("SEAMOUR's main body"))?;
+    let left = body.rotation.as_dquat() * glam::DVec3::Y;
     checks.push(Check::holds(
         "C4",
-        "a mirror-symmetric stroke keeps its heading (yaw within 1 deg)",
-        cycles.iter().all(|c| c.final_yaw_deg.abs() < 1.0),
+        "a mirror-symmetric stroke keeps the body's left axis (within 1 deg) and its path in the x-z plane (within 1 mm)",
+        left.angle_between(glam::DVec3::Y).to_degrees() < 1.0 && body.position.y.abs() < 1e-3,
     ));
     Ok(checks)
 }
