@@ -1,0 +1,28 @@
+//! Calibration maths for Nekton, pure (no ECS, no rapier): fitting a scene's unknown coefficients
+//! to a measured trajectory is minimising a trajectory error over a box of values.
+//!
+//! - [`Bounds`]: the box `lo <= x <= hi` each fitted value lives in; the minimisers work in the
+//!   unit cube and map into it, folding a step that leaves it back in (so every value an
+//!   objective sees is within its bounds).
+//! - [`minimise`]: CMA-ES (Hansen's covariance matrix adaptation, with IPOP restarts: each restart
+//!   doubles the population; Auger and Hansen 2005) through the `cmaes` crate, or Nelder-Mead
+//!   through `argmin`; seeded, so that the same seed gives the same fit bit for bit, with the
+//!   population evaluated on all cores (CMA-ES) without changing a bit.
+//! - [`dtw`]: dynamic time warping between two multi-column series with a Sakoe-Chiba window, the
+//!   error paper 004 fitted its model with.
+//! - [`rmse`]: the root-mean-square difference of two series sampled at the same instants.
+//!
+//! The objectives that run scenes, the command and the sea lion's fit come in later slices of
+//! issue 12; `docs/calibration.md` states the methods and their sources.
+
+mod bounds;
+mod dtw;
+mod error;
+mod minimise;
+mod rmse;
+
+pub use bounds::Bounds;
+pub use dtw::dtw;
+pub use error::CalibrateError;
+pub use minimise::{Fit, Method, Settings, minimise};
+pub use rmse::rmse;
