@@ -13,21 +13,30 @@ const NO_LOAD_SPEED: f64 = 6.98;
 const PAPER_PEAKS: [(f64, Option<f64>); 5] =
     [(1.0, None), (2.0, Some(0.038)), (3.0, Some(0.054)), (4.0, Some(0.042)), (5.0, Some(0.058))];
 
+/// The shipped rower with one value set by path, run through its whole duration; `each_step` sees
+/// the engine after every step.
+fn run_rower(path: &str, value: &str, mut each_step: impl FnMut(&nekton::core::Engine)) -> nekton::core::Engine {
+    let file = root().join("scenes/p002_labriform_rower.ron");
+    let sets = [Assignment { path: path.to_owned(), value: value.to_owned() }];
+    let scene = load_scene_with(&file.to_string_lossy(), &nekton::registry(), &sets).expect("the scene reads");
+    let mut engine = scene.build_engine().expect("builds");
+    while engine.time() < scene.duration - 1e-9 {
+        engine.step().unwrap_or_else(|e| panic!("{path} = {value}: {e}"));
+        each_step(&engine);
+    }
+    engine
+}
+
 #[test]
 fn the_rower_at_every_stroke_ratio_beside_the_paper_and_no_fin_faster_than_its_motor() {
-    let path = root().join("scenes/p002_labriform_rower.ron");
     println!("R_F   U m/s   peak m/s   paper's peak m/s   fastest fin rad/s");
     for (ratio, paper) in PAPER_PEAKS {
-        let sets = [Assignment { path: "robots[rower].gait.ratio".to_owned(), value: format!("{ratio:?}") }];
-        let scene = load_scene_with(&path.to_string_lossy(), &nekton::registry(), &sets).expect("the scene reads");
-        let mut engine = scene.build_engine().expect("builds");
         let mut fastest: f64 = 0.0;
-        while engine.time() < scene.duration - 1e-9 {
-            engine.step().unwrap_or_else(|e| panic!("R_F = {ratio}: {e}"));
+        let engine = run_rower("robots[rower].gait.ratio", &format!("{ratio:?}"), |e| {
             for joint in ["shoulder_left", "shoulder_right"] {
-                fastest = fastest.max(engine.joint_state("rower", joint).expect("a shoulder").rate.abs());
+                fastest = fastest.max(e.joint_state("rower", joint).expect("a shoulder").rate.abs());
             }
-        }
+        });
         let summary = &engine.summaries()[0];
         let cycles = &engine.cycles()[0].1;
         let peak = cycles.iter().map(|c| c.max_speed).fold(0.0, f64::max);
@@ -42,14 +51,7 @@ fn the_rower_at_every_stroke_ratio_beside_the_paper_and_no_fin_faster_than_its_m
 
 /// The rower's cycle-mean speed with its fins' cup set to `cupped` (RON text).
 fn speed_with_cup(cupped: &str) -> f64 {
-    let path = root().join("scenes/p002_labriform_rower.ron");
-    let sets = [Assignment { path: "robots[rower].params.fin.cupped".to_owned(), value: cupped.to_owned() }];
-    let scene = load_scene_with(&path.to_string_lossy(), &nekton::registry(), &sets).expect("the scene reads");
-    let mut engine = scene.build_engine().expect("builds");
-    while engine.time() < scene.duration - 1e-9 {
-        engine.step().unwrap_or_else(|e| panic!("{e}"));
-    }
-    engine.summaries()[0].forward_speed
+    run_rower("robots[rower].params.fin.cupped", cupped, |_| {}).summaries()[0].forward_speed
 }
 
 #[test]
@@ -62,26 +64,27 @@ fn the_cup_leads_with_its_concave_face_in_the_power_stroke() {
     assert!(forward > 0.0 && swapped < 0.0, "cup {forward}, swapped {swapped}");
 }
 
-#[test]
-fn a_cup_factor_that_is_negative_is_located() {
-    let text = rower_text().replace("cupped: (power: 1.214", "cupped: (power: -1.214");
+/// The error of the shipped rower with `from` replaced by `to`, checked to start at the line that
+/// holds `at`.
+fn located_error(from: &str, to: &str, at: &str) -> String {
+    let text = std::fs::read_to_string(root().join("scenes/p002_labriform_rower.ron")).expect("shipped");
+    let text = text.replace(from, to);
     let error = scene_text("rower.ron", &text).map(|_| ()).expect_err("rejected").to_string();
-    // Located at the plugin parameter's top field, `fin`, with the whole path in the message.
-    let line = text.lines().position(|l| l.contains("fin: (span")).expect("in the text") + 1;
+    let line = text.lines().position(|l| l.contains(at)).expect("in the text") + 1;
     assert!(error.starts_with(&format!("rower.ron:{line}:")), "{error}");
-    assert!(error.contains("robots[rower].params.fin.cupped.power"), "{error}");
+    error
 }
 
-fn rower_text() -> String {
-    std::fs::read_to_string(crate::support::root().join("scenes/p002_labriform_rower.ron")).expect("shipped")
+#[test]
+fn a_cup_factor_that_is_negative_is_located() {
+    // Located at the plugin parameter's top field, `fin`, with the whole path in the message.
+    let error = located_error("cupped: (power: 1.214", "cupped: (power: -1.214", "fin: (span");
+    assert!(error.contains("robots[rower].params.fin.cupped.power"), "{error}");
 }
 
 #[test]
 fn a_stroke_ratio_that_is_not_positive_is_located() {
-    let text = rower_text().replace("ratio: 3.0", "ratio: 0.0");
-    let error = scene_text("rower.ron", &text).map(|_| ()).expect_err("rejected").to_string();
-    let line = text.lines().position(|l| l.contains("ratio: 0.0")).expect("in the text") + 1;
-    assert!(error.starts_with(&format!("rower.ron:{line}:")), "{error}");
+    let error = located_error("ratio: 3.0", "ratio: 0.0", "ratio: 0.0");
     assert!(error.contains("robots[rower].gait.ratio") && error.contains("R_F > 0"), "{error}");
 }
 
