@@ -11,6 +11,8 @@
 //! - [`dtw`]: dynamic time warping between two multi-column series with a Sakoe-Chiba window, the
 //!   error paper 004 fitted its model with.
 //! - [`rmse`]: the root-mean-square difference of two series sampled at the same instants.
+//! - [`pareto_front`]: NSGA-II for two or more objectives, with `gamultiobj`'s Pareto fraction and
+//!   paper 004's settings as the defaults.
 //!
 //! The objectives that run scenes, the command and the sea lion's fit come in later slices of
 //! issue 12; `docs/calibration.md` states the methods and their sources.
@@ -19,10 +21,12 @@ mod bounds;
 mod dtw;
 mod error;
 mod minimise;
+mod nsga2;
 mod rmse;
 
 pub use bounds::Bounds;
 pub use dtw::dtw;
 pub use error::CalibrateError;
 pub use minimise::{Fit, Method, Settings, minimise};
+pub use nsga2::{GaSettings, Member, pareto_front};
 pub use rmse::rmse;
