@@ -115,17 +115,15 @@ fn fins_unfolding_in_ideal_fluid_keep_the_impulse_and_slow_the_body() {
         let v = |link| e.link_state("pair", link).expect("link").linear_velocity.as_dvec3();
         (v("a"), v("b"))
     };
-    steps(&mut e, 400);
-    let (p, _) = impulse_and_energy(&e, "pair");
-    assert_close("impulse before the fins deploy", p.y, 0.04, 1e-5);
-    let (a, b) = lateral(&e);
-    assert_close("front bar, fins folded", a.y, 0.1, 1e-5);
-    assert_close("rear bar, fins folded", b.y, 0.1, 1e-5);
-    steps(&mut e, 1600);
-    let (p, _) = impulse_and_energy(&e, "pair");
-    assert_close("impulse with the fins out", p.y, 0.04, 1e-5);
-    let (a, b) = lateral(&e);
-    assert_close("front bar, fins out", a.y, 0.05, 1e-5);
-    assert_close("rear bar, fins out", b.y, 0.05, 1e-5);
-    assert!(a.x.abs() < 1e-7 && b.x.abs() < 1e-7, "the pair moved along its bars: {a:?} {b:?}");
+    for (n, phase, speed) in [(400, "fins folded", 0.1), (1600, "fins out", 0.05)] {
+        steps(&mut e, n);
+        let (p, _) = impulse_and_energy(&e, "pair");
+        assert_close(&format!("impulse, {phase}"), p.y, 0.04, 1e-5);
+        let (a, b) = lateral(&e);
+        assert_close(&format!("front bar, {phase}"), a.y, speed, 1e-5);
+        assert_close(&format!("rear bar, {phase}"), b.y, speed, 1e-5);
+        if n == 1600 {
+            assert!(a.x.abs() < 1e-7 && b.x.abs() < 1e-7, "the pair moved along its bars: {a:?} {b:?}");
+        }
+    }
 }

@@ -148,9 +148,10 @@ pub(crate) fn write_back_joint_states(
         let start = state.angle;
         state.angle = mb_link.joint.coords()[REVOLUTE_AXIS] as f64;
         state.rate = multibody.joint_velocity(mb_link)[0] as f64;
-        if servo.is_some() {
+        let ImplicitServo { stiffness, rest, damping } = state.implicit;
+        // Nothing implicit (no servo, or one saturated without a no-load speed): nothing to add.
+        if servo.is_some() && (stiffness != 0.0 || damping != 0.0) {
             let integrated = start + clock.dt * state.rate;
-            let ImplicitServo { stiffness, rest, damping } = state.implicit;
             let implicit = stiffness * (rest - integrated) - damping * state.rate;
             state.torque += implicit;
             if let Some(axis) = world_axis(joint, &states) {
