@@ -11,6 +11,7 @@ mod bad_input;
 mod bounds;
 
 mod closed_form;
+mod computed_torque;
 mod convergence;
 mod fin_rotation;
 mod fuzz;

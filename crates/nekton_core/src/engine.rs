@@ -306,11 +306,22 @@ impl Engine {
     /// The state of one joint of one robot (`mount` for the hinge of a mounted robot).
     #[must_use]
     pub fn joint_state(&self, robot: &str, joint: &str) -> Option<JointState> {
+        let e = self.joint_entity(robot, joint)?;
+        Some(self.world.get::<JointState>(e).copied().unwrap_or_default())
+    }
+
+    /// What the gait and the controller ask of one joint of one robot for the step just taken: its
+    /// target angle and rate at the step's end and its feed-forward torque (computed torque's).
+    #[must_use]
+    pub fn joint_target(&self, robot: &str, joint: &str) -> Option<JointTarget> {
+        let e = self.joint_entity(robot, joint)?;
+        Some(self.world.get::<JointTarget>(e).copied().unwrap_or_default())
+    }
+
+    /// The entity of one joint of one robot, by name.
+    fn joint_entity(&self, robot: &str, joint: &str) -> Option<Entity> {
         let robot = self.find_robot(robot)?;
-        robot.joints.iter().find_map(|&e| {
-            let j = self.world.get::<Joint>(e)?;
-            (j.name == joint).then(|| self.world.get::<JointState>(e).copied().unwrap_or_default())
-        })
+        robot.joints.iter().copied().find(|&e| self.world.get::<Joint>(e).is_some_and(|j| j.name == joint))
     }
 
     /// The carriage of a towed robot (`mount: Towed`): its targets and the force it applied over

@@ -86,6 +86,7 @@ impl Extensions {
         ext.add_control_system(control::drive_gaits);
         ext.add_control_system(control::deploy_links);
         ext.add_control_system(crate::towing::drive_towing);
+        ext.add_control_system(crate::computed_torque::compute_feed_forward);
         ext.add_hydro_system(hydro::compute_weight);
         ext.add_hydro_system(hydro::compute_buoyancy);
         ext.add_hydro_system(hydro::compute_drag);

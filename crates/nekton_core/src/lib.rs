@@ -7,6 +7,7 @@
 
 mod bridge;
 mod components;
+mod computed_torque;
 mod control;
 mod engine;
 mod error;
@@ -23,6 +24,7 @@ mod water;
 
 pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec, RobotContacts};
 pub use components::{ImplicitServo, Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
+pub use computed_torque::ComputedTorque;
 pub use control::{Deployable, Deployment, Gait, GaitLaw, Retractable, RobotGait, Track};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, ModelReport, RobotReport};
 pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
@@ -35,7 +37,7 @@ pub use forces::{
 pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSummary};
 pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;
-pub use spawn::{DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use spawn::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
 pub use towing::{Carriage, CarriageGains, Towing, WaveJoint};
 pub use validate::{Problem, SpecError, SpecPlace, rules};
 pub use water::{SimClock, Water};

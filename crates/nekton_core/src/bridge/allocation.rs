@@ -19,7 +19,8 @@ const RHO: f64 = 1000.0;
 
 /// A servoed chain of four ellipsoids (each with its own anisotropic added mass, drag and
 /// buoyancy) whose last link carries a deploying fin (a trailing edge and tapered strips, blending
-/// from its folded added mass), on a gait that switches from an undulation to a weighted one.
+/// from its folded added mass), on a gait that switches from an undulation to a weighted one,
+/// its servos under computed torque.
 fn chain(name: &str, x: f64) -> RobotSpec {
     let half = [0.06, 0.04, 0.035, 0.025];
     let links = half
@@ -70,6 +71,7 @@ fn chain(name: &str, x: f64) -> RobotSpec {
     };
     RobotSpec {
         gait: Some(gait),
+        control: crate::Control::ComputedTorque,
         deployment: Some(DeploymentSpec { deploy: vec![3], retract: Vec::new(), at: 0.2, blend: 0.4 }),
         ..free(name, x, links, joints)
     }
@@ -87,6 +89,7 @@ fn free(name: &str, x: f64, links: Vec<LinkSpec>, joints: Vec<JointSpec>) -> Rob
         links,
         joints,
         gait: None,
+        control: crate::Control::Pd,
         loads: Vec::new(),
         metrics: None,
         deployment: None,

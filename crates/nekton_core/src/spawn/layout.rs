@@ -210,6 +210,7 @@ mod tests {
             ],
             joints: vec![joint("j1", 0, 1, -0.1, 0.05), joint("j2", 1, 2, -0.05, 0.02)],
             gait: None,
+            control: crate::Control::Pd,
             loads: Vec::new(),
             metrics: None,
             deployment: None,

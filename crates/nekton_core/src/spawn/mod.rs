@@ -7,7 +7,7 @@ mod layout;
 mod rig;
 mod spec;
 
-pub use spec::{DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use spec::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
 
 use crate::bridge::{BodySpec, LinkBody, PhysicsBridge, PoolSpec};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
@@ -454,7 +454,20 @@ fn finish_robot(
         }
         world.entity_mut(robot).insert(Deployment { deploy, retract, at: d.at, blend: d.blend });
     }
+    let computed_torque = (spec.control == spec::Control::ComputedTorque).then(|| {
+        let joints: Vec<(usize, usize)> = spec.joints.iter().map(|j| (j.parent, j.child)).collect();
+        use crate::computed_torque::{ComputedTorque, RootMotion};
+        let root = match spec.mount {
+            Mount::Free => RootMotion::Free,
+            Mount::Hinge { .. } | Mount::Planar => RootMotion::Jointed,
+            Mount::Fixed | Mount::Towed { .. } | Mount::Prescribed { .. } => RootMotion::Held,
+        };
+        ComputedTorque::new(&links, &joints, root)
+    });
     let mut entity = world.entity_mut(robot);
+    if let Some(control) = computed_torque {
+        entity.insert(control);
+    }
     entity.insert((
         Robot {
             name: spec.name,

@@ -279,6 +279,8 @@ pub struct RobotSpec {
     pub joints: Vec<JointSpec>,
     /// Gait driving the servoed joints.
     pub gait: Option<Gait>,
+    /// How the servos follow it.
+    pub control: Control,
     /// Prescribed loads.
     pub loads: Vec<LoadSpec>,
     /// How metrics are taken (`None`: settle three gait periods; a `None` period in it: the
@@ -286,6 +288,17 @@ pub struct RobotSpec {
     pub metrics: Option<MetricSpec>,
     /// A timed deployment or retraction of links' force models (a retractable fin).
     pub deployment: Option<DeploymentSpec>,
+}
+
+/// How a robot's servos are driven.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Control {
+    /// Each servo's PD (or PID) on its gait's targets, alone.
+    #[default]
+    Pd,
+    /// The robot's inverse dynamics as every servo's feed-forward torque, its PD correcting the
+    /// rest (`docs/physics.md` section 7.13).
+    ComputedTorque,
 }
 
 /// Links whose force models deploy or retract at a time (indices into the links).

@@ -186,6 +186,11 @@ pub enum Problem {
         /// The mount.
         mount: &'static str,
     },
+    /// Computed torque on a robot it cannot drive.
+    ComputedTorqueCannot {
+        /// Why.
+        because: &'static str,
+    },
     /// An initial velocity on a robot that is not free (its mount holds its root).
     VelocityOnAMount,
     /// A link that a gait deploys or retracts without its retracted added mass.
@@ -333,6 +338,9 @@ impl fmt::Display for Problem {
             Problem::NoEffect { because } => write!(f, "has no effect: {because}"),
             Problem::VelocityOnAMount => {
                 write!(f, "an initial velocity needs a free robot (`mount: Free`): this robot's mount holds its root")
+            }
+            Problem::ComputedTorqueCannot { because } => {
+                write!(f, "computed torque drives a robot's servos, but {because}: use `control: Pd` (the default)")
             }
             Problem::GaitWithMotion { mount } => write!(
                 f,

@@ -148,6 +148,7 @@ fn robot() -> impl Strategy<Value = RobotSpec> {
                 links,
                 joints,
                 gait: None,
+                control: crate::Control::Pd,
                 loads: load
                     .map(|(force, start, end)| LoadSpec { link: 0, force, torque: DVec3::ZERO, start, end })
                     .into_iter()

@@ -3,7 +3,7 @@
 use super::{Problem, SpecError, SpecPlace, rules};
 use crate::components::JointKind;
 use crate::forces::DragLaw;
-use crate::spawn::{JointSpec, LinkSpec, Mount, RobotSpec};
+use crate::spawn::{Control, JointSpec, LinkSpec, Mount, RobotSpec};
 use glam::DVec3;
 use nekton_hydro::AddedMassMatrices;
 use std::collections::HashMap;
@@ -141,6 +141,17 @@ impl RobotSpec {
         let q = self.rotation;
         if !(q.is_finite() && (q.length() - 1.0).abs() < 1e-9) {
             report.add(&place, "rotation", Problem::NotUnitRotation);
+        }
+        if self.control == Control::ComputedTorque {
+            let because = match self.mount {
+                Mount::Prescribed { .. } => Some("this robot's motion is prescribed"),
+                Mount::Towed { wave: Some(_), .. } => Some("this robot's towing rig drives its joints with its wave"),
+                _ if self.joints.iter().all(|j| j.servo.is_none()) => Some("this robot has no servo"),
+                _ => None,
+            };
+            if let Some(because) = because {
+                report.add(&place, "control", Problem::ComputedTorqueCannot { because });
+            }
         }
     }
 
@@ -489,6 +500,7 @@ mod tests {
             links: vec![link("a"), link("b"), link("c")],
             joints: vec![hinge("j1", 0, 1), hinge("j2", 1, 2)],
             gait: None,
+            control: crate::Control::Pd,
             loads: Vec::new(),
             metrics: None,
             deployment: None,

@@ -121,6 +121,8 @@ pub(super) struct RobotEntry<'a> {
     #[serde(borrow, default)]
     pub gait: Option<&'a RawValue>,
     #[serde(default)]
+    pub control: ControlEntry,
+    #[serde(default)]
     pub loads: Vec<LoadEntry>,
     #[serde(default)]
     pub overrides: Vec<OverrideEntry>,
@@ -130,6 +132,15 @@ pub(super) struct RobotEntry<'a> {
     pub metrics: Option<MetricsEntry>,
     #[serde(borrow)]
     pub params: &'a RawValue,
+}
+
+/// How a robot's servos follow its gait: `Pd` (the default) or `ComputedTorque`.
+#[derive(Deserialize, Clone, Copy, Default)]
+#[serde(rename = "Control")]
+pub(super) enum ControlEntry {
+    #[default]
+    Pd,
+    ComputedTorque,
 }
 
 /// How a robot's metrics are taken: settling time (s) and cycle period (s; default the gait's).

@@ -2,7 +2,7 @@
 //! around it (overrides, attached force models, pose, mount, gait, loads, metrics), and the whole
 //! spec passes the engine's validator, its errors located in the file.
 
-use super::file::{OverrideEntry, RobotEntry};
+use super::file::{ControlEntry, OverrideEntry, RobotEntry};
 use crate::attach::AttachEntry;
 use crate::checker::{Checker, vec3};
 use crate::context::PluginContext;
@@ -13,7 +13,7 @@ use crate::morphology::RobotBody;
 use crate::registry::Registry;
 use crate::spec_errors::{RobotSource, locate};
 use crate::specs::{MountSpec, drag_laws};
-use nekton_core::{DeploymentSpec, Gait, JointKind, LoadSpec, MetricSpec, Mount, RobotSpec, Water};
+use nekton_core::{Control, DeploymentSpec, Gait, JointKind, LoadSpec, MetricSpec, Mount, RobotSpec, Water};
 use ron::value::RawValue;
 
 /// What reading a robot needs of the rest of the scene.
@@ -73,6 +73,10 @@ pub(super) fn read(
         links: body.links.clone(),
         joints: body.joints.clone(),
         gait,
+        control: match entry.control {
+            ControlEntry::Pd => Control::Pd,
+            ControlEntry::ComputedTorque => Control::ComputedTorque,
+        },
         loads: read_loads(&entry, &body, &c)?,
         metrics: match entry.metrics {
             Some(m) => {

@@ -55,7 +55,7 @@ impl PoseSpec {
 
 /// How a robot is held, as written in a scene.
 #[derive(Deserialize, Clone, Copy, Debug, Default, PartialEq)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, rename = "Mount")]
 pub enum MountSpec {
     /// Free-swimming.
     #[default]
