@@ -9,6 +9,7 @@ mod support;
 mod assign;
 mod bad_input;
 mod bounds;
+mod calibration;
 
 mod closed_form;
 mod computed_torque;

@@ -40,8 +40,102 @@ pub enum Command {
     /// Run the validation cases (docs/validation.md) and write a Markdown report: case, quantity,
     /// source, expected, simulated, error, band, verdict. Exit 1 if any check fails.
     Validate(ValidateArgs),
+    /// Fit a scene's unknown values to a measured trajectory of one of its robots (a CSV of time
+    /// and any of x, y, z, roll, pitch, yaw, or a run's own CSV): writes DIR/fitted.ron (the
+    /// scene with the fitted values, each commented), DIR/report.md (errors, values, their spread
+    /// and correlations) and DIR/fit.png (target against the start and the fitted run); a rerun
+    /// with the same arguments resumes from DIR/evaluations.csv.
+    Calibrate(CalibrateArgs),
     /// List the registered morphologies.
     Morphologies,
+}
+
+/// How `nekton calibrate` compares a run with the target.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ObjectiveArg {
+    /// Root-mean-square difference at the target's times.
+    #[default]
+    Rmse,
+    /// Dynamic time warping within a Sakoe-Chiba band (`--window`), as paper 004.
+    Dtw,
+}
+
+/// The minimiser of `nekton calibrate`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum OptimiserArg {
+    /// CMA-ES (Hansen), seeded; default budget 1000 evaluations.
+    #[default]
+    Cmaes,
+    /// The genetic algorithm of paper 004 (NSGA-II with gamultiobj's Pareto fraction: population
+    /// 80, crossover 0.8, Pareto fraction 0.4); default budget its 80 x (1 + 50) evaluations.
+    Ga,
+    /// Nelder-Mead; default budget 1000 evaluations.
+    NelderMead,
+}
+
+/// What `nekton calibrate` aligns before it compares.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum AlignArg {
+    /// The target as it is: its times are the run's, its frame the world's.
+    #[default]
+    None,
+    /// Fit the target's start time (within --max-offset).
+    Time,
+    /// Fit the target's horizontal frame: a turn about the vertical and a shift.
+    Frame,
+    /// Both.
+    Both,
+}
+
+/// Arguments of `nekton calibrate`.
+#[derive(Args, Debug, Clone)]
+pub struct CalibrateArgs {
+    /// Scene file (RON); its written values are the fit's start.
+    pub scene: PathBuf,
+    /// The measured trajectory: a CSV with a `time` column (s) and any of x, y, z (m, world),
+    /// roll, pitch, yaw (deg), or qw, qx, qy, qz (`nekton run --csv`'s <robot>.csv).
+    #[arg(long, value_name = "CSV")]
+    pub target: PathBuf,
+    /// A value to fit, its path as in `--set` and its bounds, e.g.
+    /// `--fit robots[drop].params.links[0].buoyancy_offset[2]=0.001:0.01`. Repeatable.
+    #[arg(long = "fit", value_name = "PATH=LO:HI", required = true)]
+    pub fit: Vec<String>,
+    /// The robot the target follows (needed when the scene has more than one).
+    #[arg(long, value_name = "NAME")]
+    pub robot: Option<String>,
+    /// How a run is compared with the target.
+    #[arg(long, value_enum, default_value_t)]
+    pub objective: ObjectiveArg,
+    /// Weights of the objective's terms: `position` (x, y, z together, m) and any column's name
+    /// (x, y, z in m; roll, pitch, yaw in deg), e.g. `position=1,pitch=0.01`. Default: position=1
+    /// and each angle column the target has at 0.01 (1 deg counts as 1 cm).
+    #[arg(long, value_name = "TERM=W,...", value_delimiter = ',')]
+    pub weights: Vec<String>,
+    /// What to align before comparing.
+    #[arg(long, value_enum, default_value_t)]
+    pub align: AlignArg,
+    /// With --align time or both, the largest start offset tried either way, s.
+    #[arg(long, value_name = "S", default_value_t = 0.5)]
+    pub max_offset: f64,
+    /// With --objective dtw, the Sakoe-Chiba band as a fraction of the target's rows, in (0, 1].
+    #[arg(long, value_name = "F", default_value_t = 0.1)]
+    pub window: f64,
+    /// The minimiser.
+    #[arg(long, value_enum, default_value_t)]
+    pub optimiser: OptimiserArg,
+    /// Most evaluations (scene runs).
+    #[arg(long, value_name = "N")]
+    pub budget: Option<usize>,
+    /// The seed of every random draw: the same seed gives the same fit, bit for bit.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// The folder for the fitted scene, the report, the figure and the evaluations (made if
+    /// missing; one that holds another calibration's evaluations is refused).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// No progress bar (it is also off when stderr is not a terminal).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// Arguments of `nekton validate`.

@@ -1,5 +1,5 @@
 //! Nekton's command line: `nekton run`, `check`, `inspect`, `sweep` (and `sweep merge`), `plot`,
-//! `optimise-links`, `validate`.
+//! `optimise-links`, `validate`, `calibrate`.
 //!
 //! The binary is glue: [`main_with`] parses the arguments, runs the command, prints the error
 //! chain once and returns the documented exit code (0 done, 1 the run failed, 2 bad input or
@@ -16,6 +16,7 @@ macro_rules! out {
 }
 
 mod args;
+mod calibrate;
 mod inspect;
 mod links;
 mod plot;
@@ -56,6 +57,7 @@ pub fn main_with(registry: Registry) -> ExitCode {
         Command::Plot(args) => plot::command(&args),
         Command::OptimiseLinks(args) => links::command(&args, &registry),
         Command::Validate(args) => validate::command(&args, &registry),
+        Command::Calibrate(args) => calibrate::command(&args, &registry),
         Command::Morphologies => {
             for (name, description) in registry.describe() {
                 out!("{name:<16} {description}");

@@ -118,7 +118,7 @@ pub(crate) fn register_font() -> Result<()> {
 }
 
 /// The range of `values`, widened by 5 % (and around a single value).
-fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+pub(crate) fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
     let pad = if hi > lo { 0.05 * (hi - lo) } else { 0.05 * lo.abs().max(1e-9) };
     (lo - pad)..(hi + pad)

@@ -6,7 +6,10 @@
 //! A run takes its stop signal as a value ([`RunControl::stop`]): the caller decides what sets it
 //! (the command line's Ctrl-C, a sweep's cancellation). An [`Engine`](nekton_core::Engine) is
 //! `Send`, so that runs go one per worker thread.
+//!
+//! [`calibration`] runs a scene as the objective of a fit to a measured trajectory.
 
+pub mod calibration;
 mod csv;
 mod memory;
 mod recorder;

@@ -7,7 +7,7 @@
 //!
 //! A path walks the text: each segment is a field of the struct it is in (an enum variant's or a
 //! `Some(..)`'s fields too); `name[key]` is an element of the list `name`, by index from 0 or by
-//! its `name` field.
+//! its `name` field, or a component of the tuple `name` by index (`buoyancy_offset[2]`).
 
 use crate::error::SceneError;
 use crate::located::{SceneSource, find_field, skip_string_or_comment};
@@ -82,6 +82,16 @@ pub fn assign(source: &SceneSource, assignments: &[Assignment]) -> Result<SceneS
         text = format!("{}{}{}", &text[..start], insert, &text[end..]);
     }
     Ok(SceneSource::new(source.path.clone(), text))
+}
+
+/// The value written at `path` (RON text), or `None` if the file leaves it at its default.
+///
+/// # Errors
+/// As [`assign`]: a path that is not well formed or that addresses nothing.
+pub fn written_value(source: &SceneSource, path: &str) -> Result<Option<String>, SceneError> {
+    let probe = Assignment { path: path.to_owned(), value: String::new() };
+    let (start, end, _) = locate(source, &probe)?;
+    Ok((start < end).then(|| source.text[start..end].trim().to_owned()))
 }
 
 /// Where the assignment goes: the span it replaces and the text it puts there.
@@ -206,8 +216,14 @@ fn matching_close(text: &str) -> Option<usize> {
 /// The span of the element `key` (an index from 0, or the value of its `name` field) of the list
 /// whose value starts at `at`.
 fn element(text: &str, at: usize, key: &str) -> Result<(usize, usize), String> {
-    if text.as_bytes().get(at) != Some(&b'[') {
-        return Err(format!("expected a list `[ .. ]` to take element `{key}` of"));
+    let index = key.parse::<usize>().ok();
+    match text.as_bytes().get(at) {
+        Some(b'[') => {}
+        // A tuple's component by its index (a vector's: `buoyancy_offset[2]`).
+        Some(b'(') if index.is_some() => {}
+        _ => {
+            return Err(format!("expected a list `[ .. ]` (or a tuple `( .. )`, by index) to take element `{key}` of"));
+        }
     }
     let close = at + 1 + matching_close(&text[at + 1..]).ok_or("the list is not closed")?;
     let mut elements = Vec::new();
@@ -224,7 +240,7 @@ fn element(text: &str, at: usize, key: &str) -> Result<(usize, usize), String> {
             break;
         }
     }
-    if let Ok(index) = key.parse::<usize>() {
+    if let Some(index) = index {
         return elements
             .get(index)
             .copied()
@@ -275,6 +291,23 @@ mod tests {
         assert!(out.contains(r#"(name: "head", mass: 2.0)"#), "{out}");
         let out = set(TEXT, "robots[1].params", "(links: [])").expect("a whole value");
         assert!(out.contains("params: (links: [])),"), "{out}");
+    }
+
+    #[test]
+    fn a_tuples_component_is_taken_by_index() {
+        let text =
+            "(robots: [(name: \"a\", params: (offset: (0.0, 0.01, 0.02), drag: [Quadratic(cd: (0.1, 1.0, 1.0))]))])";
+        let out = set(text, "robots[a].params.offset[2]", "0.05").expect("a component");
+        assert!(out.contains("offset: (0.0, 0.01, 0.05)"), "{out}");
+        let out = set(text, "robots[a].params.drag[0].cd[1]", "0.8").expect("in a variant's field");
+        assert!(out.contains("Quadratic(cd: (0.1, 0.8, 1.0))"), "{out}");
+        let error = set(text, "robots[a].params.offset[3]", "1.0").expect_err("beyond");
+        assert!(error.contains("has 3 elements, counted from 0; 3 is beyond them"), "{error}");
+        let source = SceneSource::new("s.ron", text);
+        assert_eq!(written_value(&source, "robots[a].params.offset[1]").expect("there"), Some("0.01".to_owned()));
+        assert_eq!(written_value(&source, "robots[a].params.mass").expect("a default"), None);
+        let error = set(text, "robots[a].params.offset[x]", "1.0").expect_err("by name");
+        assert!(error.contains("or a tuple `( .. )`, by index"), "{error}");
     }
 
     #[test]

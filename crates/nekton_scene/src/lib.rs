@@ -22,7 +22,7 @@ mod schema;
 mod spec_errors;
 mod specs;
 
-pub use assign::{Assignment, assign};
+pub use assign::{Assignment, assign, written_value};
 pub use attach::ForceAttachment;
 pub use chain::Chain;
 pub use checker::{Checker, Vec3Spec};

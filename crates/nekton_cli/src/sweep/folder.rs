@@ -35,7 +35,7 @@ fn number(value: Option<f64>) -> String {
 }
 
 /// FNV-1a, 64 bits: a hash that stays the same across Rust versions and machines.
-fn fnv1a(bytes: &[u8]) -> u64 {
+pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
 }
 

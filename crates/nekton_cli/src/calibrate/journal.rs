@@ -1,0 +1,119 @@
+//! A calibration's evaluations, `DIR/evaluations.csv`: every point run and its error, appended
+//! (and flushed) as each finishes. A point's error depends only on the scene, the target, the
+//! fitted paths and the objective, which the journal's key names; so a rerun with the same ones
+//! replays the points it holds instead of running them, and a seeded optimiser, asking for the
+//! same points again, carries on bit for bit where the interrupted run stopped (with any
+//! optimiser, seed or budget, the points it holds are reused).
+
+use anyhow::{Context, Result, bail};
+use std::collections::HashMap;
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The journal's file name.
+pub(super) const JOURNAL: &str = "evaluations.csv";
+
+/// The error recorded for a point that could not be run (it diverged, or its scene did not
+/// load): worse than any error, and finite, so that every minimiser can rank it.
+pub(super) const FAILED: f64 = 1e300;
+
+/// One evaluated point.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Entry {
+    /// Its values.
+    pub x: Vec<f64>,
+    /// Its error ([`FAILED`] if it could not be run).
+    pub error: f64,
+}
+
+/// The journal: what it held when opened, and the file it appends to.
+pub(super) struct Journal {
+    path: PathBuf,
+    cached: HashMap<Vec<u64>, f64>,
+    entries: Mutex<Vec<Entry>>,
+    writer: Mutex<BufWriter<File>>,
+    /// How many of its entries it was opened with.
+    pub replayed: usize,
+}
+
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+impl Journal {
+    /// Opens `dir`'s journal for the calibration `key` of `paths` (making it if missing).
+    ///
+    /// # Errors
+    /// The folder holds another calibration's journal, or the file cannot be read or written.
+    pub fn open(dir: &Path, key: &str, paths: &[String]) -> Result<Self> {
+        let path = dir.join(JOURNAL);
+        let first = format!("# nekton calibrate journal {key}");
+        let header = format!("{},error,status", paths.join(","));
+        let mut entries = Vec::new();
+        if path.exists() {
+            let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+            let mut lines = text.lines();
+            if lines.next() != Some(first.as_str()) || lines.next() != Some(header.as_str()) {
+                bail!(
+                    "{} holds the evaluations of another calibration (another scene, target, fitted paths or \
+                     objective): use another --out, or remove it",
+                    path.display()
+                );
+            }
+            for (n, line) in lines.enumerate() {
+                let cells: Vec<&str> = line.splitn(paths.len() + 2, ',').collect();
+                let numbers: Option<Vec<f64>> = cells.iter().take(paths.len() + 1).map(|c| c.parse().ok()).collect();
+                // A line cut short by an interruption is dropped: its point runs again.
+                let Some(numbers) = numbers.filter(|n| n.len() == paths.len() + 1 && cells.len() == paths.len() + 2)
+                else {
+                    eprintln!("{}:{}: an incomplete line, ignored", path.display(), n + 3);
+                    continue;
+                };
+                entries.push(Entry { x: numbers[..paths.len()].to_vec(), error: numbers[paths.len()] });
+            }
+        }
+        let new = !path.exists();
+        let file = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .with_context(|| format!("cannot open {}", path.display()))?;
+        let mut writer = BufWriter::new(file);
+        if new {
+            writeln!(writer, "{first}\n{header}")
+                .and_then(|()| writer.flush())
+                .with_context(|| format!("cannot write {}", path.display()))?;
+        }
+        let cached = entries.iter().map(|e| (bits(&e.x), e.error)).collect();
+        let replayed = entries.len();
+        Ok(Self { path, cached, entries: Mutex::new(entries), writer: Mutex::new(writer), replayed })
+    }
+
+    /// The error the journal holds for `x`, if it holds it.
+    pub fn cached(&self, x: &[f64]) -> Option<f64> {
+        self.cached.get(&bits(x)).copied()
+    }
+
+    /// Records a point's error, and why it failed if it did.
+    ///
+    /// # Errors
+    /// The file cannot be written.
+    pub fn record(&self, x: &[f64], error: f64, failure: Option<&str>) -> Result<()> {
+        let values: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
+        let status = failure.map_or_else(|| "ok".to_owned(), |f| format!("failed: {}", f.replace(['\n', '\r'], " ")));
+        if let Ok(mut entries) = self.entries.lock() {
+            entries.push(Entry { x: x.to_vec(), error });
+        }
+        let mut writer = self.writer.lock().map_err(|_| anyhow::anyhow!("the journal's writer is poisoned"))?;
+        writeln!(writer, "{},{error:?},{status}", values.join(","))
+            .and_then(|()| writer.flush())
+            .with_context(|| format!("cannot write {}", self.path.display()))
+    }
+
+    /// Every entry, in the order recorded.
+    pub fn entries(&self) -> Vec<Entry> {
+        self.entries.lock().map(|e| e.clone()).unwrap_or_default()
+    }
+}

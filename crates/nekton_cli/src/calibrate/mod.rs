@@ -1,0 +1,334 @@
+//! `nekton calibrate`: fits a scene's unknown values to a measured trajectory of one of its robots
+//! (`docs/calibration.md`). Everything is read and checked before the first run (bad input exits
+//! 2, located); then the minimiser runs the scene at each point it asks for, on all cores, each
+//! point's error appended to the journal; the fitted scene, the report and the figure come last.
+
+mod figure;
+mod journal;
+mod report;
+
+use crate::args::{AlignArg, CalibrateArgs, ObjectiveArg, OptimiserArg};
+use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report as print_error};
+use anyhow::{Context, Result, anyhow, bail};
+use indicatif::{ProgressBar, ProgressStyle};
+use journal::{FAILED, Journal};
+use nekton_calibrate::{Bounds, GaSettings, Method, Settings, minimise, pareto_front};
+use nekton_run::calibration::{Alignment, Measure, Objective, Problem, Target, Term};
+use nekton_scene::{Registry, SceneSource, written_value};
+use std::io::IsTerminal;
+use std::process::ExitCode;
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// Most evaluations of one calibration.
+const MAX_BUDGET: usize = 1_000_000;
+/// Largest start offset `--align time` may try, s.
+const MAX_OFFSET: f64 = 1e4;
+/// The genetic algorithm's population (paper 004's).
+const GA_POPULATION: usize = 80;
+
+/// One fitted value: its path, its bounds and where the fit starts.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Fitted {
+    /// The path, as `--set` takes it.
+    pub path: String,
+    /// Lower bound.
+    pub lo: f64,
+    /// Upper bound.
+    pub hi: f64,
+    /// The scene's written value (the bounds' middle if the scene leaves it at its default).
+    pub start: f64,
+}
+
+/// A calibration read and checked, ready to run.
+pub(crate) struct Prepared<'a> {
+    /// The fitted values.
+    pub fitted: Vec<Fitted>,
+    /// The problem the objective runs.
+    pub problem: Problem<'a>,
+    /// The target's text (for the journal's key).
+    target_text: String,
+    /// Most evaluations.
+    pub budget: usize,
+}
+
+/// `PATH=LO:HI`, its bounds finite and `LO < HI`.
+fn parse_fit(text: &str) -> Result<(String, f64, f64)> {
+    let bad = |why: &str| anyhow!("--fit {text}: {why}");
+    let (path, bounds) = text.rsplit_once('=').ok_or_else(|| bad("expected PATH=LO:HI"))?;
+    let (lo, hi) = bounds.split_once(':').ok_or_else(|| bad("expected bounds LO:HI"))?;
+    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+    let (Some(lo), Some(hi)) = (number(lo), number(hi)) else {
+        return Err(bad("expected bounds LO:HI of finite numbers"));
+    };
+    if lo >= hi {
+        return Err(bad(&format!("expected LO below HI, got {lo} and {hi}")));
+    }
+    Ok((path.trim().to_owned(), lo, hi))
+}
+
+/// The objective's terms from `--weights` (default: position 1 and each angle 0.01).
+fn terms(weights: &[String], target: &Target) -> Result<Vec<(Term, f64)>> {
+    if weights.is_empty() {
+        let mut terms = Vec::new();
+        if target.columns.iter().any(|(c, _)| c.is_position()) {
+            terms.push((Term::Position, 1.0));
+        }
+        terms.extend(target.columns.iter().filter(|(c, _)| !c.is_position()).map(|(c, _)| (Term::Column(*c), 0.01)));
+        return Ok(terms);
+    }
+    let mut terms = Vec::new();
+    for w in weights {
+        let (name, value) = w.split_once('=').ok_or_else(|| anyhow!("--weights {w}: expected TERM=WEIGHT"))?;
+        let term = Term::from_name(name.trim()).ok_or_else(|| {
+            anyhow!("--weights {w}: no term `{}`; the terms are position, x, y, z, roll, pitch, yaw", name.trim())
+        })?;
+        let weight = value.trim().parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0 && *v <= 1e9);
+        let weight = weight.ok_or_else(|| anyhow!("--weights {w}: expected a weight above 0 and at most 1e9"))?;
+        if terms.iter().any(|(t, _)| *t == term) {
+            bail!("--weights {w}: `{term}` is weighted twice");
+        }
+        terms.push((term, weight));
+    }
+    Ok(terms)
+}
+
+/// The objective the arguments ask for, checked against the target.
+fn objective(args: &CalibrateArgs, target: &Target) -> Result<Objective> {
+    if !(args.window > 0.0 && args.window <= 1.0) {
+        bail!("--window {}: expected a fraction of the rows in (0, 1]", args.window);
+    }
+    if !(args.max_offset.is_finite() && (0.0..=MAX_OFFSET).contains(&args.max_offset)) {
+        bail!("--max-offset {}: expected a time from 0 to {MAX_OFFSET} s", args.max_offset);
+    }
+    let measure = match args.objective {
+        ObjectiveArg::Rmse => Measure::Rmse,
+        ObjectiveArg::Dtw => Measure::Dtw { window: args.window },
+    };
+    let alignment = Alignment {
+        time: matches!(args.align, AlignArg::Time | AlignArg::Both).then_some(args.max_offset),
+        frame: matches!(args.align, AlignArg::Frame | AlignArg::Both),
+    };
+    let objective = Objective { measure, terms: terms(&args.weights, target)?, alignment };
+    objective.check(target)?;
+    Ok(objective)
+}
+
+/// The fitted values: each path addresses a number in the scene (or a field left at its
+/// default), within its bounds, and the scene loads at each bound.
+fn fitted_values(args: &CalibrateArgs, source: &SceneSource, registry: &Registry) -> Result<Vec<Fitted>> {
+    let mut fitted: Vec<Fitted> = Vec::new();
+    for text in &args.fit {
+        let (path, lo, hi) = parse_fit(text)?;
+        if fitted.iter().any(|f| f.path == path) {
+            bail!("--fit {text}: `{path}` is fitted twice");
+        }
+        let written = written_value(source, &path).with_context(|| format!("--fit {text}"))?;
+        let start = match written {
+            None => 0.5 * (lo + hi),
+            Some(value) => value.parse::<f64>().map_err(|_| {
+                anyhow!("--fit {text}: the scene's value at `{path}` is `{value}`, not a number to fit")
+            })?,
+        };
+        if !(lo..=hi).contains(&start) {
+            bail!("--fit {text}: the scene's value {start} is outside the bounds {lo} to {hi}; start inside them");
+        }
+        fitted.push(Fitted { path, lo, hi, start });
+    }
+    let starts: Vec<f64> = fitted.iter().map(|f| f.start).collect();
+    let paths: Vec<String> = fitted.iter().map(|f| f.path.clone()).collect();
+    for (k, f) in fitted.iter().enumerate() {
+        for bound in [f.lo, f.hi] {
+            let mut x = starts.clone();
+            x[k] = bound;
+            nekton_scene::load_source_with(source, registry, &nekton_run::calibration::assignments(&paths, &x))
+                .map_err(|e| anyhow!("--fit {}={}:{}: at {bound} the scene does not read: {e}", f.path, f.lo, f.hi))?;
+        }
+    }
+    Ok(fitted)
+}
+
+/// Reads and checks everything before the first run.
+fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<'a>> {
+    let path = args.scene.to_string_lossy().into_owned();
+    let text = std::fs::read_to_string(&args.scene).with_context(|| format!("cannot read scene `{path}`"))?;
+    let source = SceneSource::new(path, text);
+    let fitted = fitted_values(args, &source, registry)?;
+    let starts: Vec<f64> = fitted.iter().map(|f| f.start).collect();
+    let paths: Vec<String> = fitted.iter().map(|f| f.path.clone()).collect();
+    let scene =
+        nekton_scene::load_source_with(&source, registry, &nekton_run::calibration::assignments(&paths, &starts))?;
+    let names: Vec<&str> = scene.robots.iter().map(|r| r.name.as_str()).collect();
+    let robot = match (&args.robot, names.as_slice()) {
+        (Some(name), _) if names.contains(&name.as_str()) => name.clone(),
+        (Some(name), _) => bail!("--robot {name}: the scene has no such robot; its robots are {}", names.join(", ")),
+        (None, [only]) => (*only).to_owned(),
+        (None, _) => {
+            bail!("the scene has {} robots ({}): name the target's with --robot", names.len(), names.join(", "))
+        }
+    };
+    let target_path = args.target.to_string_lossy().into_owned();
+    let target_text =
+        std::fs::read_to_string(&args.target).with_context(|| format!("cannot read the target `{target_path}`"))?;
+    let target = Target::parse(&target_path, &target_text)?;
+    let objective = objective(args, &target)?;
+    let (first, last) = (target.times[0], target.times[target.times.len() - 1]);
+    let most = objective.alignment.time.unwrap_or(0.0);
+    if first + most < 0.0 || last - most > scene.duration {
+        bail!(
+            "the target's times {first} to {last} s{} do not fall within the run's 0 to {} s",
+            if most > 0.0 { format!(" (moved by up to {most} s)") } else { String::new() },
+            scene.duration
+        );
+    }
+    let budget = args.budget.unwrap_or(match args.optimiser {
+        OptimiserArg::Ga => GA_POPULATION * 51,
+        OptimiserArg::Cmaes | OptimiserArg::NelderMead => 1000,
+    });
+    let least = if args.optimiser == OptimiserArg::Ga { 2 * GA_POPULATION } else { 1 };
+    if !(least..=MAX_BUDGET).contains(&budget) {
+        bail!("--budget {budget}: expected {least} to {MAX_BUDGET} evaluations");
+    }
+    let problem = Problem { source, registry, paths, robot, target, objective };
+    Ok(Prepared { fitted, problem, target_text, budget })
+}
+
+/// What makes two calibrations' evaluations the same: the scene, the target, the fitted paths and
+/// the objective.
+fn journal_key(args: &CalibrateArgs, prepared: &Prepared<'_>) -> String {
+    let mut what = prepared.problem.source.text.clone();
+    what.push('\n');
+    what.push_str(&prepared.target_text);
+    for f in &prepared.fitted {
+        what.push_str(&format!("\n{}", f.path));
+    }
+    what.push_str(&format!(
+        "\n{:?} {:?} {:?} {} {} {:?}",
+        args.objective, args.align, prepared.problem.objective.terms, args.max_offset, args.window, args.robot
+    ));
+    format!("{:016x}", crate::sweep::fnv1a(what.as_bytes()))
+}
+
+/// The best point a minimiser found.
+pub(crate) struct Outcome {
+    /// Its values.
+    pub x: Vec<f64>,
+    /// Its error.
+    pub error: f64,
+    /// How many evaluations the minimiser asked for.
+    pub evaluations: usize,
+    /// Wall time, s.
+    pub seconds: f64,
+}
+
+/// Runs the minimiser, every point through the journal.
+fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Result<Outcome> {
+    let n = prepared.fitted.len();
+    let bounds =
+        Bounds::new(prepared.fitted.iter().map(|f| f.lo).collect(), prepared.fitted.iter().map(|f| f.hi).collect())?;
+    let start: Vec<f64> = prepared.fitted.iter().map(|f| f.start).collect();
+    let per_generation = match args.optimiser {
+        OptimiserArg::Cmaes => 4 + (3.0 * (n as f64).ln()).floor() as usize,
+        OptimiserArg::Ga => GA_POPULATION,
+        OptimiserArg::NelderMead => 1,
+    };
+    let bar = if args.quiet || !std::io::stderr().is_terminal() {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(prepared.budget as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} evaluations, ETA {eta} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let progress = Mutex::new((0usize, f64::INFINITY));
+    let write_error = Mutex::new(None);
+    let objective = |x: &[f64]| -> f64 {
+        let error = journal.cached(x).unwrap_or_else(|| {
+            let (error, failure) = match prepared.problem.evaluate(x) {
+                Ok((evaluation, _)) if evaluation.total.is_finite() => (evaluation.total, None),
+                Ok(_) => (FAILED, Some("the objective is not finite".to_owned())),
+                Err(why) => (FAILED, Some(why)),
+            };
+            if let Err(e) = journal.record(x, error, failure.as_deref())
+                && let Ok(mut slot) = write_error.lock()
+            {
+                slot.get_or_insert(e);
+            }
+            error
+        });
+        if let Ok(mut p) = progress.lock() {
+            p.0 += 1;
+            p.1 = p.1.min(error);
+            bar.set_position(p.0 as u64);
+            bar.set_message(format!("generation {}, best {:.4e}", p.0.div_ceil(per_generation), p.1));
+        }
+        error
+    };
+    let started = Instant::now();
+    let (x, error, evaluations) = match args.optimiser {
+        OptimiserArg::Cmaes | OptimiserArg::NelderMead => {
+            let method =
+                if args.optimiser == OptimiserArg::Cmaes { Method::CmaEs { step: 0.3 } } else { Method::NelderMead };
+            let settings = Settings { method, budget: prepared.budget, seed: args.seed, target: None };
+            let fit = minimise(objective, &bounds, &start, &settings)?;
+            (fit.x, fit.value, fit.evaluations)
+        }
+        OptimiserArg::Ga => {
+            let generations = prepared.budget / GA_POPULATION - 1;
+            let settings = GaSettings { generations, seed: args.seed, ..GaSettings::default() };
+            let (front, evaluations) = pareto_front(|x: &[f64]| vec![objective(x)], &bounds, &settings)?;
+            let best = front
+                .into_iter()
+                .min_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]))
+                .ok_or_else(|| anyhow!("the genetic algorithm found no point"))?;
+            (best.x, best.objectives[0], evaluations)
+        }
+    };
+    bar.finish_and_clear();
+    if let Ok(Some(e)) = write_error.into_inner() {
+        return Err(e);
+    }
+    Ok(Outcome { x, error, evaluations, seconds: started.elapsed().as_secs_f64() })
+}
+
+/// `nekton calibrate`.
+pub(crate) fn command(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
+    let prepared = match prepare(args, registry).and_then(|p| {
+        std::fs::create_dir_all(&args.out).with_context(|| format!("cannot make {}", args.out.display()))?;
+        let key = journal_key(args, &p);
+        let paths: Vec<String> = p.fitted.iter().map(|f| f.path.clone()).collect();
+        Ok((Journal::open(&args.out, &key, &paths)?, p))
+    }) {
+        Ok(prepared) => prepared,
+        Err(e) => {
+            print_error(&e);
+            return ExitCode::from(EXIT_BAD_INPUT);
+        }
+    };
+    let (journal, prepared) = prepared;
+    if journal.replayed > 0 {
+        eprintln!(
+            "resuming: {} evaluations replayed from {}",
+            journal.replayed,
+            args.out.join(journal::JOURNAL).display()
+        );
+    }
+    let outcome = match fit(args, &prepared, &journal) {
+        Ok(outcome) => outcome,
+        Err(e) => {
+            print_error(&e);
+            return ExitCode::from(EXIT_RUN_FAILED);
+        }
+    };
+    match report::write(args, &prepared, &journal, &outcome) {
+        Ok(summary) => {
+            out!("{summary}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            print_error(&e);
+            ExitCode::from(EXIT_RUN_FAILED)
+        }
+    }
+}

@@ -1,0 +1,213 @@
+//! What a calibration writes: the fitted scene (`fitted.ron`, each fitted value commented with
+//! where it came from), the report (`report.md`: the errors at the start and at the fit, the
+//! values, their spread and correlations over the best evaluations) and the figure (`fit.png`).
+
+use super::journal::{FAILED, Journal};
+use super::{Outcome, Prepared, figure};
+use crate::args::CalibrateArgs;
+use anyhow::{Context, Result, anyhow, bail};
+use nekton_run::calibration::{Evaluation, Measure, ron_number};
+use nekton_scene::{Assignment, assign, load_source_with};
+use std::fmt::Write as _;
+
+/// The spread of the fitted values over the best evaluations: their count, each value's mean and
+/// standard deviation, and the correlation of every pair.
+struct Spread {
+    count: usize,
+    mean: Vec<f64>,
+    deviation: Vec<f64>,
+    correlation: Vec<Vec<f64>>,
+}
+
+/// Over the `max(10, 5 n)` best evaluations that ran (n fitted values): what the data leave
+/// undecided shows as a wide spread, and values the data cannot tell apart as a correlation near
+/// +-1.
+fn spread(journal: &Journal, n: usize) -> Spread {
+    let mut entries: Vec<_> = journal.entries().into_iter().filter(|e| e.error < FAILED).collect();
+    entries.sort_by(|a, b| a.error.total_cmp(&b.error));
+    entries.truncate((5 * n).max(10));
+    let count = entries.len().max(1) as f64;
+    let mean: Vec<f64> = (0..n).map(|i| entries.iter().map(|e| e.x[i]).sum::<f64>() / count).collect();
+    let covariance =
+        |i: usize, j: usize| entries.iter().map(|e| (e.x[i] - mean[i]) * (e.x[j] - mean[j])).sum::<f64>() / count;
+    let deviation: Vec<f64> = (0..n).map(|i| covariance(i, i).sqrt()).collect();
+    let correlation = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| {
+                    let d = deviation[i] * deviation[j];
+                    if d > 0.0 { covariance(i, j) / d } else { f64::NAN }
+                })
+                .collect()
+        })
+        .collect();
+    Spread { count: entries.len(), mean, deviation, correlation }
+}
+
+fn measure_name(measure: Measure) -> String {
+    match measure {
+        Measure::Rmse => "RMSE".to_owned(),
+        Measure::Dtw { window } => format!("DTW per row (band {window} of the rows)"),
+    }
+}
+
+/// The terms of an evaluation, `name unit: value` joined.
+fn terms(prepared: &Prepared<'_>, evaluation: &Evaluation) -> String {
+    let objective = &prepared.problem.objective;
+    objective
+        .terms
+        .iter()
+        .zip(&evaluation.terms)
+        .map(|((term, weight), e)| format!("{term} {e:.6e} {} (weight {weight})", term.unit()))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// Writes the fitted scene, the report and the figure; returns the summary to print.
+///
+/// # Errors
+/// The fitted point does not run, or a file cannot be written.
+pub(super) fn write(
+    args: &CalibrateArgs,
+    prepared: &Prepared<'_>,
+    journal: &Journal,
+    outcome: &Outcome,
+) -> Result<String> {
+    let problem = &prepared.problem;
+    if outcome.error >= FAILED {
+        bail!("no point the minimiser tried could be run (see {}): check the bounds", args.out.display());
+    }
+    let start: Vec<f64> = prepared.fitted.iter().map(|f| f.start).collect();
+    let run = |x: &[f64], what: &str| problem.evaluate(x).map_err(|e| anyhow!("the {what} point does not run: {e}"));
+    let (at_start, start_track) = run(&start, "start")?;
+    let (at_fit, fit_track) = run(&outcome.x, "fitted")?;
+    let measure = measure_name(problem.objective.measure);
+    let target_name = problem.target.path.replace("*/", "* /");
+
+    // The fitted scene.
+    let assignments: Vec<Assignment> = prepared
+        .fitted
+        .iter()
+        .zip(&outcome.x)
+        .map(|(f, &v)| Assignment {
+            path: f.path.clone(),
+            value: format!(
+                "{} /* nekton calibrate: fitted to {target_name} ({measure} {:.4e}), from {} in [{}, {}] */",
+                ron_number(v),
+                at_fit.total,
+                f.start,
+                f.lo,
+                f.hi
+            ),
+        })
+        .collect();
+    let fitted_source = assign(&problem.source, &assignments)?;
+    load_source_with(&fitted_source, problem.registry, &[]).context("the fitted scene does not read back")?;
+    let fitted_path = args.out.join("fitted.ron");
+    std::fs::write(&fitted_path, &fitted_source.text)
+        .with_context(|| format!("cannot write {}", fitted_path.display()))?;
+
+    // The report.
+    let n = prepared.fitted.len();
+    let spread = spread(journal, n);
+    let length = problem.target.path_length();
+    let mut md = String::new();
+    let _ = writeln!(md, "# Calibration of {}\n", problem.source.path);
+    let _ = writeln!(md, "Written by `{}`.\n", std::env::args().collect::<Vec<_>>().join(" "));
+    let _ = writeln!(
+        md,
+        "- target: {} (robot `{}`), {} rows from {} to {} s; path length {length:.6} m",
+        problem.target.path,
+        problem.robot,
+        problem.target.times.len(),
+        problem.target.times[0],
+        problem.target.times[problem.target.times.len() - 1]
+    );
+    let _ = writeln!(md, "- objective: {measure}, the weighted sum of its terms");
+    let _ = writeln!(
+        md,
+        "- optimiser: {:?}, seed {}, budget {}: {} evaluations ({} replayed from the journal), {:.1} s on {} threads",
+        args.optimiser,
+        args.seed,
+        prepared.budget,
+        outcome.evaluations,
+        journal.replayed,
+        outcome.seconds,
+        rayon::current_num_threads()
+    );
+    let _ = writeln!(md, "- error at the start: {:.6e} ({})", at_start.total, terms(prepared, &at_start));
+    let _ = writeln!(md, "- error at the fit: {:.6e} ({})", at_fit.total, terms(prepared, &at_fit));
+    if let Some(position) = problem.objective.terms.iter().position(|(t, _)| t.to_string() == "position")
+        && length > 0.0
+    {
+        let _ = writeln!(
+            md,
+            "- position error at the fit: {:.4} % of the path length",
+            100.0 * at_fit.terms[position] / length
+        );
+    }
+    if problem.objective.alignment.time.is_some() {
+        let _ = writeln!(md, "- time offset (run time = target time + offset): {:.6} s", at_fit.offset);
+    }
+    if problem.objective.alignment.frame {
+        let f = at_fit.frame;
+        let _ = writeln!(
+            md,
+            "- target frame in the run's: turned {:.4} deg about the vertical, shifted ({:.6}, {:.6}, {:.6}) m",
+            f.yaw_deg, f.shift[0], f.shift[1], f.shift[2]
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\n| value | start | fitted | bounds | mean over the {} best | deviation |\n|---|---|---|---|---|---|",
+        spread.count
+    );
+    for (i, f) in prepared.fitted.iter().enumerate() {
+        let _ = writeln!(
+            md,
+            "| `{}` | {} | {} | {} to {} | {:.6e} | {:.3e} |",
+            f.path,
+            f.start,
+            ron_number(outcome.x[i]),
+            f.lo,
+            f.hi,
+            spread.mean[i],
+            spread.deviation[i]
+        );
+    }
+    if n > 1 {
+        let _ =
+            writeln!(md, "\nCorrelations over the same evaluations (near +-1: the data cannot tell the two apart):\n");
+        let _ = writeln!(
+            md,
+            "| | {} |\n|---|{}",
+            (1..=n).map(|i| format!("{i}")).collect::<Vec<_>>().join(" | "),
+            "---|".repeat(n)
+        );
+        for (i, row) in spread.correlation.iter().enumerate() {
+            let cells: Vec<String> = row.iter().map(|c| format!("{c:.3}")).collect();
+            let _ = writeln!(md, "| {} `{}` | {} |", i + 1, prepared.fitted[i].path, cells.join(" | "));
+        }
+    }
+    let report_path = args.out.join("report.md");
+    std::fs::write(&report_path, &md).with_context(|| format!("cannot write {}", report_path.display()))?;
+
+    let figure_path = args.out.join("fit.png");
+    figure::draw(&figure_path, problem, (&at_start, &start_track), (&at_fit, &fit_track))?;
+
+    let mut summary = format!(
+        "fitted in {} evaluations ({:.1} s): error {:.4e} -> {:.4e}",
+        outcome.evaluations, outcome.seconds, at_start.total, at_fit.total
+    );
+    for (f, v) in prepared.fitted.iter().zip(&outcome.x) {
+        let _ = write!(summary, "\n  {} = {} (from {})", f.path, ron_number(*v), f.start);
+    }
+    let _ = write!(
+        summary,
+        "\n{} (fitted scene), {} (report), {} (figure)",
+        fitted_path.display(),
+        report_path.display(),
+        figure_path.display()
+    );
+    Ok(summary)
+}

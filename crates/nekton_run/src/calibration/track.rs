@@ -1,0 +1,90 @@
+//! A run's trajectory of one robot's root, sampled at every step, and its values at any time
+//! within the run.
+
+use super::target::{Column, angles, unwrap_degrees};
+use crate::recorder::{RecordError, Recorder, RunEvent};
+use nekton_core::Engine;
+
+/// A robot root's trajectory: its [`Column`]s at every sampled step.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Track {
+    /// The robot.
+    pub robot: String,
+    /// Sample times, s.
+    pub times: Vec<f64>,
+    /// Each column's values, in [`Column::ALL`]'s order (angles unwrapped once the run ends).
+    pub values: [Vec<f64>; 6],
+}
+
+impl Track {
+    /// An empty track of `robot`.
+    #[must_use]
+    pub fn new(robot: &str) -> Self {
+        Self { robot: robot.to_owned(), ..Self::default() }
+    }
+
+    /// The value of `column` at `t` (linear between samples), `None` outside the samples.
+    #[must_use]
+    pub fn at(&self, column: Column, t: f64) -> Option<f64> {
+        let (first, last) = (*self.times.first()?, *self.times.last()?);
+        if !(first..=last).contains(&t) {
+            return None;
+        }
+        let values = &self.values[column as usize];
+        let i = self.times.partition_point(|&s| s <= t).clamp(1, self.times.len().max(2) - 1);
+        if self.times.len() == 1 {
+            return values.first().copied();
+        }
+        let (t0, t1) = (self.times[i - 1], self.times[i]);
+        let s = if t1 > t0 { (t - t0) / (t1 - t0) } else { 0.0 };
+        Some(values[i - 1] + s * (values[i] - values[i - 1]))
+    }
+
+    /// The first and last sample times, s.
+    #[must_use]
+    pub fn span(&self) -> Option<(f64, f64)> {
+        Some((*self.times.first()?, *self.times.last()?))
+    }
+}
+
+impl Recorder for Track {
+    fn sample(&mut self, engine: &Engine) -> Result<(), RecordError> {
+        let Some(report) = engine.robot_reports().into_iter().find(|r| r.name == self.robot) else { return Ok(()) };
+        let p = report.position.as_dvec3();
+        let [roll, pitch, yaw] = angles(report.rotation.as_dquat().normalize());
+        self.times.push(engine.time());
+        for (values, v) in self.values.iter_mut().zip([p.x, p.y, p.z, roll, pitch, yaw]) {
+            values.push(v);
+        }
+        Ok(())
+    }
+
+    fn event(&mut self, _engine: &Engine, _event: &RunEvent) -> Result<(), RecordError> {
+        Ok(())
+    }
+
+    fn finish(&mut self, _engine: &Engine) -> Result<(), RecordError> {
+        for values in &mut self.values[3..] {
+            unwrap_degrees(values);
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_track_interpolates_between_samples_and_not_beyond() {
+        let mut track = Track::new("r");
+        track.times = vec![0.0, 1.0, 2.0];
+        track.values[0] = vec![0.0, 2.0, 6.0];
+        assert_eq!(track.at(Column::X, 0.5), Some(1.0));
+        assert_eq!(track.at(Column::X, 1.5), Some(4.0));
+        assert_eq!(track.at(Column::X, 2.0), Some(6.0));
+        assert_eq!(track.at(Column::X, 0.0), Some(0.0));
+        assert_eq!(track.at(Column::X, 2.1), None);
+        assert_eq!(track.at(Column::X, -0.1), None);
+    }
+}
