@@ -178,6 +178,55 @@ fn calibration_aligns_a_camera_target_in_time_and_frame() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `--objective cycles`: the swimmer's per-cycle table (its `_cycles.csv`, every metric) from a
+/// run of the scene as shipped, and its head's axial drag coefficient fitted back from 40 % off
+/// (0.05 -> 0.07) by CMA-ES in 80 evaluations (20 generations of 4): within 2 %.
+#[test]
+fn calibration_fits_a_per_cycle_table() {
+    let dir = temp("cycles");
+    let (code, _, err) = nekton(&[
+        "run",
+        &root().join("scenes/swimmer.ron").to_string_lossy(),
+        "--csv",
+        &dir.to_string_lossy(),
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let scene = dir.join("swimmer.ron");
+    let text = text("scenes/swimmer.ron");
+    let head = text.find("name: \"head\"").expect("the head");
+    let at = head + text[head..].find("cd: (0.05, 1.0, 1.0)").expect("its drag");
+    let perturbed = format!("{}cd: (0.07, 1.0, 1.0){}", &text[..at], &text[at + "cd: (0.05, 1.0, 1.0)".len()..]);
+    std::fs::write(&scene, perturbed).expect("written");
+    let table = dir.join("swimmer_cycles.csv");
+    let out = dir.join("fit");
+    let path = "robots[swimmer].params.links[head].drag[0].cd[0]";
+    let fit = format!("{path}=0.01:0.2");
+    let (code, stdout, err) = nekton(&[
+        "calibrate",
+        &scene.to_string_lossy(),
+        "--target",
+        &table.to_string_lossy(),
+        "--objective",
+        "cycles",
+        "--fit",
+        &fit,
+        "--budget",
+        "80",
+        "--out",
+        &out.to_string_lossy(),
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    println!("{stdout}");
+    let fitted_scene = std::fs::read_to_string(out.join("fitted.ron")).expect("the fitted scene");
+    let value = fitted(&fitted_scene, path);
+    assert!((value - 0.05).abs() <= 0.02 * 0.05, "fitted {value}, true 0.05");
+    let report = std::fs::read_to_string(out.join("report.md")).expect("the report");
+    assert!(report.contains("`mean_speed` per cycle: table "), "{report}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn calibration_refuses_bad_input_with_located_errors() {
     let dir = temp("bad");

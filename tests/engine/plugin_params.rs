@@ -47,11 +47,13 @@ fn the_sea_lions_parameters_are_checked_at_their_field() {
         ),
         ("added_mass: 0.725", "added_mass: NaN", "hind_flipper.added_mass", "got NaN"),
         (
-            "cd: (0.2, 0.0, 0.0),\n",
-            "cd: (-0.2, 0.0, 0.0),\n",
+            "cd: (0.2, 0.0, 0.0), heave",
+            "cd: (-0.2, 0.0, 0.0), heave",
             "main_body.cd",
             "expected three numbers >= 0, got (-0.2, 0, 0)",
         ),
+        ("heave_drag_scale: 1.0", "heave_drag_scale: -1.0", "main_body.heave_drag_scale", ">= 0"),
+        ("heave_drag_scale: 1.0", "heave_drag_scale: 1e3", "main_body.heave_drag_scale", "at most 100"),
         (
             "cd_y: 0.5232, area_y: 0.024875",
             "cd_y: -0.5232, area_y: 0.024875",

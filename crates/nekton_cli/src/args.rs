@@ -58,6 +58,10 @@ pub enum ObjectiveArg {
     Rmse,
     /// Dynamic time warping within a Sakoe-Chiba band (`--window`), as paper 004.
     Dtw,
+    /// Per-cycle metrics: the target is a table of cycles (`cycle` and any of the run's cycle
+    /// metrics, e.g. `mean_speed,max_speed,final_pitch_deg`), each metric's RMS error over its
+    /// cycles divided by the RMS of its values.
+    Cycles,
 }
 
 /// The minimiser of `nekton calibrate`.
@@ -93,7 +97,9 @@ pub struct CalibrateArgs {
     /// Scene file (RON); its written values are the fit's start.
     pub scene: PathBuf,
     /// The measured trajectory: a CSV with a `time` column (s) and any of x, y, z (m, world),
-    /// roll, pitch, yaw (deg), or qw, qx, qy, qz (`nekton run --csv`'s <robot>.csv).
+    /// roll, pitch, yaw (deg), or qw, qx, qy, qz (`nekton run --csv`'s <robot>.csv); with
+    /// `--objective cycles`, a table of cycles (`nekton run --csv`'s <robot>_cycles.csv, or a
+    /// paper's).
     #[arg(long, value_name = "CSV")]
     pub target: PathBuf,
     /// A value to fit, its path as in `--set` and its bounds, e.g.
@@ -108,7 +114,8 @@ pub struct CalibrateArgs {
     pub objective: ObjectiveArg,
     /// Weights of the objective's terms: `position` (x, y, z together, m) and any column's name
     /// (x, y, z in m; roll, pitch, yaw in deg), e.g. `position=1,pitch=0.01`. Default: position=1
-    /// and each angle column the target has at 0.01 (1 deg counts as 1 cm).
+    /// and each angle column the target has at 0.01 (1 deg counts as 1 cm). With `--objective
+    /// cycles`: the table's metrics, each 1 by default.
     #[arg(long, value_name = "TERM=W,...", value_delimiter = ',')]
     pub weights: Vec<String>,
     /// What to align before comparing.

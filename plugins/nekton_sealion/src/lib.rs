@@ -17,14 +17,16 @@
 //! (+pitch, -yaw, +roll). A segmented flipper's passive hinge turns about the chord (-z at zero). The
 //! revolutes of one multi-axis joint are chained through small intermediate links (a thousandth of
 //! the next link's mass), since rapier's multibody takes no joint with exactly two free angular
-//! degrees of freedom. Every link is neutrally buoyant with its centre of buoyancy `buoyancy_offset`
-//! above its centre of mass.
+//! degrees of freedom. Every link is neutrally buoyant; the main body's centre of buoyancy is
+//! `buoyancy_offset` above its centre of mass, the other links' coincide with their centres of mass
+//! (paper 004, section 2.4).
 //!
 //! Joint names (the trajectory tables' `joint`): `head_yaw`, `head_pitch`, `pelvis_yaw`,
 //! `pelvis_pitch`, `fore_{left,right}_{yaw,pitch,roll}`, `hind_{left,right}_{yaw,roll}`, and the
 //! passive `fore_{left,right}_hinge` of segmented foreflippers. The flippers are flat plates with
 //! blade elements (flat-plate law with the given normal and in-plane coefficients) and added mass
-//! normal to them; the main body, head and pelvis are ellipsoids with quadratic drag. See
+//! normal to them; the main body, head and pelvis are ellipsoids with quadratic drag, and sway and
+//! heave drag on side strips (`strips`, their heave coefficients times `heave_drag_scale`). See
 //! `scenes/p004_sealion.ron` for every parameter and where it comes from.
 
 use glam::DVec3;
@@ -58,6 +60,9 @@ impl Plugin for SealionPlugin {
 
 type V3 = (f64, f64, f64);
 
+/// The main body's link name (the root).
+const MAIN_BODY: &str = "main_body";
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Params {
@@ -82,6 +87,14 @@ struct Segment {
     added_mass: Option<V3>,
     #[serde(default)]
     strips: Vec<SideStrip>,
+    /// A factor on every strip's heave drag coefficient `cd_z` (1: the strips as written): the
+    /// one "drag coefficient in z" paper 004 fitted (its section 2.5), over the strips' CFD set.
+    #[serde(default = "one")]
+    heave_drag_scale: f64,
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 /// A strip of a segment for its sway and heave drag (paper 004, section 2.4: the model cut into
@@ -162,7 +175,6 @@ impl Builder {
         let implicit = fin.is_some() && !drag.is_empty();
         let mut link = LinkSpec::new(name, shape, mass)
             .neutral_in(self.rho)
-            .with_buoyancy_offset(DVec3::new(0.0, 0.0, self.offset))
             .with_added_mass(added.0, added.1)
             .with_drag(drag)
             .with_implicit_drag(implicit);
@@ -238,11 +250,19 @@ impl Builder {
         if !s.strips.is_empty() {
             let strip = |t: &SideStrip| DragStrip {
                 centre: DVec3::new(t.x, 0.0, 0.0),
-                coefficients: 0.5 * self.rho * DVec3::new(0.0, t.cd_y * t.area_y, t.cd_z * t.area_z),
+                coefficients: 0.5
+                    * self.rho
+                    * DVec3::new(0.0, t.cd_y * t.area_y, s.heave_drag_scale * t.cd_z * t.area_z),
             };
             laws.push(DragLaw::Strips(s.strips.iter().map(strip).collect()));
         }
-        self.link(name, shape, s.mass, (added, basis), (laws, None))
+        let index = self.link(name, shape, s.mass, (added, basis), (laws, None));
+        // Paper 004 (section 2.4): the centres of mass and buoyancy coincide for the flippers, the
+        // head and the pelvis; the main body's buoyancy offset is one of the values it fitted.
+        if name == MAIN_BODY {
+            self.links[index].buoyancy_offset = DVec3::new(0.0, 0.0, self.offset);
+        }
+        index
     }
 
     /// A flat flipper plate extending from its root along `span_axis`, normal `normal`.
@@ -317,6 +337,9 @@ impl Morphology for Sealion {
             errors.take(
                 c.rule(&format!("{key}.strips"), rules::count(s.strips.len(), 0, rules::MAX_TABLE_ROWS, "strips")),
             );
+            errors.take(
+                c.rule(&format!("{key}.heave_drag_scale"), rules::bounded_non_negative(s.heave_drag_scale, 100.0, "")),
+            );
             for (i, t) in s.strips.iter().enumerate() {
                 errors.take(c.rule(&format!("{key}.strips[{i}].x"), rules::coordinate(DVec3::new(t.x, 0.0, 0.0))));
                 for (field, value) in [("cd_y", t.cd_y), ("area_y", t.area_y), ("cd_z", t.cd_z), ("area_z", t.area_z)] {
@@ -351,7 +374,7 @@ impl Morphology for Sealion {
         let (Some(fs), Some(ns)) = servos else { return Err(bad("flipper_servo", "servo gains")) };
         let mut b =
             Builder { rho: ctx.water.density, offset: p.buoyancy_offset, links: Vec::new(), joints: Vec::new() };
-        let body = b.segment("main_body", &p.main_body, "general-ellipsoid integrals");
+        let body = b.segment(MAIN_BODY, &p.main_body, "general-ellipsoid integrals");
         let body_r = v(p.main_body.semi_axes);
 
         let head = b.segment("head", &p.head, "general-ellipsoid integrals");

@@ -13,7 +13,7 @@ use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use journal::{FAILED, Journal};
 use nekton_calibrate::{Bounds, GaSettings, Method, Settings, minimise, pareto_front};
-use nekton_run::calibration::{Alignment, Measure, Objective, Problem, Target, Term};
+use nekton_run::calibration::{Alignment, CycleTarget, Goal, Measure, Objective, Problem, Target, Term};
 use nekton_scene::{Registry, SceneSource, written_value};
 use std::io::IsTerminal;
 use std::process::ExitCode;
@@ -102,7 +102,7 @@ fn objective(args: &CalibrateArgs, target: &Target) -> Result<Objective> {
         bail!("--max-offset {}: expected a time from 0 to {MAX_OFFSET} s", args.max_offset);
     }
     let measure = match args.objective {
-        ObjectiveArg::Rmse => Measure::Rmse,
+        ObjectiveArg::Rmse | ObjectiveArg::Cycles => Measure::Rmse,
         ObjectiveArg::Dtw => Measure::Dtw { window: args.window },
     };
     let alignment = Alignment {
@@ -112,6 +112,32 @@ fn objective(args: &CalibrateArgs, target: &Target) -> Result<Objective> {
     let objective = Objective { measure, terms: terms(&args.weights, target)?, alignment };
     objective.check(target)?;
     Ok(objective)
+}
+
+/// The per-cycle terms from `--weights` (default: every metric the table gives, weight 1).
+fn cycle_terms(args: &CalibrateArgs, table: &CycleTarget) -> Result<Vec<(String, f64)>> {
+    if args.align != AlignArg::None {
+        bail!("--align aligns a trajectory; a table of cycles has nothing to align");
+    }
+    if args.weights.is_empty() {
+        return Ok(table.metrics.iter().map(|(m, _)| ((*m).to_owned(), 1.0)).collect());
+    }
+    let mut terms: Vec<(String, f64)> = Vec::new();
+    for w in &args.weights {
+        let (name, value) = w.split_once('=').ok_or_else(|| anyhow!("--weights {w}: expected METRIC=WEIGHT"))?;
+        let name = name.trim();
+        if table.metric(name).is_none() {
+            let has: Vec<&str> = table.metrics.iter().map(|(m, _)| *m).collect();
+            bail!("--weights {w}: the table {} gives no `{name}`; it gives {}", table.path, has.join(", "));
+        }
+        let weight = value.trim().parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0 && *v <= 1e9);
+        let weight = weight.ok_or_else(|| anyhow!("--weights {w}: expected a weight above 0 and at most 1e9"))?;
+        if terms.iter().any(|(t, _)| t == name) {
+            bail!("--weights {w}: `{name}` is weighted twice");
+        }
+        terms.push((name.to_owned(), weight));
+    }
+    Ok(terms)
 }
 
 /// The fitted values: each path addresses a number in the scene (or a field left at its
@@ -170,17 +196,24 @@ fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<
     let target_path = args.target.to_string_lossy().into_owned();
     let target_text =
         std::fs::read_to_string(&args.target).with_context(|| format!("cannot read the target `{target_path}`"))?;
-    let target = Target::parse(&target_path, &target_text)?;
-    let objective = objective(args, &target)?;
-    let (first, last) = (target.times[0], target.times[target.times.len() - 1]);
-    let most = objective.alignment.time.unwrap_or(0.0);
-    if first + most < 0.0 || last - most > scene.duration {
-        bail!(
-            "the target's times {first} to {last} s{} do not fall within the run's 0 to {} s",
-            if most > 0.0 { format!(" (moved by up to {most} s)") } else { String::new() },
-            scene.duration
-        );
-    }
+    let goal = if args.objective == ObjectiveArg::Cycles {
+        let target = CycleTarget::parse(&target_path, &target_text)?;
+        let terms = cycle_terms(args, &target)?;
+        Goal::Cycles { target, terms }
+    } else {
+        let target = Target::parse(&target_path, &target_text)?;
+        let objective = objective(args, &target)?;
+        let (first, last) = (target.times[0], target.times[target.times.len() - 1]);
+        let most = objective.alignment.time.unwrap_or(0.0);
+        if first + most < 0.0 || last - most > scene.duration {
+            bail!(
+                "the target's times {first} to {last} s{} do not fall within the run's 0 to {} s",
+                if most > 0.0 { format!(" (moved by up to {most} s)") } else { String::new() },
+                scene.duration
+            );
+        }
+        Goal::Trajectory { target, objective }
+    };
     let budget = args.budget.unwrap_or(match args.optimiser {
         OptimiserArg::Ga => GA_POPULATION * 51,
         OptimiserArg::Cmaes | OptimiserArg::NelderMead => 1000,
@@ -189,7 +222,12 @@ fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<
     if !(least..=MAX_BUDGET).contains(&budget) {
         bail!("--budget {budget}: expected {least} to {MAX_BUDGET} evaluations");
     }
-    let problem = Problem { source, registry, paths, robot, target, objective };
+    let problem = Problem { source, registry, paths, robot, goal };
+    if let Goal::Cycles { target, .. } = &problem.goal {
+        // The run must have every cycle the table names: the start point shows it before the fit.
+        let track = problem.track(&starts).map_err(|e| anyhow!("the scene at its written values does not run: {e}"))?;
+        problem.goal.evaluate(&track).map_err(|e| anyhow!("the table {}: {e}", target.path))?;
+    }
     Ok(Prepared { fitted, problem, target_text, budget })
 }
 
@@ -204,7 +242,12 @@ fn journal_key(args: &CalibrateArgs, prepared: &Prepared<'_>) -> String {
     }
     what.push_str(&format!(
         "\n{:?} {:?} {:?} {} {} {:?}",
-        args.objective, args.align, prepared.problem.objective.terms, args.max_offset, args.window, args.robot
+        args.objective,
+        args.align,
+        prepared.problem.goal.terms(),
+        args.max_offset,
+        args.window,
+        args.robot
     ));
     format!("{:016x}", crate::sweep::fnv1a(what.as_bytes()))
 }

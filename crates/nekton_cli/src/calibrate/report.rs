@@ -6,7 +6,7 @@ use super::journal::{FAILED, Journal};
 use super::{Outcome, Prepared, figure};
 use crate::args::CalibrateArgs;
 use anyhow::{Context, Result, anyhow, bail};
-use nekton_run::calibration::{Evaluation, Measure, ron_number};
+use nekton_run::calibration::{Evaluation, Goal, Measure, ron_number};
 use nekton_scene::{Assignment, assign, load_source_with};
 use std::fmt::Write as _;
 
@@ -44,21 +44,25 @@ fn spread(journal: &Journal, n: usize) -> Spread {
     Spread { count: entries.len(), mean, deviation, correlation }
 }
 
-fn measure_name(measure: Measure) -> String {
-    match measure {
-        Measure::Rmse => "RMSE".to_owned(),
-        Measure::Dtw { window } => format!("DTW per row (band {window} of the rows)"),
+fn measure_name(goal: &Goal) -> String {
+    match goal {
+        Goal::Trajectory { objective, .. } => match objective.measure {
+            Measure::Rmse => "RMSE".to_owned(),
+            Measure::Dtw { window } => format!("DTW per row (band {window} of the rows)"),
+        },
+        Goal::Cycles { .. } => "per-cycle RMS error over each metric's scale".to_owned(),
     }
 }
 
 /// The terms of an evaluation, `name unit: value` joined.
 fn terms(prepared: &Prepared<'_>, evaluation: &Evaluation) -> String {
-    let objective = &prepared.problem.objective;
-    objective
-        .terms
+    prepared
+        .problem
+        .goal
+        .terms()
         .iter()
         .zip(&evaluation.terms)
-        .map(|((term, weight), e)| format!("{term} {e:.6e} {} (weight {weight})", term.unit()))
+        .map(|((term, weight, unit), e)| format!("{term} {e:.6e} {unit} (weight {weight})"))
         .collect::<Vec<_>>()
         .join("; ")
 }
@@ -81,8 +85,8 @@ pub(super) fn write(
     let run = |x: &[f64], what: &str| problem.evaluate(x).map_err(|e| anyhow!("the {what} point does not run: {e}"));
     let (at_start, start_track) = run(&start, "start")?;
     let (at_fit, fit_track) = run(&outcome.x, "fitted")?;
-    let measure = measure_name(problem.objective.measure);
-    let target_name = problem.target.path.replace("*/", "* /");
+    let measure = measure_name(&problem.goal);
+    let target_name = problem.goal.target_path().replace("*/", "* /");
 
     // The fitted scene.
     let assignments: Vec<Assignment> = prepared
@@ -110,19 +114,57 @@ pub(super) fn write(
     // The report.
     let n = prepared.fitted.len();
     let spread = spread(journal, n);
-    let length = problem.target.path_length();
     let mut md = String::new();
     let _ = writeln!(md, "# Calibration of {}\n", problem.source.path);
     let _ = writeln!(md, "Written by `{}`.\n", std::env::args().collect::<Vec<_>>().join(" "));
-    let _ = writeln!(
-        md,
-        "- target: {} (robot `{}`), {} rows from {} to {} s; path length {length:.6} m",
-        problem.target.path,
-        problem.robot,
-        problem.target.times.len(),
-        problem.target.times[0],
-        problem.target.times[problem.target.times.len() - 1]
-    );
+    let length = match &problem.goal {
+        Goal::Trajectory { target, .. } => {
+            let length = target.path_length();
+            let (first, last) = (target.times[0], target.times[target.times.len() - 1]);
+            let rows = target.times.len();
+            let _ = writeln!(
+                md,
+                "- target: {} (robot `{}`), {rows} rows from {first} to {last} s; path length {length:.6} m",
+                target.path, problem.robot
+            );
+            length
+        }
+        Goal::Cycles { target, .. } => {
+            let names: Vec<&str> = target.metrics.iter().map(|(m, _)| *m).collect();
+            let _ = writeln!(
+                md,
+                "- target: {} (robot `{}`), cycles 0 to {} of {}",
+                target.path,
+                problem.robot,
+                target.last_cycle(),
+                names.join(", ")
+            );
+            for (name, values) in &target.metrics {
+                let show = |cycles: &[nekton_core::CycleRecord]| -> String {
+                    let shown: Vec<String> = values
+                        .iter()
+                        .map(|(k, _)| {
+                            cycles
+                                .iter()
+                                .find(|c| c.index == *k)
+                                .and_then(|c| nekton_run::calibration::metric(c, name))
+                                .map_or("-".to_owned(), |v| format!("{v:.4}"))
+                        })
+                        .collect();
+                    shown.join(" / ")
+                };
+                let wanted: Vec<String> = values.iter().map(|(_, v)| format!("{v:.4}")).collect();
+                let _ = writeln!(
+                    md,
+                    "  - `{name}` per cycle: table {}; start {}; fitted {}",
+                    wanted.join(" / "),
+                    show(&start_track.cycles),
+                    show(&fit_track.cycles)
+                );
+            }
+            0.0
+        }
+    };
     let _ = writeln!(md, "- objective: {measure}, the weighted sum of its terms");
     let _ = writeln!(
         md,
@@ -137,7 +179,11 @@ pub(super) fn write(
     );
     let _ = writeln!(md, "- error at the start: {:.6e} ({})", at_start.total, terms(prepared, &at_start));
     let _ = writeln!(md, "- error at the fit: {:.6e} ({})", at_fit.total, terms(prepared, &at_fit));
-    if let Some(position) = problem.objective.terms.iter().position(|(t, _)| t.to_string() == "position")
+    let alignment = match &problem.goal {
+        Goal::Trajectory { objective, .. } => objective.alignment,
+        Goal::Cycles { .. } => Default::default(),
+    };
+    if let Some(position) = problem.goal.terms().iter().position(|(t, _, _)| t == "position")
         && length > 0.0
     {
         let _ = writeln!(
@@ -146,10 +192,10 @@ pub(super) fn write(
             100.0 * at_fit.terms[position] / length
         );
     }
-    if problem.objective.alignment.time.is_some() {
+    if alignment.time.is_some() {
         let _ = writeln!(md, "- time offset (run time = target time + offset): {:.6} s", at_fit.offset);
     }
-    if problem.objective.alignment.frame {
+    if alignment.frame {
         let f = at_fit.frame;
         let _ = writeln!(
             md,

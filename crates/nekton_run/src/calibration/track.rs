@@ -3,7 +3,7 @@
 
 use super::target::{Column, angles, unwrap_degrees};
 use crate::recorder::{RecordError, Recorder, RunEvent};
-use nekton_core::Engine;
+use nekton_core::{CycleRecord, Engine};
 
 /// A robot root's trajectory: its [`Column`]s at every sampled step.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -14,6 +14,8 @@ pub struct Track {
     pub times: Vec<f64>,
     /// Each column's values, in [`Column::ALL`]'s order (angles unwrapped once the run ends).
     pub values: [Vec<f64>; 6],
+    /// The robot's whole gait cycles, once the run ends.
+    pub cycles: Vec<CycleRecord>,
 }
 
 impl Track {
@@ -63,10 +65,12 @@ impl Recorder for Track {
         Ok(())
     }
 
-    fn finish(&mut self, _engine: &Engine) -> Result<(), RecordError> {
+    fn finish(&mut self, engine: &Engine) -> Result<(), RecordError> {
         for values in &mut self.values[3..] {
             unwrap_degrees(values);
         }
+        self.cycles =
+            engine.cycles().into_iter().find(|(name, _)| *name == self.robot).map(|(_, c)| c).unwrap_or_default();
         Ok(())
     }
 }
