@@ -227,6 +227,37 @@ fn calibration_fits_a_per_cycle_table() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `--optimiser ga --pareto` with two terms (position and pitch): the front written to
+/// `pareto.csv` is non-dominated (no member at least as good in both terms and better in one than
+/// another), and the fitted scene takes its member of least weighted sum.
+#[test]
+fn calibration_writes_the_pareto_front_of_two_terms() {
+    let dir = temp("pareto");
+    let target = target(&dir.join("target"));
+    let scene = perturbed(&dir);
+    let out = dir.join("fit");
+    let extra = ["--weights", "position=1,pitch=0.01", "--optimiser", "ga", "--pareto", "--budget", "800"];
+    let (code, _, err) = calibrate(&scene, &target, &out, &extra);
+    assert_eq!(code, Some(0), "{err}");
+    let csv = std::fs::read_to_string(out.join("pareto.csv")).expect("the front");
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some(format!("{CD},{ADDED},{OFFSET},position,pitch,weighted").as_str()));
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|c| c.parse().expect("a number")).collect()).collect();
+    assert!(rows.len() >= 2, "{csv}");
+    for a in &rows {
+        for b in &rows {
+            let dominates = b[3] <= a[3] && b[4] <= a[4] && (b[3] < a[3] || b[4] < a[4]);
+            assert!(!dominates, "{b:?} dominates {a:?}");
+        }
+    }
+    let best = rows.iter().min_by(|a, b| a[5].total_cmp(&b[5])).expect("a member");
+    let fitted_scene = std::fs::read_to_string(out.join("fitted.ron")).expect("the fitted scene");
+    for (k, path) in [CD, ADDED, OFFSET].iter().enumerate() {
+        assert_eq!(fitted(&fitted_scene, path).to_bits(), best[k].to_bits(), "{path}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn calibration_refuses_bad_input_with_located_errors() {
     let dir = temp("bad");
@@ -290,6 +321,24 @@ fn calibration_refuses_bad_input_with_located_errors() {
             vec!["--fit".into(), format!("{CD}=0.5:2.0"), "--window".into(), "0".into()],
             &target,
             "--window 0: expected".into(),
+        ),
+        (
+            vec!["--fit".into(), format!("{CD}=0.5:2.0"), "--pareto".into()],
+            &target,
+            "--pareto needs --optimiser ga".into(),
+        ),
+        (
+            vec![
+                "--fit".into(),
+                format!("{CD}=0.5:2.0"),
+                "--pareto".into(),
+                "--optimiser".into(),
+                "ga".into(),
+                "--weights".into(),
+                "z=1".into(),
+            ],
+            &target,
+            "--pareto needs an objective of two or more terms".into(),
         ),
     ];
     for (extra, target, expected) in cases {

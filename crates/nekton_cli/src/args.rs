@@ -133,6 +133,11 @@ pub struct CalibrateArgs {
     /// Most evaluations (scene runs).
     #[arg(long, value_name = "N")]
     pub budget: Option<usize>,
+    /// With --optimiser ga and two or more terms: minimise the terms side by side (NSGA-II, as
+    /// paper 004's gamultiobj) and write their Pareto front to DIR/pareto.csv; the fitted scene
+    /// takes the front's member of least weighted sum.
+    #[arg(long)]
+    pub pareto: bool,
     /// The seed of every random draw: the same seed gives the same fit, bit for bit.
     #[arg(long, value_name = "S", default_value_t = 1)]
     pub seed: u64,

@@ -26,12 +26,14 @@ pub(super) struct Entry {
     pub x: Vec<f64>,
     /// Its error ([`FAILED`] if it could not be run).
     pub error: f64,
+    /// Each term's error, unweighted ([`FAILED`] each if it could not be run).
+    pub terms: Vec<f64>,
 }
 
 /// The journal: what it held when opened, and the file it appends to.
 pub(super) struct Journal {
     path: PathBuf,
-    cached: HashMap<Vec<u64>, f64>,
+    cached: HashMap<Vec<u64>, (f64, Vec<f64>)>,
     entries: Mutex<Vec<Entry>>,
     writer: Mutex<BufWriter<File>>,
     /// How many of its entries it was opened with.
@@ -43,14 +45,16 @@ fn bits(x: &[f64]) -> Vec<u64> {
 }
 
 impl Journal {
-    /// Opens `dir`'s journal for the calibration `key` of `paths` (making it if missing).
+    /// Opens `dir`'s journal for the calibration `key` of `paths` and the objective's `terms`
+    /// (making it if missing).
     ///
     /// # Errors
     /// The folder holds another calibration's journal, or the file cannot be read or written.
-    pub fn open(dir: &Path, key: &str, paths: &[String]) -> Result<Self> {
+    pub fn open(dir: &Path, key: &str, paths: &[String], terms: &[String]) -> Result<Self> {
         let path = dir.join(JOURNAL);
         let first = format!("# nekton calibrate journal {key}");
-        let header = format!("{},error,status", paths.join(","));
+        let header = format!("{},error,{},status", paths.join(","), terms.join(","));
+        let numbers_per_line = paths.len() + 1 + terms.len();
         let mut entries = Vec::new();
         if path.exists() {
             let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
@@ -63,15 +67,17 @@ impl Journal {
                 );
             }
             for (n, line) in lines.enumerate() {
-                let cells: Vec<&str> = line.splitn(paths.len() + 2, ',').collect();
-                let numbers: Option<Vec<f64>> = cells.iter().take(paths.len() + 1).map(|c| c.parse().ok()).collect();
+                let cells: Vec<&str> = line.splitn(numbers_per_line + 1, ',').collect();
+                let numbers: Option<Vec<f64>> = cells.iter().take(numbers_per_line).map(|c| c.parse().ok()).collect();
                 // A line cut short by an interruption is dropped: its point runs again.
-                let Some(numbers) = numbers.filter(|n| n.len() == paths.len() + 1 && cells.len() == paths.len() + 2)
+                let Some(numbers) =
+                    numbers.filter(|n| n.len() == numbers_per_line && cells.len() == numbers_per_line + 1)
                 else {
                     eprintln!("{}:{}: an incomplete line, ignored", path.display(), n + 3);
                     continue;
                 };
-                entries.push(Entry { x: numbers[..paths.len()].to_vec(), error: numbers[paths.len()] });
+                let n = paths.len();
+                entries.push(Entry { x: numbers[..n].to_vec(), error: numbers[n], terms: numbers[n + 1..].to_vec() });
             }
         }
         let new = !path.exists();
@@ -86,28 +92,28 @@ impl Journal {
                 .and_then(|()| writer.flush())
                 .with_context(|| format!("cannot write {}", path.display()))?;
         }
-        let cached = entries.iter().map(|e| (bits(&e.x), e.error)).collect();
+        let cached = entries.iter().map(|e| (bits(&e.x), (e.error, e.terms.clone()))).collect();
         let replayed = entries.len();
         Ok(Self { path, cached, entries: Mutex::new(entries), writer: Mutex::new(writer), replayed })
     }
 
-    /// The error the journal holds for `x`, if it holds it.
-    pub fn cached(&self, x: &[f64]) -> Option<f64> {
-        self.cached.get(&bits(x)).copied()
+    /// The error and the terms' errors the journal holds for `x`, if it holds it.
+    pub fn cached(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
+        self.cached.get(&bits(x)).cloned()
     }
 
     /// Records a point's error, and why it failed if it did.
     ///
     /// # Errors
     /// The file cannot be written.
-    pub fn record(&self, x: &[f64], error: f64, failure: Option<&str>) -> Result<()> {
-        let values: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
+    pub fn record(&self, x: &[f64], (error, terms): (f64, &[f64]), failure: Option<&str>) -> Result<()> {
+        let values: Vec<String> = x.iter().chain([error].iter()).chain(terms).map(|v| format!("{v:?}")).collect();
         let status = failure.map_or_else(|| "ok".to_owned(), |f| format!("failed: {}", f.replace(['\n', '\r'], " ")));
         if let Ok(mut entries) = self.entries.lock() {
-            entries.push(Entry { x: x.to_vec(), error });
+            entries.push(Entry { x: x.to_vec(), error, terms: terms.to_vec() });
         }
         let mut writer = self.writer.lock().map_err(|_| anyhow::anyhow!("the journal's writer is poisoned"))?;
-        writeln!(writer, "{},{error:?},{status}", values.join(","))
+        writeln!(writer, "{},{status}", values.join(","))
             .and_then(|()| writer.flush())
             .with_context(|| format!("cannot write {}", self.path.display()))
     }

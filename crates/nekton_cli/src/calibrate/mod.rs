@@ -222,6 +222,15 @@ fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<
     if !(least..=MAX_BUDGET).contains(&budget) {
         bail!("--budget {budget}: expected {least} to {MAX_BUDGET} evaluations");
     }
+    if args.pareto {
+        if args.optimiser != OptimiserArg::Ga {
+            bail!("--pareto needs --optimiser ga (NSGA-II finds the front)");
+        }
+        let count = goal.terms().len();
+        if count < 2 {
+            bail!("--pareto needs an objective of two or more terms (see --weights); this one has {count}");
+        }
+    }
     let problem = Problem { source, registry, paths, robot, goal };
     if let Goal::Cycles { target, .. } = &problem.goal {
         // The run must have every cycle the table names: the start point shows it before the fit.
@@ -262,6 +271,8 @@ pub(crate) struct Outcome {
     pub evaluations: usize,
     /// Wall time, s.
     pub seconds: f64,
+    /// With `--pareto`, the first front: each member's values and its terms' errors.
+    pub front: Vec<nekton_calibrate::Member>,
 }
 
 /// Runs the minimiser, every point through the journal.
@@ -286,19 +297,21 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
     );
     let progress = Mutex::new((0usize, f64::INFINITY));
     let write_error = Mutex::new(None);
-    let objective = |x: &[f64]| -> f64 {
-        let error = journal.cached(x).unwrap_or_else(|| {
-            let (error, failure) = match prepared.problem.evaluate(x) {
-                Ok((evaluation, _)) if evaluation.total.is_finite() => (evaluation.total, None),
-                Ok(_) => (FAILED, Some("the objective is not finite".to_owned())),
-                Err(why) => (FAILED, Some(why)),
+    let terms = prepared.problem.goal.terms().len();
+    // A point's weighted error and its terms' errors, from the journal or from a run.
+    let evaluate = |x: &[f64]| -> (f64, Vec<f64>) {
+        let (error, each) = journal.cached(x).unwrap_or_else(|| {
+            let (error, each, failure) = match prepared.problem.evaluate(x) {
+                Ok((evaluation, _)) if evaluation.total.is_finite() => (evaluation.total, evaluation.terms, None),
+                Ok(_) => (FAILED, vec![FAILED; terms], Some("the objective is not finite".to_owned())),
+                Err(why) => (FAILED, vec![FAILED; terms], Some(why)),
             };
-            if let Err(e) = journal.record(x, error, failure.as_deref())
+            if let Err(e) = journal.record(x, (error, &each), failure.as_deref())
                 && let Ok(mut slot) = write_error.lock()
             {
                 slot.get_or_insert(e);
             }
-            error
+            (error, each)
         });
         if let Ok(mut p) = progress.lock() {
             p.0 += 1;
@@ -306,9 +319,11 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
             bar.set_position(p.0 as u64);
             bar.set_message(format!("generation {}, best {:.4e}", p.0.div_ceil(per_generation), p.1));
         }
-        error
+        (error, each)
     };
+    let objective = |x: &[f64]| evaluate(x).0;
     let started = Instant::now();
+    let mut front = Vec::new();
     let (x, error, evaluations) = match args.optimiser {
         OptimiserArg::Cmaes | OptimiserArg::NelderMead => {
             let method =
@@ -320,19 +335,32 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
         OptimiserArg::Ga => {
             let generations = prepared.budget / GA_POPULATION - 1;
             let settings = GaSettings { generations, seed: args.seed, ..GaSettings::default() };
-            let (front, evaluations) = pareto_front(|x: &[f64]| vec![objective(x)], &bounds, &settings)?;
-            let best = front
-                .into_iter()
-                .min_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]))
+            let weights: Vec<f64> = prepared.problem.goal.terms().iter().map(|(_, w, _)| *w).collect();
+            let weighted = |m: &nekton_calibrate::Member| -> f64 {
+                if args.pareto { m.objectives.iter().zip(&weights).map(|(e, w)| e * w).sum() } else { m.objectives[0] }
+            };
+            let (members, evaluations) = if args.pareto {
+                pareto_front(|x: &[f64]| evaluate(x).1, &bounds, &settings)?
+            } else {
+                pareto_front(|x: &[f64]| vec![objective(x)], &bounds, &settings)?
+            };
+            let best = members
+                .iter()
+                .min_by(|a, b| weighted(a).total_cmp(&weighted(b)))
+                .cloned()
                 .ok_or_else(|| anyhow!("the genetic algorithm found no point"))?;
-            (best.x, best.objectives[0], evaluations)
+            if args.pareto {
+                front = members;
+            }
+            let error = weighted(&best);
+            (best.x, error, evaluations)
         }
     };
     bar.finish_and_clear();
     if let Ok(Some(e)) = write_error.into_inner() {
         return Err(e);
     }
-    Ok(Outcome { x, error, evaluations, seconds: started.elapsed().as_secs_f64() })
+    Ok(Outcome { x, error, evaluations, seconds: started.elapsed().as_secs_f64(), front })
 }
 
 /// `nekton calibrate`.
@@ -341,7 +369,8 @@ pub(crate) fn command(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
         std::fs::create_dir_all(&args.out).with_context(|| format!("cannot make {}", args.out.display()))?;
         let key = journal_key(args, &p);
         let paths: Vec<String> = p.fitted.iter().map(|f| f.path.clone()).collect();
-        Ok((Journal::open(&args.out, &key, &paths)?, p))
+        let terms: Vec<String> = p.problem.goal.terms().into_iter().map(|(name, _, _)| name).collect();
+        Ok((Journal::open(&args.out, &key, &paths, &terms)?, p))
     }) {
         Ok(prepared) => prepared,
         Err(e) => {

@@ -67,6 +67,33 @@ fn terms(prepared: &Prepared<'_>, evaluation: &Evaluation) -> String {
         .join("; ")
 }
 
+/// Writes the Pareto front, `DIR/pareto.csv`: one row per member, its values, its terms' errors and
+/// their weighted sum, by the first term.
+fn write_front(
+    args: &CalibrateArgs,
+    prepared: &Prepared<'_>,
+    front: &[nekton_calibrate::Member],
+) -> Result<std::path::PathBuf> {
+    let terms = prepared.problem.goal.terms();
+    let mut csv = prepared.fitted.iter().map(|f| f.path.clone()).collect::<Vec<_>>().join(",");
+    for (name, _, _) in &terms {
+        let _ = write!(csv, ",{name}");
+    }
+    csv.push_str(",weighted\n");
+    let mut members: Vec<&nekton_calibrate::Member> = front.iter().collect();
+    members.sort_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]));
+    for m in members {
+        let weighted: f64 = m.objectives.iter().zip(&terms).map(|(e, (_, w, _))| e * w).sum();
+        let cells: Vec<String> =
+            m.x.iter().chain(&m.objectives).chain([weighted].iter()).map(|v| format!("{v:?}")).collect();
+        csv.push_str(&cells.join(","));
+        csv.push('\n');
+    }
+    let path = args.out.join("pareto.csv");
+    std::fs::write(&path, csv).with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(path)
+}
+
 /// Writes the fitted scene, the report and the figure; returns the summary to print.
 ///
 /// # Errors
@@ -234,6 +261,15 @@ pub(super) fn write(
             let cells: Vec<String> = row.iter().map(|c| format!("{c:.3}")).collect();
             let _ = writeln!(md, "| {} `{}` | {} |", i + 1, prepared.fitted[i].path, cells.join(" | "));
         }
+    }
+    if !outcome.front.is_empty() {
+        let front_path = write_front(args, prepared, &outcome.front)?;
+        let _ = writeln!(
+            md,
+            "\nPareto front of the terms (NSGA-II): {} members in `{}`; the fitted scene takes the one of least weighted sum.",
+            outcome.front.len(),
+            front_path.display()
+        );
     }
     let report_path = args.out.join("report.md");
     std::fs::write(&report_path, &md).with_context(|| format!("cannot write {}", report_path.display()))?;
