@@ -10,7 +10,7 @@
 //! the table's cycles of `(run - table) / s`, with `s` the RMS of the table's own values of that
 //! metric, so that metrics of different units weigh alike.
 
-use super::target::TargetError;
+use super::target::{TargetError, cell_positions};
 use nekton_core::CycleRecord;
 
 /// The cycle metrics a table may give, by their CSV names.
@@ -105,10 +105,9 @@ impl CycleTarget {
         let mut metrics: Vec<(&'static str, Vec<(usize, f64)>)> = given.iter().map(|&(m, _)| (m, Vec::new())).collect();
         let mut seen = Vec::new();
         for (index, line) in lines {
-            let cells: Vec<&str> = line.split(',').collect();
-            let column_of =
-                |i: usize| cells[..i.min(cells.len())].iter().map(|c| c.chars().count() + 1).sum::<usize>() + 1;
-            let text_of = |i: usize| cells.get(i).map_or("", |c| c.trim());
+            let cells = cell_positions(line);
+            let column_of = |i: usize| cells.get(i).map_or(line.chars().count() + 1, |c| c.0);
+            let text_of = |i: usize| cells.get(i).map_or("", |c| c.1.trim());
             let k = text_of(cycle).parse::<usize>().map_err(|_| {
                 fail(index + 1, column_of(cycle), format!("cycle: expected a whole number, got `{}`", text_of(cycle)))
             })?;

@@ -250,7 +250,7 @@ impl Target {
 }
 
 /// The cells of a CSV line with the character column (from 1) each starts at.
-fn cell_positions(line: &str) -> Vec<(usize, &str)> {
+pub(super) fn cell_positions(line: &str) -> Vec<(usize, &str)> {
     let mut out = Vec::new();
     let mut start = 0;
     for (i, c) in line.char_indices() {
