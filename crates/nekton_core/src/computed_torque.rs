@@ -49,9 +49,11 @@ pub struct ComputedTorque {
     /// Each link's servo's target rate at the end of the last step (`None` before the first step,
     /// or for a link without a servo).
     previous_rates: Vec<Option<f64>>,
-    /// The commanded accelerations, then the torques, of the servoed joints, from the root out.
+    /// The servoed joints' commanded accelerations, from the root out.
     commanded: Vec<f64>,
+    /// Their feed-forward torques, in the same order.
     torques: Vec<f64>,
+    /// The inverse dynamics' buffers.
     solver: InverseDynamics,
 }
 
