@@ -119,6 +119,47 @@ fn calibration_recovers_three_perturbed_coefficients_from_a_run_and_resumes_bit_
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A calibration killed in the middle (SIGKILL, as a cluster's time limit does) and run again
+/// with the same command picks up its journal and ends with the same values, bit for bit, as one
+/// that was never stopped.
+#[test]
+fn calibration_killed_midway_resumes_to_the_same_fit() {
+    let dir = temp("killed");
+    let target = target(&dir.join("target"));
+    let scene = perturbed(&dir);
+    let (whole, cut) = (dir.join("whole"), dir.join("cut"));
+    let budget = ["--budget", "200", "--seed", "3"];
+    let (code, _, err) = calibrate(&scene, &target, &whole, &budget);
+    assert_eq!(code, Some(0), "{err}");
+    let fits = [format!("{CD}=0.5:2.0"), format!("{ADDED}=0.05:0.4"), format!("{OFFSET}=0.001:0.01")];
+    let mut args: Vec<String> = vec!["calibrate".into(), scene.to_string_lossy().into(), "--target".into()];
+    args.push(target.to_string_lossy().into());
+    for fit in &fits {
+        args.extend(["--fit".into(), fit.clone()]);
+    }
+    args.extend(["--out".into(), cut.to_string_lossy().into(), "--quiet".into()]);
+    args.extend(budget.iter().map(|a| (*a).to_owned()));
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_nekton")).args(&args).spawn().expect("runs");
+    let journal = cut.join("evaluations.csv");
+    let started = std::time::Instant::now();
+    while std::fs::read_to_string(&journal).map_or(0, |t| t.lines().count()) < 60 {
+        assert!(started.elapsed().as_secs() < 60, "the calibration writes its journal");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().expect("killed");
+    let _ = child.wait();
+    assert!(!cut.join("fitted.ron").exists(), "killed before the end");
+    let (code, _, err) = calibrate(&scene, &target, &cut, &budget);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("resuming: "), "{err}");
+    let read = |dir: &Path| std::fs::read_to_string(dir.join("fitted.ron")).expect("the fitted scene");
+    let (a, b) = (read(&whole), read(&cut));
+    for path in [CD, ADDED, OFFSET] {
+        assert_eq!(fitted(&a, path).to_bits(), fitted(&b, path).to_bits(), "{path}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// The target as a camera would have filmed it: its clock started 0.2 s into the drop, its axes
 /// turned 25 deg about the vertical and its origin at (0.5, -0.3, 0.1) m in the world
 /// (`p_camera = R_z(-25 deg) (p - origin)`), every tenth row from 0.2 s to 2.8 s, with x, y, z and
