@@ -369,6 +369,21 @@ fn calibration_refuses_bad_input_with_located_errors() {
             "--pareto needs --optimiser ga".into(),
         ),
         (
+            vec!["--fit".into(), format!("{CD}=0.5:2.0"), "--max-offset".into(), "inf".into()],
+            &target,
+            "--max-offset inf: expected a time from 0 to".into(),
+        ),
+        (
+            vec!["--fit".into(), format!("{CD}=0.5:2.0"), "--weights".into(), "position=-1".into()],
+            &target,
+            "expected a weight above 0".into(),
+        ),
+        (
+            vec!["--fit".into(), format!("{CD}=0.5:2.0"), "--objective".into(), "cycles".into()],
+            &target,
+            "expected a `cycle` column".into(),
+        ),
+        (
             vec![
                 "--fit".into(),
                 format!("{CD}=0.5:2.0"),
