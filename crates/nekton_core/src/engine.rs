@@ -276,6 +276,14 @@ impl Engine {
             .collect()
     }
 
+    /// The state of one robot's root link (what its [`RobotReport`] shows), without building the
+    /// report.
+    #[must_use]
+    pub fn root_state(&self, robot: &str) -> Option<LinkState> {
+        let robot = self.find_robot(robot)?;
+        self.world.get::<LinkState>(robot.root).copied()
+    }
+
     /// The state of one link of one robot.
     #[must_use]
     pub fn link_state(&self, robot: &str, link: &str) -> Option<LinkState> {

@@ -67,22 +67,16 @@ fn parse_fit(text: &str) -> Result<(String, f64, f64)> {
     Ok((path.trim().to_owned(), lo, hi))
 }
 
-/// The objective's terms from `--weights` (default: position 1 and each angle 0.01).
-fn terms(weights: &[String], target: &Target) -> Result<Vec<(Term, f64)>> {
-    if weights.is_empty() {
-        let mut terms = Vec::new();
-        if target.columns.iter().any(|(c, _)| c.is_position()) {
-            terms.push((Term::Position, 1.0));
-        }
-        terms.extend(target.columns.iter().filter(|(c, _)| !c.is_position()).map(|(c, _)| (Term::Column(*c), 0.01)));
-        return Ok(terms);
-    }
-    let mut terms = Vec::new();
+/// `--weights`: each `NAME=WEIGHT`, its name known to `known` (which says why not), the weight
+/// above 0 and at most 1e9, no name twice.
+fn weights<T: PartialEq + std::fmt::Display>(
+    weights: &[String],
+    known: impl Fn(&str) -> Result<T, String>,
+) -> Result<Vec<(T, f64)>> {
+    let mut terms: Vec<(T, f64)> = Vec::new();
     for w in weights {
         let (name, value) = w.split_once('=').ok_or_else(|| anyhow!("--weights {w}: expected TERM=WEIGHT"))?;
-        let term = Term::from_name(name.trim()).ok_or_else(|| {
-            anyhow!("--weights {w}: no term `{}`; the terms are position, x, y, z, roll, pitch, yaw", name.trim())
-        })?;
+        let term = known(name.trim()).map_err(|why| anyhow!("--weights {w}: {why}"))?;
         let weight = value.trim().parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0 && *v <= 1e9);
         let weight = weight.ok_or_else(|| anyhow!("--weights {w}: expected a weight above 0 and at most 1e9"))?;
         if terms.iter().any(|(t, _)| *t == term) {
@@ -91,6 +85,22 @@ fn terms(weights: &[String], target: &Target) -> Result<Vec<(Term, f64)>> {
         terms.push((term, weight));
     }
     Ok(terms)
+}
+
+/// The objective's terms from `--weights` (default: position 1 and each angle 0.01).
+fn terms(given: &[String], target: &Target) -> Result<Vec<(Term, f64)>> {
+    if given.is_empty() {
+        let mut terms = Vec::new();
+        if target.columns.iter().any(|(c, _)| c.is_position()) {
+            terms.push((Term::Position, 1.0));
+        }
+        terms.extend(target.columns.iter().filter(|(c, _)| !c.is_position()).map(|(c, _)| (Term::Column(*c), 0.01)));
+        return Ok(terms);
+    }
+    weights(given, |name| {
+        Term::from_name(name)
+            .ok_or_else(|| format!("no term `{name}`; the terms are position, x, y, z, roll, pitch, yaw"))
+    })
 }
 
 /// The objective the arguments ask for, checked against the target.
@@ -122,22 +132,13 @@ fn cycle_terms(args: &CalibrateArgs, table: &CycleTarget) -> Result<Vec<(String,
     if args.weights.is_empty() {
         return Ok(table.metrics.iter().map(|(m, _)| ((*m).to_owned(), 1.0)).collect());
     }
-    let mut terms: Vec<(String, f64)> = Vec::new();
-    for w in &args.weights {
-        let (name, value) = w.split_once('=').ok_or_else(|| anyhow!("--weights {w}: expected METRIC=WEIGHT"))?;
-        let name = name.trim();
-        if table.metric(name).is_none() {
-            let has: Vec<&str> = table.metrics.iter().map(|(m, _)| *m).collect();
-            bail!("--weights {w}: the table {} gives no `{name}`; it gives {}", table.path, has.join(", "));
+    weights(&args.weights, |name| {
+        if table.metric(name).is_some() {
+            return Ok(name.to_owned());
         }
-        let weight = value.trim().parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0 && *v <= 1e9);
-        let weight = weight.ok_or_else(|| anyhow!("--weights {w}: expected a weight above 0 and at most 1e9"))?;
-        if terms.iter().any(|(t, _)| t == name) {
-            bail!("--weights {w}: `{name}` is weighted twice");
-        }
-        terms.push((name.to_owned(), weight));
-    }
-    Ok(terms)
+        let has: Vec<&str> = table.metrics.iter().map(|(m, _)| *m).collect();
+        Err(format!("the table {} gives no `{name}`; it gives {}", table.path, has.join(", ")))
+    })
 }
 
 /// The fitted values: each path addresses a number in the scene (or a field left at its

@@ -51,9 +51,9 @@ impl Track {
 
 impl Recorder for Track {
     fn sample(&mut self, engine: &Engine) -> Result<(), RecordError> {
-        let Some(report) = engine.robot_reports().into_iter().find(|r| r.name == self.robot) else { return Ok(()) };
-        let p = report.position.as_dvec3();
-        let [roll, pitch, yaw] = angles(report.rotation.as_dquat().normalize());
+        let Some(root) = engine.root_state(&self.robot) else { return Ok(()) };
+        let p = root.position.as_dvec3();
+        let [roll, pitch, yaw] = angles(root.rotation.as_dquat().normalize());
         self.times.push(engine.time());
         for (values, v) in self.values.iter_mut().zip([p.x, p.y, p.z, roll, pitch, yaw]) {
             values.push(v);
