@@ -20,11 +20,21 @@ pub(super) fn reach(link: &MultibodyLink, n: usize) -> usize {
     (link.assembly_id() + link.joint().ndofs()).min(n)
 }
 
+/// One degree of freedom's column of a link's Jacobian in f64, `(J_v, J_w)`, with `I_w J_w`.
+pub(super) type JacobianColumn = [f64; 9];
+
 /// rapier's matrix `M~ = sum_i (m_i J_v,i^T J_v,i + J_w,i^T I_w,i J_w,i) + dt D + J_r + dt^2 K` of
 /// a multibody at its current pose: the links' masses and inertias through their Jacobians, and
 /// the implicit damping, rotor inertia (armature) and joint-spring stiffness of servos and
-/// carriages on their diagonal entries.
-pub(super) fn assemble_mass(mb: &Multibody, bodies: &RigidBodySet, dt: f64, out: &mut DMatrix<f64>) {
+/// carriages on their diagonal entries. `columns` holds a link's Jacobian columns in f64 while its
+/// terms are summed (kept for its capacity).
+pub(super) fn assemble_mass(
+    mb: &Multibody,
+    bodies: &RigidBodySet,
+    dt: f64,
+    columns: &mut Vec<JacobianColumn>,
+    out: &mut DMatrix<f64>,
+) {
     let n = mb.ndofs();
     out.fill(0.0);
     for id in 0..mb.num_links() {
@@ -36,15 +46,22 @@ pub(super) fn assemble_mass(mb: &Multibody, bodies: &RigidBodySet, dt: f64, out:
         }
         let inertia = world_inertia(rb);
         let mass = f64::from(rb.mass_properties().local_mprops.mass());
-        let jv = |r: usize, c: usize| f64::from(j[(r, c)]);
-        let jw = |r: usize, c: usize| f64::from(j[(r + 3, c)]);
-        let w = reach(link, n);
-        for a in 0..w {
-            let iw: [f64; 3] = std::array::from_fn(|r| (0..3).map(|k| inertia.col(k)[r] * jw(k, a)).sum());
-            for b in 0..w {
-                let linear = (0..3).map(|k| jv(k, b) * jv(k, a)).sum::<f64>();
-                let angular = (0..3).map(|k| jw(k, b) * iw[k]).sum::<f64>();
-                out[(b, a)] += mass * linear + angular;
+        columns.clear();
+        columns.extend((0..reach(link, n)).map(|a| {
+            let jw = [3, 4, 5].map(|r| f64::from(j[(r, a)]));
+            let iw: [f64; 3] = std::array::from_fn(|r| {
+                inertia.x_axis[r] * jw[0] + inertia.y_axis[r] * jw[1] + inertia.z_axis[r] * jw[2]
+            });
+            let jv = [0, 1, 2].map(|r| f64::from(j[(r, a)]));
+            [jv[0], jv[1], jv[2], jw[0], jw[1], jw[2], iw[0], iw[1], iw[2]]
+        }));
+        // Column `a` of `out` is contiguous (column-major, `n` rows); its first `w` entries.
+        for (a, ca) in columns.iter().enumerate() {
+            let column = &mut out.as_mut_slice()[a * n..a * n + columns.len()];
+            for (entry, cb) in column.iter_mut().zip(columns.iter()) {
+                let linear = cb[0] * ca[0] + cb[1] * ca[1] + cb[2] * ca[2];
+                let angular = cb[3] * ca[6] + cb[4] * ca[7] + cb[5] * ca[8];
+                *entry += mass * linear + angular;
             }
         }
     }

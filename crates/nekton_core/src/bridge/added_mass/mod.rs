@@ -56,7 +56,7 @@ use super::rapier_part;
 use bevy_ecs::prelude::Entity;
 use contacts::{ContactPoint, contact_points, project_out_of_contacts};
 use glam::{DMat3, DQuat, DVec3};
-use mass_matrix::{assemble_mass, reach, world_inertia};
+use mass_matrix::{JacobianColumn, assemble_mass, reach, world_inertia};
 use nekton_hydro::AddedMassMatrices;
 use rapier3d::na::{DMatrix, DVector, Matrix6, Matrix6xX, Vector6};
 use rapier3d::prelude::{MultibodyIndex, PhysicsWorld, RigidBodyHandle};
@@ -80,9 +80,9 @@ struct RestedLink {
     impulse: Vector6<f64>,
     /// The wrench applied with rapier's step (the last step's), world frame: force N, torque N m.
     predicted: Vector6<f64>,
-    /// The first `rows` rows of its Jacobian at the start of the step, row-major (a multibody's
-    /// link).
-    start_rows: Vec<f64>,
+    /// Its Jacobian at the start of the step, one column per degree of freedom, rows past `rows`
+    /// zero (a multibody's link).
+    start_columns: Vec<[f64; 6]>,
 }
 
 impl RestedLink {
@@ -141,11 +141,42 @@ pub(crate) struct ImplicitAddedMass {
     handles: Vec<RigidBodyHandle>,
     /// The active contacts of the bodies being corrected (kept for its capacity).
     contacts: Vec<ContactPoint>,
+    /// A link's Jacobian columns while `M~` is assembled (kept for its capacity).
+    columns: Vec<JacobianColumn>,
 }
 
 /// The first `rows` rows of a link's Jacobian times `qd`, as `(v, omega)`.
 fn jacobian_velocity(j: &Matrix6xX<f32>, rows: usize, qd: impl Fn(usize) -> f64) -> Vector6<f64> {
     Vector6::from_fn(|r, _| if r < rows { (0..j.ncols()).map(|c| f64::from(j[(r, c)]) * qd(c)).sum() } else { 0.0 })
+}
+
+/// Column `c` of a link's Jacobian in f64, its first `rows` rows (the rest zero).
+fn jacobian_column(j: &Matrix6xX<f32>, rows: usize, c: usize) -> [f64; 6] {
+    std::array::from_fn(|r| if r < rows { f64::from(j[(r, c)]) } else { 0.0 })
+}
+
+/// One link's terms of `A = sum J_m^T A+ J+` and `b = sum J_m^T (p + A+ u)`, over the first `R`
+/// rows of its Jacobians (`end` at the end of the step, `mid` the midpoint) and the degrees of
+/// freedom that move it (their length), into the column-major `added` and `impulse`.
+fn add_link_terms<const R: usize>(
+    a: &Matrix6<f64>,
+    carried: &Vector6<f64>,
+    end: &[[f64; 6]],
+    mid: &[[f64; 6]],
+    added: &mut DMatrix<f64>,
+    impulse: &mut DVector<f64>,
+) {
+    let n = added.nrows();
+    for (col, end_col) in end.iter().enumerate() {
+        let ajc: [f64; R] = std::array::from_fn(|r| (0..R).map(|m| a[(r, m)] * end_col[m]).sum());
+        let column = &mut added.as_mut_slice()[col * n..col * n + mid.len()];
+        for (entry, mid_row) in column.iter_mut().zip(mid) {
+            *entry += (0..R).map(|r| mid_row[r] * ajc[r]).sum::<f64>();
+        }
+    }
+    for (entry, mid_row) in impulse.iter_mut().zip(mid) {
+        *entry += (0..R).map(|r| mid_row[r] * carried[r]).sum::<f64>();
+    }
 }
 
 fn split(w: &Vector6<f64>) -> (DVec3, DVec3) {
@@ -178,7 +209,7 @@ impl ImplicitAddedMass {
                 rows: if rest.coupling == DMat3::ZERO && change == AddedMassMatrices::ZERO { 3 } else { 6 },
                 impulse: Vector6::zeros(),
                 predicted: Vector6::zeros(),
-                start_rows: Vec::new(),
+                start_columns: Vec::new(),
             })
             .collect();
         if !links.is_empty() {
@@ -203,6 +234,7 @@ impl ImplicitAddedMass {
     pub(crate) fn prepare(&mut self, world: &mut PhysicsWorld, dt: f64, current: DVec3) {
         self.current = joined(current, DVec3::ZERO);
         let PhysicsWorld { bodies, multibody_joints, .. } = world;
+        let columns = &mut self.columns;
         for group in &mut self.groups {
             let multibody = multibody_joints
                 .rigid_body_link(group.root)
@@ -216,14 +248,13 @@ impl ImplicitAddedMass {
                         group.mass = DMatrix::zeros(n, n);
                     }
                     group.predicted.fill(0.0);
-                    assemble_mass(mb, bodies, dt, &mut group.mass);
+                    assemble_mass(mb, bodies, dt, columns, &mut group.mass);
                     for link in &mut group.links {
                         let Some(id) = multibody_joints.rigid_body_link(link.handle).map(|l| l.id) else { continue };
                         let j = mb.body_jacobian(id);
                         let rows = link.rows;
-                        link.start_rows.clear();
-                        link.start_rows
-                            .extend((0..rows).flat_map(|r| (0..j.ncols()).map(move |c| f64::from(j[(r, c)]))));
+                        link.start_columns.clear();
+                        link.start_columns.extend((0..j.ncols()).map(|c| jacobian_column(j, rows, c)));
                         let velocity = jacobian_velocity(j, rows, |c| f64::from(qd[c]));
                         let rb = rapier_part(|| &mut bodies[link.handle]);
                         link.impulse = link.matrix(rb.rotation().as_dquat().normalize(), link.factors.0)
@@ -356,29 +387,29 @@ impl ImplicitAddedMass {
             let Some(id) = handles.iter().position(|&h| h == link.handle) else { continue };
             let j = mb.body_jacobian(id);
             let rows = link.rows;
-            if j.ncols() != n || link.start_rows.len() != rows * n {
+            if j.ncols() != n || link.start_columns.len() != n {
                 return;
             }
             let a = link.matrix(bodies[link.handle].rotation().as_dquat().normalize(), link.factors.1);
             // The impulse's change is mapped to joint space through the midpoint Jacobian:
             // `J_m^T (p+ - p)` is zero when `p+` is `p` turned with the link, as on a hinge
             // turning at a constant rate, where `J^T p` is conserved. Both Jacobians in f64,
-            // row-major, once per link.
-            work.end.clear();
-            work.end.extend((0..rows * n).map(|i| f64::from(j[(i / n, i % n)])));
-            work.mid.clear();
-            work.mid.extend(link.start_rows.iter().zip(&work.end).map(|(start, end)| 0.5 * (start + end)));
-            let (end, mid) = (&work.end, &work.mid);
+            // column by column, once per link.
             let w = mb.link(id).map_or(n, |l| reach(l, n));
-            for col in 0..w {
-                let ajc: [f64; 6] = std::array::from_fn(|r| (0..rows).map(|m| a[(r, m)] * end[m * n + col]).sum());
-                for row in 0..w {
-                    work.added[(row, col)] += (0..rows).map(|r| mid[r * n + row] * ajc[r]).sum::<f64>();
-                }
-            }
+            work.end.clear();
+            work.end.extend((0..w).map(|c| jacobian_column(j, rows, c)));
+            work.mid.clear();
+            work.mid.extend(
+                link.start_columns
+                    .iter()
+                    .zip(&work.end)
+                    .map(|(start, end)| std::array::from_fn(|r| 0.5 * (start[r] + end[r]))),
+            );
             let carried = link.impulse + a * self.current;
-            for row in 0..w {
-                work.impulse[row] += (0..rows).map(|r| mid[r * n + row] * carried[r]).sum::<f64>();
+            if rows == 3 {
+                add_link_terms::<3>(&a, &carried, &work.end, &work.mid, &mut work.added, &mut work.impulse);
+            } else {
+                add_link_terms::<6>(&a, &carried, &work.end, &work.mid, &mut work.added, &mut work.impulse);
             }
             work.rested.push((k, id, a));
         }
@@ -454,9 +485,10 @@ struct Workspace {
     pivots: Vec<usize>,
     /// The right-hand side, then the change of the joint velocities.
     change: DVector<f64>,
-    /// A link's end-of-step Jacobian rows and the midpoint ones, f64, row-major.
-    end: Vec<f64>,
-    mid: Vec<f64>,
+    /// A link's end-of-step Jacobian columns and the midpoint ones, f64, over the degrees of
+    /// freedom that move it.
+    end: Vec<[f64; 6]>,
+    mid: Vec<[f64; 6]>,
     added: DMatrix<f64>,
     impulse: DVector<f64>,
     velocity: DVector<f64>,
