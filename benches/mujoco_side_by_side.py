@@ -10,6 +10,10 @@ durations, and the difference of the two wall times, over the difference of the 
 per step without setup. A third column runs Nekton's own models on the same chains (quadratic drag
 and the implicit joint-space added mass), which MuJoCo has no counterpart for.
 
+The last four columns run Nekton on two threads (`--threads 2`: with contacts off the chains are
+split over two rapier worlds stepped in parallel; the numbers are the same bits) against MuJoCo's
+single thread.
+
 Same physics is checked, not assumed: after the timed steps the root of the first chain should be
 where MuJoCo put it; the distance between the two, and how far the root travelled, are printed
 in mm (the position comes from a third, untimed run writing its CSV).
@@ -114,26 +118,26 @@ def mujoco_case(chains, links, steps, repeat):
     return per_step, root
 
 
-def nekton_run(binary, text, work, name, csv_dir=None):
+def nekton_run(binary, text, work, name, threads, csv_dir=None):
     path = os.path.join(work, name)
     with open(path, "w") as f:
         f.write(text)
-    args = [binary, "run", path, "--quiet"] + (["--csv", csv_dir] if csv_dir else [])
+    args = [binary, "run", path, "--quiet", "--threads", str(threads)] + (["--csv", csv_dir] if csv_dir else [])
     start = time.perf_counter()
     subprocess.run(args, check=True, stdout=subprocess.DEVNULL)
     return time.perf_counter() - start
 
 
-def nekton_case(binary, chains, links, steps, own_models, work, repeat):
-    """Nekton's time per step (the fastest of `repeat` pairs of runs), and (a last run, untimed,
-    writing its CSV) where the first chain's root is after `steps` steps."""
+def nekton_case(binary, chains, links, steps, own_models, work, repeat, threads=1):
+    """Nekton's time per step on `threads` threads (the fastest of `repeat` pairs of runs), and
+    (a last run, untimed, writing its CSV) where the first chain's root is after `steps` steps."""
     short, long = steps // 4, steps
-    t_short = min(nekton_run(binary, scene(chains, links, short * DT, own_models), work, "short.ron")
+    t_short = min(nekton_run(binary, scene(chains, links, short * DT, own_models), work, "short.ron", threads)
                   for _ in range(repeat))
-    t_long = min(nekton_run(binary, scene(chains, links, long * DT, own_models), work, "long.ron")
+    t_long = min(nekton_run(binary, scene(chains, links, long * DT, own_models), work, "long.ron", threads)
                  for _ in range(repeat))
     csv_dir = os.path.join(work, "csv")
-    nekton_run(binary, scene(1, links, long * DT, own_models), work, "one.ron", csv_dir)
+    nekton_run(binary, scene(1, links, long * DT, own_models), work, "one.ron", threads, csv_dir)
     with open(os.path.join(csv_dir, "r0.csv")) as f:
         last = list(csv.DictReader(f))[-1]
     root = [float(last["x"]), float(last["y"]), float(last["z"])]
@@ -163,17 +167,21 @@ def main():
         cases.append((1, args.long))
     print(f"MuJoCo {mujoco.__version__} implicitfast; Nekton {args.nekton}; dt {DT} s, {args.steps} steps")
     print("chains x links | MuJoCo us/step | Nekton (MuJoCo's model) us/step | ratio | root apart, mm "
-          "(of the root's travel) | Nekton (own drag + implicit added mass) us/step | ratio")
+          "(of the root's travel) | Nekton (own drag + implicit added mass) us/step | ratio | "
+          "on 2 threads: MuJoCo's model us/step, ratio, own models us/step, ratio")
     with tempfile.TemporaryDirectory() as work:
         for chains, links in cases:
             mj, mj_root = mujoco_case(chains, links, args.steps, args.repeat)
             nk, nk_root = nekton_case(args.nekton, chains, links, args.steps, False, work, args.repeat)
             own, _ = nekton_case(args.nekton, chains, links, args.steps, True, work, args.repeat)
+            nk2, _ = nekton_case(args.nekton, chains, links, args.steps, False, work, args.repeat, threads=2)
+            own2, _ = nekton_case(args.nekton, chains, links, args.steps, True, work, args.repeat, threads=2)
             apart = 1000.0 * sum((p - q) ** 2 for p, q in zip(mj_root, nk_root)) ** 0.5
             x0, y0 = origin(0)
             travel = 1000.0 * sum((p - q) ** 2 for p, q in zip(mj_root, (x0, y0, 1.0))) ** 0.5
             print(f"{chains} x {links} | {1e6 * mj:.1f} | {1e6 * nk:.1f} | {mj / nk:.2f} | {apart:.3f} of {travel:.1f} "
-                  f"| {1e6 * own:.1f} | {mj / own:.2f}", flush=True)
+                  f"| {1e6 * own:.1f} | {mj / own:.2f} | {1e6 * nk2:.1f} | {mj / nk2:.2f} | {1e6 * own2:.1f} "
+                  f"| {mj / own2:.2f}", flush=True)
 
 
 if __name__ == "__main__":

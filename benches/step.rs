@@ -9,6 +9,9 @@
 //! - `nekton_anisotropic`: the same robots with their full ellipsoid added mass: the velocity
 //!   terms and the implicit joint-space correction of the anisotropic rest.
 //!
+//! - `nekton_anisotropic_threads`: 100 of those chains on one pool stepped on 1 and 2 threads
+//!   (issue 13, goal 4: the pool split into one rapier world per thread; the same numbers).
+//!
 //! Run with `cargo bench --bench step`; divan prints the time per step.
 
 #![allow(missing_docs)]
@@ -70,8 +73,13 @@ fn scene_text(count: usize, links_per_chain: usize, added_mass: &str) -> String 
 }
 
 fn nekton_engine(count: usize, links: usize, added_mass: &str) -> Engine {
+    nekton_engine_on(count, links, added_mass, 1)
+}
+
+fn nekton_engine_on(count: usize, links: usize, added_mass: &str, threads: usize) -> Engine {
     let text = scene_text(count, links, added_mass);
-    let scene = load_scene_str(SceneSource::new("bench", text), &Registry::with_builtins()).expect("valid");
+    let mut scene = load_scene_str(SceneSource::new("bench", text), &Registry::with_builtins()).expect("valid");
+    scene.settings.threads = threads;
     let mut engine = scene.build_engine().expect("builds");
     for _ in 0..100 {
         engine.step().expect("no divergence");
@@ -147,4 +155,16 @@ fn nekton_isotropic(bencher: divan::Bencher, count: usize) {
 fn nekton_anisotropic(bencher: divan::Bencher, count: usize) {
     let mut engine = nekton_engine(count, 4, "Auto");
     bencher.counter(divan::counter::ItemsCount::new(4 * count)).bench_local(|| engine.step().expect("steps"));
+}
+
+#[divan::bench(args = [1, 2])]
+fn nekton_anisotropic_threads(bencher: divan::Bencher, threads: usize) {
+    let mut engine = nekton_engine_on(100, 4, "Auto", threads);
+    bencher.counter(divan::counter::ItemsCount::new(400_usize)).bench_local(|| engine.step().expect("steps"));
+}
+
+#[divan::bench(args = [1, 2])]
+fn nekton_isotropic_threads(bencher: divan::Bencher, threads: usize) {
+    let mut engine = nekton_engine_on(100, 4, "Explicit(translational: (0.003, 0.003, 0.003))", threads);
+    bencher.counter(divan::counter::ItemsCount::new(400_usize)).bench_local(|| engine.step().expect("steps"));
 }

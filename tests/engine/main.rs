@@ -29,6 +29,7 @@ mod paper001;
 mod paper002;
 mod paper003;
 mod paper004;
+mod partitions;
 mod plot;
 mod plugin_params;
 mod plugins;

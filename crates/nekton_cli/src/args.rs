@@ -359,6 +359,11 @@ pub struct RunArgs {
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+    /// Threads to step the pool on, 1 to 256 (default: every core). With contacts off the robots
+    /// are split over this many rapier worlds stepped in parallel; with contacts on the pool is
+    /// one world. The numbers are the same for every value.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
     /// Refuse the scene (exit 2, nothing run) if it has warnings: values that have no effect
     /// where they are. For scripted use.
     #[arg(long)]

@@ -97,7 +97,13 @@ pub fn summary_table(summaries: &[RobotSummary], time: f64) -> String {
 
 fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (anyhow::Error, u8)> {
     let bad = |e: anyhow::Error| (e, EXIT_BAD_INPUT);
-    let scene = load(args, registry).map_err(bad)?;
+    let mut scene = load(args, registry).map_err(bad)?;
+    scene.settings.threads = match args.threads {
+        Some(n) => {
+            nekton_core::rules::threads(n).map_err(|problem| bad(anyhow::anyhow!("--threads {n}: {problem}")))?
+        }
+        None => std::thread::available_parallelism().map_or(1, |n| n.get().min(nekton_core::rules::MAX_THREADS)),
+    };
     let duration = match args.duration {
         Some(d) if !(d.is_finite() && d > 0.0) => {
             return Err(bad(anyhow::anyhow!("--duration must be a positive number of seconds, got {d}")));

@@ -31,6 +31,11 @@ pub struct EngineSettings {
     pub pool: Option<PoolSpec>,
     /// Links get colliders and touch each other, the floor and the walls.
     pub contacts: bool,
+    /// Threads the pool is stepped on (1 by default). With contacts off, robots cannot touch, and
+    /// the pool is split into this many rapier worlds, robots dealt round robin in spawn order,
+    /// stepped in parallel; with contacts on it stays one world. Every result is the same for
+    /// every value (a robot's step reads nothing of the robots it cannot touch).
+    pub threads: usize,
 }
 
 /// Whether links get colliders (a world resource read by the spawner).
@@ -47,6 +52,7 @@ impl Default for EngineSettings {
             max_angular_speed: 2000.0,
             pool: None,
             contacts: false,
+            threads: 1,
         }
     }
 }
@@ -151,6 +157,7 @@ impl Engine {
         }
         crate::rules::solver_iterations(settings.solver_iterations)
             .map_err(|problem| EngineError::Setting { what: "solver iterations", problem })?;
+        crate::rules::threads(settings.threads).map_err(|problem| EngineError::Setting { what: "threads", problem })?;
         let mut world = World::new();
         world.insert_resource(settings.water);
         world.insert_resource(SimClock { dt: settings.dt, step: 0 });
@@ -160,6 +167,12 @@ impl Engine {
             settings.max_speed,
             settings.max_angular_speed,
         ));
+        if !settings.contacts && settings.threads > 1 {
+            world
+                .resource_mut::<PhysicsBridge>()
+                .spread_over(settings.threads)
+                .map_err(|e| EngineError::Threads(e.to_string()))?;
+        }
         world.insert_resource(DivergenceReport::default());
         world.insert_resource(Contacts(settings.contacts));
         world.insert_resource(extensions.models().clone());
@@ -222,6 +235,13 @@ impl Engine {
     /// The ECS world, mutable (a plugin adding components to a robot's links after spawning).
     pub fn world_mut(&mut self) -> &mut World {
         &mut self.world
+    }
+
+    /// How many rapier worlds the pool is stepped in (more than one only with contacts off and
+    /// `threads` above 1: see [`EngineSettings::threads`]).
+    #[must_use]
+    pub fn partitions(&self) -> usize {
+        self.world.resource::<PhysicsBridge>().partitions.len()
     }
 
     /// Every robot, with its entity, in spawn order.
@@ -369,8 +389,8 @@ impl Engine {
             for &e in &robot.links {
                 let entity = self.world.entity(e);
                 let link = entity.get::<Link>().expect("robot links are links");
-                let handle = entity.get::<LinkBody>().expect("links have bodies").0;
-                let (rapier_mass, rapier_inertia) = bridge.mass_properties(handle).unwrap_or_default();
+                let body = *entity.get::<LinkBody>().expect("links have bodies");
+                let (rapier_mass, rapier_inertia) = bridge.mass_properties(body).unwrap_or_default();
                 let buoyancy = entity.get::<Buoyancy>();
                 let added = entity.get::<AddedMass>();
                 let models = entity

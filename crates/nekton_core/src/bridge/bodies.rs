@@ -11,15 +11,76 @@ use rapier3d::prelude::{
     PhysicsWorld, Pose, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SphericalJointBuilder,
 };
 
-/// The rapier handle of a link's body: on each link entity.
+/// A link's body: the partition (rapier world) it is in and its rapier handle there. On each link
+/// entity.
 #[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LinkBody(pub RigidBodyHandle);
+pub struct LinkBody {
+    /// Index of its partition in [`PhysicsBridge`].
+    pub partition: usize,
+    /// Its handle in that partition's world.
+    pub handle: RigidBodyHandle,
+    /// Its place among the partition's link bodies (its state after each step).
+    pub slot: usize,
+}
 
-/// The rapier world, owned by the bridge.
-#[derive(Resource)]
-pub struct PhysicsBridge {
+/// One rapier world of the pool and the implicit added mass of the robots in it. Robots in
+/// different partitions cannot touch: the pool is split only with contacts off.
+pub(crate) struct Partition {
     pub(crate) world: PhysicsWorld,
     pub(crate) implicit_added_mass: ImplicitAddedMass,
+    /// Its link bodies, by slot.
+    links: Vec<RigidBodyHandle>,
+    /// Each link body's state after the last step, by slot, read on the partition's own thread.
+    pub(crate) states: Vec<BodyState>,
+}
+
+/// A link body's state as rapier holds it after a step: pose, velocity and angular velocity
+/// (`J qd` for a multibody link, [`link_velocity`]), and whether rapier still steps it.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct BodyState {
+    pub(crate) position: Vec3,
+    pub(crate) rotation: glam::Quat,
+    pub(crate) linear_velocity: Vec3,
+    pub(crate) angular_velocity: Vec3,
+    pub(crate) enabled: bool,
+}
+
+impl Partition {
+    fn new(world: PhysicsWorld) -> Self {
+        Self { world, implicit_added_mass: ImplicitAddedMass::default(), links: Vec::new(), states: Vec::new() }
+    }
+
+    /// Every link body's state, into `states` (whose capacity is kept).
+    pub(crate) fn read_states(&mut self) {
+        let Self { world, links, states, .. } = self;
+        states.clear();
+        states.extend(links.iter().map(|&handle| match world.bodies.get(handle) {
+            Some(rb) => {
+                let (linear_velocity, angular_velocity) = link_velocity(world, handle, rb);
+                let (position, rotation, enabled) = (rb.translation(), *rb.rotation(), rb.is_enabled());
+                BodyState { position, rotation, linear_velocity, angular_velocity, enabled }
+            }
+            None => BodyState::default(),
+        }));
+    }
+}
+
+/// The rapier worlds, owned by the bridge: one, or with contacts off up to one per thread, each
+/// robot whole in one of them (round robin in spawn order), stepped in parallel. A robot's step
+/// is the same in any partition: rapier's step of a body that touches nothing reads nothing of
+/// the other bodies in its world (`tests/engine/partitions.rs` holds every robot to the same bits
+/// for 1, 2 and 3 partitions).
+#[derive(Resource)]
+pub struct PhysicsBridge {
+    pub(crate) partitions: Vec<Partition>,
+    /// The partition the robot being spawned goes into.
+    current: usize,
+    /// Robots begun so far (the round robin's count).
+    robots: usize,
+    /// How many partitions robots are spread over (1 with contacts on).
+    spread: usize,
+    /// The threads that step the partitions beside the caller's (none for one partition).
+    threads: Option<rayon::ThreadPool>,
     /// Speed beyond which a link counts as diverged, m/s.
     pub(crate) max_speed: f32,
     /// Angular speed beyond which a link counts as diverged, rad/s.
@@ -47,7 +108,7 @@ pub struct BodySpec {
 
 impl PhysicsBridge {
     /// An empty world stepping at `dt` with `solver_iterations` substeps (1 avoids rapier's
-    /// one-substep lag of user forces on multibodies).
+    /// one-substep lag of user forces on multibodies), in one partition.
     #[must_use]
     pub fn new(dt: f64, solver_iterations: usize, max_speed: f64, max_angular_speed: f64) -> Self {
         let mut world = PhysicsWorld::new();
@@ -58,16 +119,67 @@ impl PhysicsBridge {
             ..IntegrationParameters::default()
         };
         Self {
-            world,
-            implicit_added_mass: ImplicitAddedMass::default(),
+            partitions: vec![Partition::new(world)],
+            current: 0,
+            robots: 0,
+            spread: 1,
+            threads: None,
             max_speed: max_speed as f32,
             max_angular_speed: max_angular_speed as f32,
         }
     }
 
-    /// Inserts a link's body: dynamic (or fixed), centre of mass at the body origin, with a
-    /// massless collider when contacts are on.
-    pub fn insert_body(&mut self, spec: &BodySpec) -> RigidBodyHandle {
+    /// Spreads the robots spawned from now on over `partitions` worlds, stepped on as many
+    /// threads (at least 1; call before the first robot). Only for robots that cannot touch
+    /// (contacts off).
+    pub(crate) fn spread_over(&mut self, partitions: usize) -> Result<(), rayon::ThreadPoolBuildError> {
+        self.spread = partitions.max(1);
+        self.threads = if self.spread > 1 {
+            Some(rayon::ThreadPoolBuilder::new().num_threads(self.spread - 1).build()?)
+        } else {
+            None
+        };
+        Ok(())
+    }
+
+    /// Begins a robot: the partition its bodies go into, the next in turn (a new world, with the
+    /// first's settings, when it is first used).
+    pub(crate) fn begin_robot(&mut self) {
+        self.current = self.robots % self.spread;
+        self.robots += 1;
+        while self.partitions.len() <= self.current {
+            let mut world = PhysicsWorld::new();
+            world.gravity = Vec3::ZERO;
+            world.integration_parameters = self.partitions[0].world.integration_parameters;
+            self.partitions.push(Partition::new(world));
+        }
+    }
+
+    /// The world robots are being spawned into.
+    fn world_mut(&mut self) -> &mut PhysicsWorld {
+        &mut self.partitions[self.current].world
+    }
+
+    /// Runs `step` on every partition: in parallel when there are several, the first on the
+    /// calling thread and the others on the bridge's threads.
+    pub(crate) fn each_partition(&mut self, step: impl Fn(&mut Partition) + Sync) {
+        match (&self.threads, self.partitions.split_first_mut()) {
+            (Some(threads), Some((first, rest))) if !rest.is_empty() => {
+                let step = &step;
+                threads.in_place_scope(|scope| {
+                    for partition in rest {
+                        scope.spawn(move |_| step(partition));
+                    }
+                    step(first);
+                });
+            }
+            _ => self.partitions.iter_mut().for_each(step),
+        }
+    }
+
+    /// Inserts a link's body into the current robot's partition: dynamic (or fixed), centre of
+    /// mass at the body origin, with a massless collider when contacts are on.
+    pub fn insert_body(&mut self, spec: &BodySpec) -> LinkBody {
         let pose = Pose::from_parts(spec.position.as_vec3(), spec.rotation.as_quat().normalize());
         let builder = if spec.kinematic {
             RigidBodyBuilder::kinematic_position_based()
@@ -78,13 +190,17 @@ impl PhysicsBridge {
         };
         let props = MassProperties::new(Vec3::ZERO, spec.mass as f32, spec.inertia.as_vec3());
         let body = builder.pose(pose).additional_mass_properties(props).gravity_scale(0.0).can_sleep(false).build();
-        let handle = self.world.insert_body(body);
+        let partition = self.current;
+        let world = self.world_mut();
+        let handle = world.insert_body(body);
         if let Some(shape) = &spec.collider {
-            super::colliders::attach(&mut self.world, handle, shape);
+            super::colliders::attach(world, handle, shape);
         }
-        let PhysicsWorld { bodies, colliders, .. } = &mut self.world;
+        let PhysicsWorld { bodies, colliders, .. } = world;
         bodies[handle].recompute_mass_properties_from_colliders(colliders);
-        handle
+        let links = &mut self.partitions[partition].links;
+        links.push(handle);
+        LinkBody { partition, handle, slot: links.len() - 1 }
     }
 
     /// Completes a robot: clears the default angular damping rapier gives every multibody joint
@@ -96,7 +212,8 @@ impl PhysicsBridge {
         root: RigidBodyHandle,
         links: Vec<(RigidBodyHandle, Entity, AddedMassMatrices, AddedMassMatrices)>,
     ) {
-        let PhysicsWorld { bodies, multibody_joints, .. } = &mut self.world;
+        let Partition { world, implicit_added_mass, .. } = &mut self.partitions[self.current];
+        let PhysicsWorld { bodies, multibody_joints, .. } = world;
         if let Some(link) = multibody_joints.rigid_body_link(root).copied()
             && let Some(multibody) = multibody_joints.get_multibody_mut(link.multibody)
         {
@@ -106,12 +223,12 @@ impl PhysicsBridge {
             multibody.damping_mut().fill(0.0);
             multibody.set_self_contacts_enabled(false);
         }
-        self.implicit_added_mass.register(root, links);
+        implicit_added_mass.register(root, links);
     }
 
     /// Marks a link body's colliders with its entity, so that contacts name their robot.
     pub fn tag_colliders(&mut self, handle: RigidBodyHandle, entity: Entity) {
-        let PhysicsWorld { bodies, colliders, .. } = &mut self.world;
+        let PhysicsWorld { bodies, colliders, .. } = self.world_mut();
         if let Some(rb) = bodies.get(handle) {
             for &c in rb.colliders() {
                 if let Some(collider) = colliders.get_mut(c) {
@@ -121,15 +238,15 @@ impl PhysicsBridge {
         }
     }
 
-    /// Builds the pool's floor and walls.
+    /// Builds the pool's floor and walls (in the first partition: with contacts on there is one).
     pub fn insert_pool(&mut self, pool: &super::PoolSpec) {
-        super::colliders::insert_pool(&mut self.world, pool);
+        super::colliders::insert_pool(&mut self.partitions[0].world, pool);
     }
 
     /// Inserts a fixed anchor body in the world (the world side of a mounted robot's joint).
     pub fn insert_anchor(&mut self, position: DVec3, rotation: DQuat) -> RigidBodyHandle {
         let pose = Pose::from_parts(position.as_vec3(), rotation.as_quat().normalize());
-        self.world.insert_body(RigidBodyBuilder::fixed().pose(pose).build())
+        self.world_mut().insert_body(RigidBodyBuilder::fixed().pose(pose).build())
     }
 
     /// Joins `child` to `parent` by a multibody joint with the given anchors (in each body's frame).
@@ -165,7 +282,7 @@ impl PhysicsBridge {
             // Expanded into two revolutes by the spawner before it reaches rapier.
             JointKind::TwoAxis { .. } => return Err(SpawnError::JointRejected { joint: name.to_owned() }),
         };
-        self.world
+        self.world_mut()
             .insert_multibody_joint(parent, child, joint)
             .map(|_| ())
             .ok_or_else(|| SpawnError::JointRejected { joint: name.to_owned() })
@@ -176,7 +293,7 @@ impl PhysicsBridge {
     /// (linear before angular); the link bodies are moved to match (read them back with
     /// [`link_state`](Self::link_state)).
     pub fn set_joint_motion(&mut self, joints: &[(RigidBodyHandle, Vec<f64>, Vec<f64>)]) {
-        let PhysicsWorld { bodies, multibody_joints, .. } = &mut self.world;
+        let PhysicsWorld { bodies, multibody_joints, .. } = self.world_mut();
         let mut moved = Vec::new();
         for (handle, coordinates, rates) in joints {
             let Some(link) = multibody_joints.rigid_body_link(*handle).copied() else { continue };
@@ -205,9 +322,10 @@ impl PhysicsBridge {
     /// A body's pose and velocity as rapier holds them: position, orientation, velocity and
     /// angular velocity (for a multibody link, its body Jacobian times the generalized velocity).
     #[must_use]
-    pub fn link_state(&self, handle: RigidBodyHandle) -> Option<(Vec3, glam::Quat, Vec3, Vec3)> {
-        let rb = self.world.bodies.get(handle)?;
-        let (v, w) = link_velocity(&self.world, handle, rb);
+    pub fn link_state(&self, body: LinkBody) -> Option<(Vec3, glam::Quat, Vec3, Vec3)> {
+        let world = &self.partitions.get(body.partition)?.world;
+        let rb = world.bodies.get(body.handle)?;
+        let (v, w) = link_velocity(world, body.handle, rb);
         Some((rb.translation(), *rb.rotation(), v, w))
     }
 
@@ -223,14 +341,18 @@ impl PhysicsBridge {
         slack: f64,
     ) -> Option<(Entity, f64)> {
         let pose = Pose::from_parts(position.as_vec3(), rotation.as_quat().normalize());
-        let (data, depth) = super::colliders::deepest_overlap(&self.world, shape, pose, slack)?;
+        let (data, depth) = self
+            .partitions
+            .iter()
+            .filter_map(|p| super::colliders::deepest_overlap(&p.world, shape, pose, slack))
+            .max_by(|a, b| a.1.total_cmp(&b.1))?;
         Some((Entity::try_from_bits(data as u64)?, depth))
     }
 
     /// Mass and principal inertia rapier holds for a body (what the engine built).
     #[must_use]
-    pub fn mass_properties(&self, handle: RigidBodyHandle) -> Option<(f64, DVec3)> {
-        let body = self.world.bodies.get(handle)?;
+    pub fn mass_properties(&self, body: LinkBody) -> Option<(f64, DVec3)> {
+        let body = self.partitions.get(body.partition)?.world.bodies.get(body.handle)?;
         let props = body.mass_properties().local_mprops;
         Some((props.mass() as f64, props.principal_inertia().as_dvec3()))
     }

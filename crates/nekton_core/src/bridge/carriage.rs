@@ -23,9 +23,9 @@ pub(crate) fn push_carriages(
     mut bridge: ResMut<PhysicsBridge>,
     mut carriages: Query<(&LinkBody, &mut Carriage, &mut LinkWrench)>,
 ) {
-    let world = &mut bridge.world;
     for (body, mut carriage, mut wrench) in &mut carriages {
-        let Some(link) = world.multibody_joints.rigid_body_link(body.0).copied() else { continue };
+        let world = &mut bridge.partitions[body.partition].world;
+        let Some(link) = world.multibody_joints.rigid_body_link(body.handle).copied() else { continue };
         let Some(multibody) = world.multibody_joints.get_multibody_mut(link.multibody) else { continue };
         let Some(mb_link) = multibody.link(link.id) else { continue };
         let (dof, coords) = (mb_link.assembly_id(), mb_link.joint.coords());
@@ -52,9 +52,9 @@ pub(crate) fn write_back_carriages(
     clock: Res<SimClock>,
     mut carriages: Query<(&LinkBody, &mut Carriage, &mut LinkWrench)>,
 ) {
-    let world = &bridge.world;
     for (body, mut carriage, mut wrench) in &mut carriages {
-        let Some(link) = world.multibody_joints.rigid_body_link(body.0).copied() else { continue };
+        let world = &bridge.partitions[body.partition].world;
+        let Some(link) = world.multibody_joints.rigid_body_link(body.handle).copied() else { continue };
         let Some(multibody) = world.multibody_joints.get_multibody(link.multibody) else { continue };
         let Some(mb_link) = multibody.link(link.id) else { continue };
         let rates = multibody.joint_velocity(mb_link);

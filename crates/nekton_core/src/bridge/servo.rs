@@ -89,11 +89,11 @@ pub(crate) fn push_servos(
     states: Query<&LinkState>,
     mut wrenches: Query<&mut LinkWrench>,
 ) {
-    let world = &mut bridge.world;
     let dt = clock.dt;
     for (child, joint, body, servo, target, mut state) in &mut joints {
         let Some(axis) = world_axis(joint, &states) else { continue };
-        let Some(link) = world.multibody_joints.rigid_body_link(body.0).copied() else { continue };
+        let world = &mut bridge.partitions[body.partition].world;
+        let Some(link) = world.multibody_joints.rigid_body_link(body.handle).copied() else { continue };
         let Some(multibody) = world.multibody_joints.get_multibody_mut(link.multibody) else { continue };
         let gains = servo.0;
         // The integral term is explicit (it changes slowly) and held within the torque limit.
@@ -138,11 +138,11 @@ pub(crate) fn write_back_joint_states(
     states: Query<&LinkState>,
     mut wrenches: Query<&mut LinkWrench>,
 ) {
-    let world = &bridge.world;
     for item in &mut joints {
         let JointWriteBackItem { entity: child, joint, body, mut state, servo } = item;
         let JointKind::Revolute { .. } = joint.kind else { continue };
-        let Some(link) = world.multibody_joints.rigid_body_link(body.0).copied() else { continue };
+        let world = &bridge.partitions[body.partition].world;
+        let Some(link) = world.multibody_joints.rigid_body_link(body.handle).copied() else { continue };
         let Some(multibody) = world.multibody_joints.get_multibody(link.multibody) else { continue };
         let Some(mb_link) = multibody.link(link.id) else { continue };
         let start = state.angle;

@@ -1,6 +1,6 @@
 //! The bridge's systems: push, step, write back, detect divergence.
 
-use super::bodies::{LinkBody, PhysicsBridge};
+use super::bodies::{LinkBody, Partition, PhysicsBridge};
 use crate::components::{Link, LinkState, Robot};
 use crate::control::Deployable;
 use crate::error::{Divergence, DivergenceReason};
@@ -15,8 +15,8 @@ pub(crate) struct DivergenceReport(pub Option<Divergence>);
 /// Step, first: every link's rapier forces are reset and the step's wrench total is added.
 pub(crate) fn push_wrenches(mut bridge: ResMut<PhysicsBridge>, links: Query<(&LinkBody, &LinkWrench)>) {
     for (body, wrench) in &links {
-        let bodies = &mut bridge.world.bodies;
-        if let Some(rb) = super::rapier_part(move || bodies.get_mut(body.0)) {
+        let bodies = &mut bridge.partitions[body.partition].world.bodies;
+        if let Some(rb) = super::rapier_part(move || bodies.get_mut(body.handle)) {
             rb.reset_forces(false);
             rb.reset_torques(false);
             rb.add_force(wrench.total.force.as_vec3(), false);
@@ -25,32 +25,40 @@ pub(crate) fn push_wrenches(mut bridge: ResMut<PhysicsBridge>, links: Query<(&Li
     }
 }
 
-/// Step: rapier advances the world by one timestep, the implicit added mass corrects it; the
-/// clock counts it.
+/// Step: rapier advances every partition's world by one timestep (the partitions in parallel),
+/// the implicit added mass corrects it; the clock counts it.
 pub(crate) fn step_physics(
     mut bridge: ResMut<PhysicsBridge>,
     mut clock: ResMut<SimClock>,
     water: Res<Water>,
     deployables: Query<&Deployable>,
 ) {
-    let bridge = &mut *bridge;
-    bridge.implicit_added_mass.set_deployment(|e| deployables.get(e).ok().map(|d| (d.factor, d.next)));
-    bridge.implicit_added_mass.prepare(&mut bridge.world, clock.dt, water.current);
-    super::rapier_part(|| bridge.world.step());
-    bridge.implicit_added_mass.correct(&mut bridge.world, clock.dt);
+    let (dt, current) = (clock.dt, water.current);
+    for partition in &mut bridge.partitions {
+        partition.implicit_added_mass.set_deployment(|e| deployables.get(e).ok().map(|d| (d.factor, d.next)));
+    }
+    bridge.each_partition(|partition| {
+        let Partition { world, implicit_added_mass, .. } = partition;
+        implicit_added_mass.prepare(world, dt, current);
+        super::rapier_part(|| world.step());
+        implicit_added_mass.correct(world, dt);
+        partition.read_states();
+    });
     clock.step += 1;
 }
 
 /// Sync: the added-mass wrench the implicit correction applied is recorded on each link.
 pub(crate) fn record_added_mass(bridge: Res<PhysicsBridge>, mut wrenches: Query<&mut LinkWrench>) {
-    for &(entity, force, torque) in &bridge.implicit_added_mass.applied {
+    let applied = bridge.partitions.iter().flat_map(|p| &p.implicit_added_mass.applied);
+    for &(entity, force, torque) in applied {
         if let Ok(mut wrench) = wrenches.get_mut(entity) {
             wrench.add(crate::forces::ForceModelId::ADDED_MASS, nekton_hydro::Wrench::new(force, torque));
         }
     }
 }
 
-/// Sync: link poses and velocities come back from rapier; accelerations are the finite
+/// Sync: link poses and velocities come back from rapier (read by each partition on its own
+/// thread at the end of its step, [`Partition::read_states`]); accelerations are the finite
 /// difference of velocities over the step. A multibody link's velocity is `J qd`, its body
 /// Jacobian (at the end-of-step pose) times the multibody's generalized velocity: rapier leaves
 /// the link bodies' own velocities at their start-of-step values after its last substep.
@@ -60,14 +68,13 @@ pub(crate) fn write_back_link_states(
     mut links: Query<(&LinkBody, &mut LinkState)>,
 ) {
     let inv_dt = (1.0 / clock.dt) as f32;
-    let world = &bridge.world;
     for (body, mut state) in &mut links {
-        let Some(rb) = world.bodies.get(body.0) else { continue };
-        let (v, w) = super::bodies::link_velocity(world, body.0, rb);
+        let Some(read) = bridge.partitions[body.partition].states.get(body.slot) else { continue };
+        let (v, w) = (read.linear_velocity, read.angular_velocity);
         state.linear_acceleration = (v - state.linear_velocity) * inv_dt;
         state.angular_acceleration = (w - state.angular_velocity) * inv_dt;
-        state.position = rb.translation();
-        state.rotation = *rb.rotation();
+        state.position = read.position;
+        state.rotation = read.rotation;
         state.linear_velocity = v;
         state.angular_velocity = w;
     }
@@ -85,7 +92,7 @@ pub(crate) fn detect_divergence(
     if report.0.is_some() {
         return;
     }
-    if let Some(entity) = bridge.implicit_added_mass.singular
+    if let Some(entity) = bridge.partitions.iter().find_map(|p| p.implicit_added_mass.singular)
         && let Ok((link, _, _)) = links.get(entity)
     {
         let robot = robots.get(link.robot).map(|r| r.name.clone()).unwrap_or_default();
@@ -99,14 +106,15 @@ pub(crate) fn detect_divergence(
         return;
     }
     for (link, body, state) in &links {
-        let enabled = bridge.world.bodies.get(body.0).is_some_and(|rb| rb.is_enabled());
+        let partition = &bridge.partitions[body.partition];
+        let enabled = partition.states.get(body.slot).is_some_and(|s| s.enabled);
         let finite = state.position.is_finite()
             && state.rotation.is_finite()
             && state.linear_velocity.is_finite()
             && state.angular_velocity.is_finite();
         let reason = if !finite {
             Some(DivergenceReason::NonFinite)
-        } else if !enabled || bridge.world.quarantine().bodies().contains(&body.0) {
+        } else if !enabled || partition.world.quarantine().bodies().contains(&body.handle) {
             Some(DivergenceReason::Disabled)
         } else if state.linear_velocity.length() > bridge.max_speed {
             Some(DivergenceReason::Speed {
@@ -142,8 +150,8 @@ pub(crate) fn drive_prescribed(
     for (link, prescribed, body) in &links {
         let Ok(motion) = robots.get(link.robot) else { continue };
         let state = motion.state(prescribed.xi, t);
-        let bodies = &mut bridge.world.bodies;
-        if let Some(rb) = super::rapier_part(move || bodies.get_mut(body.0)) {
+        let bodies = &mut bridge.partitions[body.partition].world.bodies;
+        if let Some(rb) = super::rapier_part(move || bodies.get_mut(body.handle)) {
             rb.set_next_kinematic_position(rapier3d::prelude::Pose::from_parts(
                 state.position.as_vec3(),
                 state.rotation.as_quat().normalize(),
@@ -170,7 +178,6 @@ pub struct RobotContacts {
 pub(crate) fn log_contacts(bridge: Res<PhysicsBridge>, links: Query<&Link>, mut robots: Query<&mut RobotContacts>) {
     use super::colliders::{FLOOR, WALL};
     use bevy_ecs::prelude::Entity;
-    let world = &bridge.world;
     let robot_of = |data: u128| -> Option<Entity> {
         if data == FLOOR || data == WALL {
             return None;
@@ -178,7 +185,8 @@ pub(crate) fn log_contacts(bridge: Res<PhysicsBridge>, links: Query<&Link>, mut 
         Entity::try_from_bits(data as u64).and_then(|e| links.get(e).ok()).map(|l| l.robot)
     };
     let mut touched: Vec<(Entity, u8, f64)> = Vec::new();
-    for pair in world.contact_pairs() {
+    let pairs = bridge.partitions.iter().flat_map(|p| p.world.contact_pairs().map(move |pair| (&p.world, pair)));
+    for (world, pair) in pairs {
         if !pair.has_any_active_contact() {
             continue;
         }

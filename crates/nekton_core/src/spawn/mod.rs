@@ -149,6 +149,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     let prescribed = prescribed_motion(&spec, &poses);
     let rig = rig::towing_rig(&spec, &poses, dt);
     let robot = world.spawn_empty().id();
+    world.resource_mut::<PhysicsBridge>().begin_robot();
     let links = spawn_links(world, &spec, &poses, prescribed, &extras, robot);
     let mut joints: Vec<Entity> = spawn_mount(world, &spec, robot, links[0])?.into_iter().collect();
     // A prescribed robot's links move on their own: its joints only gave the rest layout.
@@ -225,7 +226,7 @@ fn spawn_links(
             (xi, motion.state(xi, 0.0))
         });
         let (position, rotation) = on_motion.map_or((rest_position, rest_rotation), |(_, s)| (s.position, s.rotation));
-        let handle = world.resource_mut::<PhysicsBridge>().insert_body(&BodySpec {
+        let body = world.resource_mut::<PhysicsBridge>().insert_body(&BodySpec {
             position,
             rotation,
             mass: link.mass + link.held_added_mass().isotropic_mass(),
@@ -242,7 +243,7 @@ fn spawn_links(
             Link { robot, index, name: link.name.clone(), shape: link.shape, mass: link.mass, inertia: link.inertia },
             state,
             LinkWrench::for_models(models),
-            LinkBody(handle),
+            body,
         ));
         let loads: Vec<_> =
             spec.loads.iter().filter(|l| l.link == index).map(|l| (l.force, l.torque, l.start, l.end)).collect();
@@ -252,7 +253,7 @@ fn spawn_links(
         }
         let id = entity.id();
         if contacts {
-            world.resource_mut::<PhysicsBridge>().tag_colliders(handle, id);
+            world.resource_mut::<PhysicsBridge>().tag_colliders(body.handle, id);
         }
         entities.push(id);
     }
@@ -275,7 +276,7 @@ fn spawn_mount(world: &mut World, spec: &RobotSpec, robot: Entity, root: Entity)
     };
     let world_anchor = spec.position + spec.rotation * anchor;
     let anchor_body = world.resource_mut::<PhysicsBridge>().insert_anchor(world_anchor, spec.rotation);
-    let root_body = world.get::<LinkBody>(root).expect("just spawned").0;
+    let root_body = world.get::<LinkBody>(root).expect("just spawned").handle;
     world.resource_mut::<PhysicsBridge>().insert_joint(anchor_body, root_body, kind, DVec3::ZERO, anchor, "mount")?;
     world.entity_mut(root).insert(joint_components(Joint {
         robot,
@@ -300,8 +301,8 @@ fn spawn_joints(
     let mut entities = Vec::with_capacity(spec.joints.len());
     for joint in &spec.joints {
         let (parent, child) = (links[joint.parent], links[joint.child]);
-        let parent_body = world.get::<LinkBody>(parent).expect("just spawned").0;
-        let child_body = world.get::<LinkBody>(child).expect("just spawned").0;
+        let parent_body = world.get::<LinkBody>(parent).expect("just spawned").handle;
+        let child_body = world.get::<LinkBody>(child).expect("just spawned").handle;
         let kind = match joint.kind {
             JointKind::Revolute { axis } => JointKind::Revolute { axis: axis.normalize() },
             other => other,
@@ -340,7 +341,7 @@ fn spawn_joints(
 /// Completes the robot's bodies in the bridge: its multibody settled, the links with an
 /// anisotropic added mass registered for the implicit treatment (none for a prescribed robot).
 fn register_bodies(world: &mut World, spec: &RobotSpec, links: &[Entity], prescribed: bool) {
-    let root = world.get::<LinkBody>(links[0]).expect("just spawned").0;
+    let root = world.get::<LinkBody>(links[0]).expect("just spawned").handle;
     let rests: Vec<_> = if prescribed {
         Vec::new()
     } else {
@@ -349,7 +350,7 @@ fn register_bodies(world: &mut World, spec: &RobotSpec, links: &[Entity], prescr
             .zip(&spec.links)
             .map(|(&e, l)| {
                 let held = *l.held_added_mass();
-                (world.get::<LinkBody>(e).expect("just spawned").0, e, held, held.change_to(&l.added_mass))
+                (world.get::<LinkBody>(e).expect("just spawned").handle, e, held, held.change_to(&l.added_mass))
             })
             .collect()
     };
@@ -361,7 +362,7 @@ fn register_bodies(world: &mut World, spec: &RobotSpec, links: &[Entity], prescr
 /// which its servo predicts its first torque); every link's state is then read back from rapier.
 fn start_on_the_rig(world: &mut World, towing: &crate::towing::Towing, links: &[Entity], spec: &RobotSpec) {
     let (coordinates, rates) = towing.carriage_target(0.0);
-    let body = |world: &World, e: Entity| world.get::<LinkBody>(e).expect("just spawned").0;
+    let body = |world: &World, e: Entity| world.get::<LinkBody>(e).expect("just spawned").handle;
     let mut motion = vec![(body(world, links[0]), coordinates.to_vec(), rates.to_vec())];
     for joint in &spec.joints {
         let child = links[joint.child];
@@ -381,7 +382,7 @@ fn start_on_the_rig(world: &mut World, towing: &crate::towing::Towing, links: &[
 /// that velocity and every other joint none, so that every link moves with it; every link's state
 /// is then read back from rapier.
 fn start_moving(world: &mut World, velocity: DVec3, links: &[Entity]) {
-    let root = world.get::<LinkBody>(links[0]).expect("just spawned").0;
+    let root = world.get::<LinkBody>(links[0]).expect("just spawned").handle;
     let rates = vec![velocity.x, velocity.y, velocity.z, 0.0, 0.0, 0.0];
     world.resource_mut::<PhysicsBridge>().set_joint_motion(&[(root, vec![0.0; 6], rates)]);
     read_back_link_states(world, links);
@@ -390,8 +391,8 @@ fn start_moving(world: &mut World, velocity: DVec3, links: &[Entity]) {
 /// Every link's [`LinkState`] as rapier holds it.
 fn read_back_link_states(world: &mut World, links: &[Entity]) {
     for &link in links {
-        let handle = world.get::<LinkBody>(link).expect("just spawned").0;
-        let Some((position, rotation, v, w)) = world.resource::<PhysicsBridge>().link_state(handle) else { continue };
+        let body = *world.get::<LinkBody>(link).expect("just spawned");
+        let Some((position, rotation, v, w)) = world.resource::<PhysicsBridge>().link_state(body) else { continue };
         if let Some(mut state) = world.get_mut::<LinkState>(link) {
             *state = LinkState { position, rotation, linear_velocity: v, angular_velocity: w, ..LinkState::default() };
         }

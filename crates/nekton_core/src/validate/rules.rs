@@ -51,6 +51,9 @@ pub const MAX_DT: f64 = 0.1;
 /// them, and the engine's multibodies need one.
 pub const MAX_SOLVER_ITERATIONS: usize = 100;
 
+/// Most threads (and partitions) one engine steps its pool on.
+pub const MAX_THREADS: usize = 256;
+
 /// Fewest steps in a gait's period or a metric's cycle: below it a servo tracks a few samples of
 /// the stroke, not the stroke.
 pub const MIN_STEPS_PER_PERIOD: f64 = 10.0;
@@ -138,6 +141,14 @@ pub fn strips(value: usize) -> Result<usize, Problem> {
 /// [`Problem::CountOutOfRange`].
 pub fn solver_iterations(value: usize) -> Result<usize, Problem> {
     count(value, 1, MAX_SOLVER_ITERATIONS, "solver iterations")
+}
+
+/// Threads an engine steps its pool on: 1 to [`MAX_THREADS`].
+///
+/// # Errors
+/// [`Problem::CountOutOfRange`].
+pub fn threads(value: usize) -> Result<usize, Problem> {
+    count(value, 1, MAX_THREADS, "threads")
 }
 
 /// A time step in [`MIN_DT`, `MAX_DT`], s.

@@ -82,6 +82,8 @@ pub(super) fn read(file: &SceneFile<'_>, top: &Checker<'_>, water: &Checker<'_>)
         max_angular_speed,
         pool,
         contacts: file.contacts.unwrap_or(pool.is_some()),
+        // How a run is stepped, not what it simulates: the command line's to choose.
+        threads: 1,
     };
     Ok(Settings { engine, duration, record_hz, warnings })
 }

@@ -526,19 +526,22 @@ mod tests {
         // mass across y only: its correction's matrix diag(0, 1, 0) has two zero pivots, so the
         // solve fails; the bridge names the link instead of leaving the step uncorrected unsaid.
         let mut bridge = PhysicsBridge::new(0.001, 1, 50.0, 500.0);
-        let handle = bridge.insert_body(&BodySpec {
-            position: DVec3::ZERO,
-            rotation: DQuat::IDENTITY,
-            mass: 0.0,
-            inertia: DVec3::ZERO,
-            fixed: false,
-            collider: None,
-            kinematic: false,
-        });
+        bridge.begin_robot();
+        let handle = bridge
+            .insert_body(&BodySpec {
+                position: DVec3::ZERO,
+                rotation: DQuat::IDENTITY,
+                mass: 0.0,
+                inertia: DVec3::ZERO,
+                fixed: false,
+                collider: None,
+                kinematic: false,
+            })
+            .handle;
         let entity = bevy_ecs::world::World::new().spawn_empty().id();
         let added = AddedMassMatrices::diagonal(DVec3::new(0.0, 1.0, 0.0), DVec3::ZERO);
         bridge.finish_robot(handle, vec![(handle, entity, added, AddedMassMatrices::ZERO)]);
-        let PhysicsBridge { world, implicit_added_mass, .. } = &mut bridge;
+        let super::super::bodies::Partition { world, implicit_added_mass, .. } = &mut bridge.partitions[0];
         implicit_added_mass.prepare(world, 0.001, DVec3::ZERO);
         world.step();
         assert_eq!(implicit_added_mass.singular, None);
