@@ -173,7 +173,8 @@ fn a_robot_or_a_scene_with_more_links_than_a_step_can_afford_is_refused() {
     // 201 links: beyond MAX_LINKS (200), at the robot's params.
     let error = crate::support::scene_text("long.ron", &long_chain(201)).map(|_| ()).expect_err("refused").to_string();
     assert!(error.contains("robots[long].params: expected 1 to 200 links, got 201"), "{error}");
-    // Six robots of 200 links: 1200 in the scene, beyond MAX_SCENE_LINKS (1000); the sixth is refused.
+    // Six robots of 200 links: 6 x 200^3 = 48 000 000 links cubed, beyond MAX_SCENE_CUBED_LINKS
+    // (40 000 000, five such robots); the sixth is refused.
     let mut engine = Engine::new(EngineSettings::default()).expect("an empty pool");
     let scene = crate::support::scene_text("long.ron", &long_chain(200)).expect("200 links are allowed");
     for k in 0..6 {
@@ -182,12 +183,34 @@ fn a_robot_or_a_scene_with_more_links_than_a_step_can_afford_is_refused() {
         spec.position.y = k as f64;
         let result = engine.spawn_robot(spec);
         if k < 5 {
-            result.expect("up to 1000 links in all");
+            result.expect("five robots of 200 links");
         } else {
             let error = result.expect_err("the sixth is refused").to_string();
-            assert!(error.contains("links in the scene: expected 1 to 1000 links in the scene, got 1200"), "{error}");
+            assert!(
+                error.contains("expected 1 to 40000000 robots' link counts cubed, summed, in the scene (the cost of their dense solves), got 48000000"),
+                "{error}"
+            );
         }
     }
+}
+
+#[test]
+fn many_small_robots_are_bounded_by_their_links_not_by_their_count() {
+    // 3000 four-link chains (12 000 links) cost about a 50-link chain's step per 100 of them, far
+    // below a second: allowed (the bound is 100 000 links and the cubed sum 40 000 000, here
+    // 3000 x 64 = 192 000). Their names are checked against each other as they come.
+    let mut engine = Engine::new(EngineSettings::default()).expect("an empty pool");
+    let scene = crate::support::scene_text("long.ron", &long_chain(4)).expect("4 links");
+    for k in 0..3000 {
+        let mut spec = scene.robots[0].clone();
+        spec.name = format!("chain{k}");
+        spec.position.y = k as f64;
+        engine.spawn_robot(spec).unwrap_or_else(|e| panic!("chain {k}: {e}"));
+    }
+    let mut spec = scene.robots[0].clone();
+    spec.name = "CHAIN17_joints".to_owned();
+    let error = engine.spawn_robot(spec).expect_err("collides with chain17").to_string();
+    assert!(error.contains("chain17"), "{error}");
 }
 
 #[test]

@@ -11,6 +11,31 @@ pub struct SceneSource {
     pub path: String,
     /// The whole text.
     pub text: String,
+    /// The byte offset of every line's start, found once, with the text's address and length it
+    /// was found for (a changed text is indexed again): a location is then a binary search, not
+    /// a scan from the start (a scene of 10 000 robots has a location per robot).
+    lines: std::sync::OnceLock<LineIndex>,
+}
+
+/// Line starts of one text (see [`SceneSource`]).
+#[derive(Clone, Debug)]
+struct LineIndex {
+    text_at: usize,
+    text_len: usize,
+    starts: Vec<usize>,
+    /// The text is ASCII: a column is a byte count (a generated scene can be one long line).
+    ascii: bool,
+}
+
+impl LineIndex {
+    fn of(text: &str) -> Self {
+        let starts = std::iter::once(0).chain(text.match_indices('\n').map(|(i, _)| i + 1)).collect();
+        Self { text_at: text.as_ptr() as usize, text_len: text.len(), starts, ascii: text.is_ascii() }
+    }
+
+    fn is_for(&self, text: &str) -> bool {
+        self.text_at == text.as_ptr() as usize && self.text_len == text.len()
+    }
 }
 
 /// The ron options every scene is parsed with: `Some(...)` may be left out around optional values.
@@ -22,7 +47,7 @@ impl SceneSource {
     /// A source from its path and text.
     #[must_use]
     pub fn new(path: impl Into<String>, text: impl Into<String>) -> Self {
-        Self { path: path.into(), text: text.into() }
+        Self { path: path.into(), text: text.into(), lines: std::sync::OnceLock::new() }
     }
 
     /// Byte offset of `part` in the text: `part` must be a slice of it (as raw values parsed from
@@ -37,10 +62,22 @@ impl SceneSource {
     /// Line and column of a byte offset.
     #[must_use]
     pub fn location_at(&self, offset: usize) -> Location {
-        let before = &self.text[..offset.min(self.text.len())];
-        let line = before.matches('\n').count() + 1;
-        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-        let col = before[line_start..].chars().count() + 1;
+        let offset = offset.min(self.text.len());
+        let fresh;
+        let index = match self.lines.get_or_init(|| LineIndex::of(&self.text)) {
+            index if index.is_for(&self.text) => index,
+            _ => {
+                fresh = LineIndex::of(&self.text);
+                &fresh
+            }
+        };
+        // The last line start at or before the offset (the first is 0).
+        let line = index.starts.partition_point(|&start| start <= offset);
+        let line_start = index.starts[line - 1];
+        let col = match self.text.get(line_start..offset) {
+            Some(part) if !index.ascii => part.chars().count(),
+            _ => offset - line_start,
+        } + 1;
         Location { file: self.path.clone(), line, col }
     }
 

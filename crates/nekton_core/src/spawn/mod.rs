@@ -105,13 +105,22 @@ fn extra_force_ids(table: &ForceModels, spec: &RobotSpec) -> Result<Vec<Vec<Forc
         .collect()
 }
 
+/// The robots spawned so far: their names (a new one is checked against them) and their links.
+#[derive(bevy_ecs::prelude::Resource, Default)]
+struct Spawned {
+    names: crate::rules::RobotNames<()>,
+    links: usize,
+    /// Each robot's link count cubed, summed ([`crate::rules::MAX_SCENE_CUBED_LINKS`]).
+    cubed_links: usize,
+}
+
 /// Builds a robot: validates the spec, places every link at rest (each joint at zero angle),
 /// creates the link entities with their force-model components, the rapier bodies and the
 /// multibody joints, and returns the robot's entity.
 pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, SpawnError> {
     spec.validate().map_err(SpawnError::Invalid)?;
     let extras = extra_force_ids(world.resource::<ForceModels>(), &spec)?;
-    if world.query::<&Robot>().iter(world).any(|r| r.name == spec.name) {
+    if world.get_resource_or_insert_with(Spawned::default).names.same(&spec.name).is_some() {
         return Err(SpawnError::DuplicateRobot(spec.name));
     }
     let dt = world.resource::<crate::water::SimClock>().dt;
@@ -125,15 +134,15 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             crate::rules::period_in_steps(period, dt).map_err(|problem| SpawnError::Setting { what, problem })?;
         }
     }
-    let in_scene: usize = world.query::<&Robot>().iter(world).map(|r| r.links.len()).sum();
-    let links = in_scene + spec.expanded_links();
-    crate::rules::count(links, 1, crate::rules::MAX_SCENE_LINKS, "links in the scene")
+    let spawned = world.resource::<Spawned>();
+    let (in_scene, cubed) = (spawned.links, spawned.cubed_links);
+    let own = spec.expanded_links();
+    crate::rules::count(in_scene + own, 1, crate::rules::MAX_SCENE_LINKS, "links in the scene")
         .map_err(|problem| SpawnError::Setting { what: "links in the scene", problem })?;
-    let collision = world
-        .query::<&Robot>()
-        .iter(world)
-        .find_map(|r| crate::rules::robot_names_collide(&spec.name, &r.name).map(|why| (r.name.clone(), why)));
-    if let Some((other, why)) = collision {
+    let what = "robots' link counts cubed, summed, in the scene (the cost of their dense solves)";
+    crate::rules::count(cubed + own.pow(3), 1, crate::rules::MAX_SCENE_CUBED_LINKS, what)
+        .map_err(|problem| SpawnError::Setting { what: "links in the scene", problem })?;
+    if let Some((other, why)) = spawned.names.collision(&spec.name).map(|(other, _, why)| (other.to_owned(), why)) {
         return Err(SpawnError::RobotNamesCollide { name: spec.name, other, why });
     }
     expand_two_axis_joints(&mut spec);
@@ -173,6 +182,10 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         start_moving(world, spec.velocity, &links);
     }
     let motion = Motion { prescribed, towing };
+    let mut spawned = world.resource_mut::<Spawned>();
+    spawned.names.insert(&spec.name, ());
+    spawned.links += links.len();
+    spawned.cubed_links += links.len().pow(3);
     finish_robot(world, spec, RobotEntities { robot, links, joints }, &poses, motion, spawn_order);
     Ok(robot)
 }

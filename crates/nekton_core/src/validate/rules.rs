@@ -25,11 +25,17 @@ pub const MAX_STRIPS: usize = 1000;
 /// lion has tens. A step's cost grows with the cube of a robot's joints (rapier's multibody and the
 /// dense added-mass solve): a chain of 200 links with implicit added mass steps in 0.17 s on the
 /// 2-core machine this was measured on (rapier alone 0.03 s), 400 links in 2.9 s. With
-/// [`MAX_SCENE_LINKS`] this keeps a step, the longest a Ctrl-C waits, under a second.
+/// [`MAX_SCENE_CUBED_LINKS`] this keeps a step, the longest a Ctrl-C waits, under a second.
 pub const MAX_LINKS: usize = 200;
 
-/// Most links of all the robots of one scene: five robots at [`MAX_LINKS`] step in about 0.85 s.
-pub const MAX_SCENE_LINKS: usize = 1000;
+/// Most of the robots' link counts cubed, summed, in one scene (their dense joint-space solves
+/// cost about that): five robots at [`MAX_LINKS`], which step in about 0.85 s.
+pub const MAX_SCENE_CUBED_LINKS: usize = 5 * MAX_LINKS * MAX_LINKS * MAX_LINKS;
+
+/// Most links of all the robots of one scene: small robots cost about 4 us per link and step on
+/// one core (100 four-link chains with implicit added mass: 1.7 ms), so 100 000 links step in
+/// about 0.4 s and take about 200 MB (2 kB per link).
+pub const MAX_SCENE_LINKS: usize = 100_000;
 
 /// Largest ratio of a shape's longest half-extent to its shortest: the added-mass integrals of an
 /// ellipsoid of 1000 m by 1 um overflow, and a link 1e4 times longer than thick is a line, not a
@@ -103,20 +109,61 @@ pub fn name(name: &str) -> Result<(), Problem> {
 /// when they can.
 #[must_use]
 pub fn robot_names_collide(a: &str, b: &str) -> Option<String> {
-    let (la, lb) = (a.to_ascii_lowercase(), b.to_ascii_lowercase());
-    if la == lb {
+    // Compared without allocating: a scene's robots are compared pairwise.
+    if a.eq_ignore_ascii_case(b) {
         return Some(format!("`{a}` and `{b}` differ only in case, and would write the same files"));
     }
-    for (short, long, short_name, long_name) in [(&la, &lb, a, b), (&lb, &la, b, a)] {
-        for suffix in ROBOT_FILE_SUFFIXES {
-            if *long == format!("{short}{suffix}") {
-                return Some(format!(
-                    "robot `{long_name}`'s {long_name}.csv would be robot `{short_name}`'s {suffix} file"
-                ));
-            }
+    for (short, long) in [(a, b), (b, a)] {
+        let Some((head, tail)) = long.get(..short.len()).zip(long.get(short.len()..)) else { continue };
+        if let Some(suffix) = ROBOT_FILE_SUFFIXES.iter().find(|s| tail.eq_ignore_ascii_case(s))
+            && head.eq_ignore_ascii_case(short)
+        {
+            return Some(format!("robot `{long}`'s {long}.csv would be robot `{short}`'s {suffix} file"));
         }
     }
     None
+}
+
+/// The robot names of a scene so far, each with a value (where it was defined), so that a new
+/// name is checked against all of them in constant time: only the names it could collide with
+/// under [`robot_names_collide`] are looked up (its lowercase form, with one of
+/// [`ROBOT_FILE_SUFFIXES`] removed, or added).
+#[derive(Debug, Clone)]
+pub struct RobotNames<T> {
+    by_lowercase: std::collections::HashMap<String, (String, T)>,
+}
+
+impl<T> Default for RobotNames<T> {
+    fn default() -> Self {
+        Self { by_lowercase: std::collections::HashMap::new() }
+    }
+}
+
+impl<T> RobotNames<T> {
+    /// The earlier robot `name` is the same as, with its value.
+    #[must_use]
+    pub fn same(&self, name: &str) -> Option<&T> {
+        self.by_lowercase.get(&name.to_ascii_lowercase()).filter(|(other, _)| other == name).map(|(_, value)| value)
+    }
+
+    /// An earlier robot whose output files `name`'s would collide with: its name, its value and
+    /// why.
+    #[must_use]
+    pub fn collision(&self, name: &str) -> Option<(&str, &T, String)> {
+        let lower = name.to_ascii_lowercase();
+        let shorter = ROBOT_FILE_SUFFIXES.iter().filter_map(|s| lower.strip_suffix(s).map(str::to_owned));
+        let longer = ROBOT_FILE_SUFFIXES.iter().map(|s| format!("{lower}{s}"));
+        std::iter::once(lower.clone()).chain(shorter).chain(longer).find_map(|key| {
+            let (other, value) = self.by_lowercase.get(&key)?;
+            robot_names_collide(name, other).map(|why| (other.as_str(), value, why))
+        })
+    }
+
+    /// Adds a name (one that neither [`same`](Self::same) nor [`collision`](Self::collision)
+    /// found).
+    pub fn insert(&mut self, name: &str, value: T) {
+        self.by_lowercase.insert(name.to_ascii_lowercase(), (name.to_owned(), value));
+    }
 }
 
 /// A count within `min..=max` (`what` names the things counted in the error).
@@ -430,6 +477,20 @@ mod tests {
         {
             assert_eq!(name(bad), Err(Problem::UnsafeName(bad.to_owned())), "{bad}");
         }
+    }
+
+    #[test]
+    fn robot_names_are_checked_against_every_earlier_one() {
+        let mut names = RobotNames::default();
+        for (k, name) in ["fish", "eel", "Ray_cycles"].iter().enumerate() {
+            names.insert(name, k);
+        }
+        assert_eq!(names.same("eel"), Some(&1));
+        assert_eq!(names.same("Eel"), None);
+        assert_eq!(names.collision("Eel").map(|(other, k, _)| (other, *k)), Some(("eel", 1)));
+        assert_eq!(names.collision("fish_joints").map(|(other, k, _)| (other, *k)), Some(("fish", 0)));
+        assert_eq!(names.collision("ray").map(|(other, k, _)| (other, *k)), Some(("Ray_cycles", 2)));
+        assert!(names.collision("fish_b").is_none() && names.collision("ray_joints").is_none());
     }
 
     #[test]

@@ -144,7 +144,8 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     }
     let scene = SceneContext { source: &source, registry, water: settings.engine.water, dt: settings.engine.dt };
     let mut robots: Vec<RobotSpec> = Vec::new();
-    let mut read: Vec<(String, Location)> = Vec::new();
+    let mut read = nekton_core::rules::RobotNames::default();
+    let mut robot_locations = Vec::new();
     let mut pose_locations = Vec::new();
     // Every robot is read, so that one check reports every robot's errors.
     let mut errors: Vec<SceneError> = Vec::new();
@@ -153,7 +154,9 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     for raw in &file.robots {
         match robot::read(raw, &scene, &read) {
             Ok((spec, robot_warnings)) => {
-                read.push((spec.name.clone(), source.location_of(raw)));
+                let at = source.location_of(raw);
+                read.insert(&spec.name, at.clone());
+                robot_locations.push(at);
                 pose_locations.push(source.field_location(raw, "pose"));
                 robots.push(spec);
                 warnings.extend(robot_warnings.into_iter().filter_map(SceneWarning::from_located));
@@ -170,7 +173,7 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
         duration: settings.duration,
         record_hz: settings.record_hz,
         robots,
-        robot_locations: read.into_iter().map(|(_, at)| at).collect(),
+        robot_locations,
         pose_locations,
         extensions: registry.extensions().clone(),
         warnings,

@@ -30,7 +30,7 @@ pub(super) struct SceneContext<'s> {
 pub(super) fn read(
     raw: &RawValue,
     scene: &SceneContext<'_>,
-    earlier: &[(String, Location)],
+    earlier: &nekton_core::rules::RobotNames<Location>,
 ) -> Result<(RobotSpec, Vec<SceneError>), SceneError> {
     let source = scene.source;
     let entry: RobotEntry<'_> = source.parse(raw)?;
@@ -39,13 +39,11 @@ pub(super) fn read(
     if entry.name.trim().is_empty() {
         return Err(c.error("name", "expected a non-empty robot name"));
     }
-    if let Some((_, at)) = earlier.iter().find(|(name, _)| *name == entry.name) {
+    if let Some(at) = earlier.same(&entry.name) {
         return Err(c.error("name", format!("a robot named `{}` is already defined at {at}", entry.name)));
     }
-    for (other, at) in earlier {
-        if let Some(why) = nekton_core::rules::robot_names_collide(&entry.name, other) {
-            return Err(c.error("name", format!("{why}: rename one (robot `{other}` is defined at {at})")));
-        }
+    if let Some((other, at, why)) = earlier.collision(&entry.name) {
+        return Err(c.error("name", format!("{why}: rename one (robot `{other}` is defined at {at})")));
     }
     let registry = scene.registry;
     let Some(morphology) = registry.get(&entry.morphology) else {
