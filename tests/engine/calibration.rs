@@ -405,3 +405,126 @@ fn calibration_refuses_bad_input_with_located_errors() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The rows of a `restarts.csv` after its header, as their cells.
+fn restart_rows(dir: &Path) -> Vec<Vec<String>> {
+    let list = std::fs::read_to_string(dir.join("restarts.csv")).expect("restarts.csv");
+    list.lines().skip(1).map(|l| l.split(',').map(str::to_owned).collect()).collect()
+}
+
+#[test]
+fn calibration_restarts_are_seeded_runs_and_merge_keeps_the_best() {
+    // Restart I of N (`--shard I/N`) is the same calibration from seed S + I - 1: its fit is,
+    // bit for bit, that of a plain run with that seed. `calibrate merge` keeps the restart of
+    // least error (its fitted scene copied byte for byte) and lists all of them.
+    let dir = temp("restarts");
+    let target = target(&dir.join("target"));
+    let scene = perturbed(&dir);
+    let budget = ["--budget", "60"];
+    for i in 1..=3 {
+        let shard = format!("{i}/3");
+        let (code, _, err) =
+            calibrate(&scene, &target, &dir.join(format!("shards/{i}")), &[&budget[..], &["--shard", &shard]].concat());
+        assert_eq!(code, Some(0), "restart {i}: {err}");
+    }
+    let (code, _, err) = calibrate(&scene, &target, &dir.join("seed2"), &[&budget[..], &["--seed", "2"]].concat());
+    assert_eq!(code, Some(0), "{err}");
+    let fitted_of = |d: &str| std::fs::read_to_string(dir.join(d).join("fitted.ron")).expect("fitted.ron");
+    assert_eq!(fitted_of("shards/2"), fitted_of("seed2"), "restart 2 of 3 is the calibration from seed 2");
+    let shards: Vec<String> = (1..=3).map(|i| dir.join(format!("shards/{i}")).to_string_lossy().into_owned()).collect();
+    let merged = dir.join("merged");
+    let mut args = vec!["calibrate", "merge"];
+    args.extend(shards.iter().map(String::as_str));
+    args.extend(["--out", merged.to_str().expect("utf-8")]);
+    let (code, out, err) = nekton(&args);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("best of 3 restarts"), "{out}");
+    let rows = restart_rows(&merged);
+    assert_eq!(rows.len(), 3, "one row per restart");
+    // dir, best, seed, evaluations, seconds, error, then the values.
+    let seeds: Vec<&str> = rows.iter().map(|r| r[2].as_str()).collect();
+    assert_eq!(seeds, ["1", "2", "3"]);
+    let errors: Vec<f64> = rows.iter().map(|r| r[5].parse().expect("an error")).collect();
+    let best = (0..3).min_by(|&a, &b| errors[a].total_cmp(&errors[b])).expect("three");
+    let flags: Vec<&str> = rows.iter().map(|r| r[1].as_str()).collect();
+    assert_eq!(flags.iter().filter(|f| **f == "1").count(), 1, "one best: {flags:?}");
+    assert_eq!(flags[best], "1", "the least error is the best: {errors:?}");
+    assert_eq!(fitted_of("merged"), fitted_of(&format!("shards/{}", best + 1)));
+    // Refused: a folder without a finished restart, and a restart of another calibration.
+    let empty = dir.join("empty");
+    std::fs::create_dir_all(&empty).expect("made");
+    let (code, _, err) = nekton(&[
+        "calibrate",
+        "merge",
+        &shards[0],
+        empty.to_str().expect("utf-8"),
+        "--out",
+        &dir.join("m1").to_string_lossy(),
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("no result.csv, so its restart has not finished"), "{err}");
+    let other = dir.join("other");
+    let fit = format!("{CD}=0.5:2.0");
+    let (code, _, err) = nekton(&[
+        "calibrate",
+        scene.to_str().expect("utf-8"),
+        "--target",
+        target.to_str().expect("utf-8"),
+        "--fit",
+        &fit,
+        "--budget",
+        "20",
+        "--out",
+        other.to_str().expect("utf-8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let (code, _, err) = nekton(&[
+        "calibrate",
+        "merge",
+        &shards[0],
+        other.to_str().expect("utf-8"),
+        "--out",
+        &dir.join("m2").to_string_lossy(),
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("is a restart of another calibration"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn calibration_restarts_as_a_slurm_job_array_are_written_with_every_argument() {
+    // `--slurm N` checks the calibration, then writes the array (restart I into DIR/shards/I) and
+    // the merge; each restart runs the same arguments, quoted.
+    let dir = temp("slurm-script");
+    let target = target(&dir.join("target"));
+    let scene = perturbed(&dir);
+    let job = dir.join("job");
+    let (code, out, err) = calibrate(
+        &scene,
+        &target,
+        &job,
+        &["--budget", "60", "--weights", "position=2", "--slurm", "3", "--sbatch=--time=00:10:00"],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("(3 restarts)"), "{out}");
+    let array = std::fs::read_to_string(job.join("calibrate.sbatch")).expect("the array script");
+    for part in [
+        "#SBATCH --array=1-3",
+        "#SBATCH --time=00:10:00",
+        &format!("--fit '{CD}=0.5:2.0'"),
+        "--weights 'position=2'",
+        "--optimiser cmaes --seed 1 --budget 60",
+        "--shard \"${SLURM_ARRAY_TASK_ID}/3\"",
+    ] {
+        assert!(array.contains(part), "the array script has `{part}`:\n{array}");
+    }
+    let merge = std::fs::read_to_string(job.join("merge.sbatch")).expect("the merge script");
+    assert!(merge.contains("calibrate merge") && merge.contains("/shards/'*"), "{merge}");
+    // A bad calibration writes no job.
+    let bad = dir.join("bad");
+    let (code, _, err) = calibrate(&scene, &target, &bad, &["--budget", "0", "--slurm", "3"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(!bad.join("calibrate.sbatch").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -310,3 +310,46 @@ fn per_point_time_series_are_what_run_writes_and_merge_with_their_shards() {
     }
     let _ = std::fs::remove_dir_all(&base);
 }
+
+#[test]
+#[ignore = "needs a Slurm cluster: .ci/run starts a one-node cluster (tests/slurm/cluster.sh) and runs it"]
+fn slurm_cluster_runs_calibration_restarts() {
+    // `nekton calibrate --slurm 2 --submit`: two restarts as a job array, then the merge, which
+    // keeps the best; restart 1 is the same fit as the calibration run here from seed 1.
+    assert!(std::env::var_os("SLURM_CONF").is_some(), "SLURM_CONF names the cluster's slurm.conf");
+    let base = out_dir("cluster-calibration");
+    let scene = root().join("scenes/capsule_drop.ron").to_string_lossy().into_owned();
+    let target = base.join("target");
+    let (code, _, err) = nekton(&["run", &scene, "--csv", &target.to_string_lossy(), "--quiet"]);
+    assert_eq!(code, Some(0), "{err}");
+    let target = target.join("drop.csv").to_string_lossy().into_owned();
+    let calibrate = |out: &Path, extra: &[&str]| {
+        let out = out.to_string_lossy().into_owned();
+        let mut args = vec!["calibrate", &scene, "--target", &target];
+        args.extend(["--fit", "robots[drop].params.links[0].buoyancy_offset[2]=0.001:0.01", "--budget", "30"]);
+        args.extend(["--out", &out, "--quiet"]);
+        args.extend(extra);
+        nekton(&args)
+    };
+    let here = base.join("here");
+    let (code, _, err) = calibrate(&here, &[]);
+    assert_eq!(code, Some(0), "{err}");
+    let job = base.join("job");
+    let (code, out, err) = calibrate(&job, &["--slurm", "2", "--submit"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("submitted job array") && out.contains("(2 restarts)"), "{out}");
+    let started = std::time::Instant::now();
+    while !job.join("restarts.csv").exists() {
+        assert!(
+            started.elapsed().as_secs() < 300,
+            "the merge did not finish in 300 s; the jobs' output is in {}",
+            job.join("slurm").display()
+        );
+        std::thread::sleep(std::time::Duration::from_millis(500));
+    }
+    let list = std::fs::read_to_string(job.join("restarts.csv")).expect("the list");
+    assert_eq!(list.lines().count(), 3, "a header and two restarts:\n{list}");
+    let fitted = |d: &Path| std::fs::read_to_string(d.join("fitted.ron")).expect("fitted.ron");
+    assert_eq!(fitted(&job.join("shards/1")), fitted(&here), "restart 1 on the cluster is the fit from seed 1 here");
+    let _ = std::fs::remove_dir_all(&base);
+}

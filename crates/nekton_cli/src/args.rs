@@ -45,7 +45,7 @@ pub enum Command {
     /// scene with the fitted values, each commented), DIR/report.md (errors, values, their spread
     /// and correlations) and DIR/fit.png (target against the start and the fitted run); a rerun
     /// with the same arguments resumes from DIR/evaluations.csv.
-    Calibrate(CalibrateArgs),
+    Calibrate(CalibrateCommand),
     /// List the registered morphologies.
     Morphologies,
 }
@@ -91,17 +91,40 @@ pub enum AlignArg {
     Both,
 }
 
+/// Arguments of `nekton calibrate`: a calibration, or with `merge`, the choosing among its
+/// restarts.
+#[derive(Args, Debug, Clone)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct CalibrateCommand {
+    /// `merge`: keep the best of a calibration's restarts.
+    #[command(subcommand)]
+    pub action: Option<CalibrateAction>,
+    /// The calibration.
+    #[command(flatten)]
+    pub calibrate: CalibrateArgs,
+}
+
+/// What `nekton calibrate` does besides calibrating.
+#[derive(Subcommand, Debug, Clone)]
+pub enum CalibrateAction {
+    /// Keep the best of a calibration's restarts (`--shard I/N`, one folder each, any of them): its
+    /// fitted scene, report and figure are copied into --out, and restarts.csv there lists every
+    /// restart's error and values, checking that they are restarts of the same calibration.
+    Merge(MergeArgs),
+}
+
 /// Arguments of `nekton calibrate`.
 #[derive(Args, Debug, Clone)]
 pub struct CalibrateArgs {
     /// Scene file (RON); its written values are the fit's start.
-    pub scene: PathBuf,
+    #[arg(required = true)]
+    pub scene: Option<PathBuf>,
     /// The measured trajectory: a CSV with a `time` column (s) and any of x, y, z (m, world),
     /// roll, pitch, yaw (deg), or qw, qx, qy, qz (`nekton run --csv`'s <robot>.csv); with
     /// `--objective cycles`, a table of cycles (`nekton run --csv`'s <robot>_cycles.csv, or a
     /// paper's).
-    #[arg(long, value_name = "CSV")]
-    pub target: PathBuf,
+    #[arg(long, value_name = "CSV", required = true)]
+    pub target: Option<PathBuf>,
     /// A value to fit, its path as in `--set` and its bounds, e.g.
     /// `--fit robots[drop].params.links[0].buoyancy_offset[2]=0.001:0.01`. Repeatable.
     #[arg(long = "fit", value_name = "PATH=LO:HI", required = true)]
@@ -143,11 +166,56 @@ pub struct CalibrateArgs {
     pub seed: u64,
     /// The folder for the fitted scene, the report, the figure and the evaluations (made if
     /// missing; one that holds another calibration's evaluations is refused).
-    #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
+    #[arg(long, value_name = "DIR", required = true)]
+    pub out: Option<PathBuf>,
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+    /// Run restart I of N: the same calibration from seed S + I - 1 (its minimiser's draws
+    /// differ), for a cluster's job array; `nekton calibrate merge` keeps the best restart.
+    #[arg(long, value_name = "I/N", conflicts_with = "slurm")]
+    pub shard: Option<nekton_run::Shard>,
+    /// Run nothing here: write DIR/calibrate.sbatch, a Slurm job array of N restarts (restart I
+    /// into DIR/shards/I), and DIR/merge.sbatch, which keeps the best in DIR.
+    #[arg(long, value_name = "N")]
+    pub slurm: Option<usize>,
+    /// With --slurm, submit both scripts (`sbatch`), the merge to start after every restart ends.
+    #[arg(long, requires = "slurm")]
+    pub submit: bool,
+    /// With --slurm, the cores of each array task (a generation's points run on that many
+    /// threads).
+    #[arg(long, value_name = "C", requires = "slurm", default_value_t = 1)]
+    pub cpus_per_task: usize,
+    /// With --slurm, an option for both scripts' `#SBATCH` lines, e.g. `--sbatch=--partition=short`.
+    /// Repeatable.
+    #[arg(long = "sbatch", value_name = "OPTION", requires = "slurm", allow_hyphen_values = true)]
+    pub sbatch: Vec<String>,
+}
+
+impl CalibrateArgs {
+    /// The scene (clap requires it of a calibration).
+    #[must_use]
+    pub fn scene(&self) -> &std::path::Path {
+        self.scene.as_deref().unwrap_or(std::path::Path::new(""))
+    }
+
+    /// The target (clap requires it of a calibration).
+    #[must_use]
+    pub fn target(&self) -> &std::path::Path {
+        self.target.as_deref().unwrap_or(std::path::Path::new(""))
+    }
+
+    /// The output folder (clap requires it of a calibration).
+    #[must_use]
+    pub fn out(&self) -> &std::path::Path {
+        self.out.as_deref().unwrap_or(std::path::Path::new(""))
+    }
+
+    /// The seed this run's minimiser draws from: `--seed`, plus `I - 1` for restart `--shard I/N`.
+    #[must_use]
+    pub fn restart_seed(&self) -> u64 {
+        self.seed.wrapping_add(self.shard.map_or(0, |s| s.index as u64 - 1))
+    }
 }
 
 /// Arguments of `nekton validate`.
@@ -256,7 +324,8 @@ pub enum SweepAction {
 /// Arguments of `nekton sweep merge`.
 #[derive(Args, Debug, Clone)]
 pub struct MergeArgs {
-    /// The shards' folders, one for each of 1/N to N/N, in any order.
+    /// The folders: a sweep's shards, one for each of 1/N to N/N, or a calibration's restarts; in
+    /// any order.
     #[arg(required = true, value_name = "DIR")]
     pub dirs: Vec<PathBuf>,
     /// The folder for the joined results (made if missing; one that already has results is refused).

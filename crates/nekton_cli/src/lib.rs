@@ -21,6 +21,7 @@ mod inspect;
 mod links;
 mod plot;
 mod run;
+mod slurm;
 mod sweep;
 mod validate;
 mod validate_figure;

@@ -5,9 +5,11 @@
 
 mod figure;
 mod journal;
+mod merge;
 mod report;
+mod slurm;
 
-use crate::args::{AlignArg, CalibrateArgs, ObjectiveArg, OptimiserArg};
+use crate::args::{AlignArg, CalibrateAction, CalibrateArgs, CalibrateCommand, ObjectiveArg, OptimiserArg};
 use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report as print_error};
 use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -177,8 +179,8 @@ fn fitted_values(args: &CalibrateArgs, source: &SceneSource, registry: &Registry
 
 /// Reads and checks everything before the first run.
 fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<'a>> {
-    let path = args.scene.to_string_lossy().into_owned();
-    let text = std::fs::read_to_string(&args.scene).with_context(|| format!("cannot read scene `{path}`"))?;
+    let path = args.scene().to_string_lossy().into_owned();
+    let text = std::fs::read_to_string(args.scene()).with_context(|| format!("cannot read scene `{path}`"))?;
     let source = SceneSource::new(path, text);
     let fitted = fitted_values(args, &source, registry)?;
     let starts: Vec<f64> = fitted.iter().map(|f| f.start).collect();
@@ -194,9 +196,9 @@ fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<
             bail!("the scene has {} robots ({}): name the target's with --robot", names.len(), names.join(", "))
         }
     };
-    let target_path = args.target.to_string_lossy().into_owned();
+    let target_path = args.target().to_string_lossy().into_owned();
     let target_text =
-        std::fs::read_to_string(&args.target).with_context(|| format!("cannot read the target `{target_path}`"))?;
+        std::fs::read_to_string(args.target()).with_context(|| format!("cannot read the target `{target_path}`"))?;
     let goal = if args.objective == ObjectiveArg::Cycles {
         let target = CycleTarget::parse(&target_path, &target_text)?;
         let terms = cycle_terms(args, &target)?;
@@ -329,13 +331,13 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
         OptimiserArg::Cmaes | OptimiserArg::NelderMead => {
             let method =
                 if args.optimiser == OptimiserArg::Cmaes { Method::CmaEs { step: 0.3 } } else { Method::NelderMead };
-            let settings = Settings { method, budget: prepared.budget, seed: args.seed, target: None };
+            let settings = Settings { method, budget: prepared.budget, seed: args.restart_seed(), target: None };
             let fit = minimise(objective, &bounds, &start, &settings)?;
             (fit.x, fit.value, fit.evaluations)
         }
         OptimiserArg::Ga => {
             let generations = prepared.budget / GA_POPULATION - 1;
-            let settings = GaSettings { generations, seed: args.seed, ..GaSettings::default() };
+            let settings = GaSettings { generations, seed: args.restart_seed(), ..GaSettings::default() };
             let weights: Vec<f64> = prepared.problem.goal.terms().iter().map(|(_, w, _)| *w).collect();
             let weighted = |m: &nekton_calibrate::Member| -> f64 {
                 if args.pareto { m.objectives.iter().zip(&weights).map(|(e, w)| e * w).sum() } else { m.objectives[0] }
@@ -364,14 +366,35 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
     Ok(Outcome { x, error, evaluations, seconds: started.elapsed().as_secs_f64(), front })
 }
 
-/// `nekton calibrate`.
-pub(crate) fn command(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
+/// `nekton calibrate`: a calibration, its Slurm job (`--slurm`), or the merge of its restarts.
+pub(crate) fn command(command: &CalibrateCommand, registry: &Registry) -> ExitCode {
+    match (&command.action, command.calibrate.slurm) {
+        (Some(CalibrateAction::Merge(args)), _) => merge::command(args),
+        (None, Some(restarts)) => {
+            // Everything is read and checked here first: a job that would fail fails now.
+            match prepare(&command.calibrate, registry).and_then(|_| slurm::slurm(&command.calibrate, restarts)) {
+                Ok(said) => {
+                    out!("{said}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    print_error(&e);
+                    ExitCode::from(EXIT_BAD_INPUT)
+                }
+            }
+        }
+        (None, None) => calibrate(&command.calibrate, registry),
+    }
+}
+
+/// A calibration (or one restart of one).
+fn calibrate(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
     let prepared = match prepare(args, registry).and_then(|p| {
-        std::fs::create_dir_all(&args.out).with_context(|| format!("cannot make {}", args.out.display()))?;
+        std::fs::create_dir_all(args.out()).with_context(|| format!("cannot make {}", args.out().display()))?;
         let key = journal_key(args, &p);
         let paths: Vec<String> = p.fitted.iter().map(|f| f.path.clone()).collect();
         let terms: Vec<String> = p.problem.goal.terms().into_iter().map(|(name, _, _)| name).collect();
-        Ok((Journal::open(&args.out, &key, &paths, &terms)?, p))
+        Ok((Journal::open(args.out(), &key, &paths, &terms)?, p))
     }) {
         Ok(prepared) => prepared,
         Err(e) => {
@@ -384,7 +407,7 @@ pub(crate) fn command(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
         eprintln!(
             "resuming: {} evaluations replayed from {}",
             journal.replayed,
-            args.out.join(journal::JOURNAL).display()
+            args.out().join(journal::JOURNAL).display()
         );
     }
     let outcome = match fit(args, &prepared, &journal) {

@@ -89,7 +89,7 @@ fn write_front(
         csv.push_str(&cells.join(","));
         csv.push('\n');
     }
-    let path = args.out.join("pareto.csv");
+    let path = args.out().join("pareto.csv");
     std::fs::write(&path, csv).with_context(|| format!("cannot write {}", path.display()))?;
     Ok(path)
 }
@@ -98,6 +98,29 @@ fn write_front(
 ///
 /// # Errors
 /// The fitted point does not run, or a file cannot be written.
+/// `DIR/result.csv`: one row, the seed, the evaluations, the wall time, the fit's error and the
+/// fitted values (shortest round-trip text), which `nekton calibrate merge` compares across
+/// restarts.
+fn write_result(args: &CalibrateArgs, prepared: &Prepared<'_>, outcome: &Outcome, error: f64) -> Result<()> {
+    let paths: Vec<&str> = prepared.fitted.iter().map(|f| f.path.as_str()).collect();
+    let values: Vec<String> = outcome.x.iter().map(|v| format!("{v:?}")).collect();
+    let text = format!(
+        "{RESULT_HEADER},{}\n{},{},{:.3},{error:?},{}\n",
+        paths.join(","),
+        args.restart_seed(),
+        outcome.evaluations,
+        outcome.seconds,
+        values.join(",")
+    );
+    let path = args.out().join(RESULT);
+    std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// The file of a calibration's result.
+pub(super) const RESULT: &str = "result.csv";
+/// Its first columns; the fitted paths follow.
+pub(super) const RESULT_HEADER: &str = "seed,evaluations,seconds,error";
+
 pub(super) fn write(
     args: &CalibrateArgs,
     prepared: &Prepared<'_>,
@@ -106,7 +129,7 @@ pub(super) fn write(
 ) -> Result<String> {
     let problem = &prepared.problem;
     if outcome.error >= FAILED {
-        bail!("no point the minimiser tried could be run (see {}): check the bounds", args.out.display());
+        bail!("no point the minimiser tried could be run (see {}): check the bounds", args.out().display());
     }
     let start: Vec<f64> = prepared.fitted.iter().map(|f| f.start).collect();
     let run = |x: &[f64], what: &str| problem.evaluate(x).map_err(|e| anyhow!("the {what} point does not run: {e}"));
@@ -134,7 +157,7 @@ pub(super) fn write(
         .collect();
     let fitted_source = assign(&problem.source, &assignments)?;
     load_source_with(&fitted_source, problem.registry, &[]).context("the fitted scene does not read back")?;
-    let fitted_path = args.out.join("fitted.ron");
+    let fitted_path = args.out().join("fitted.ron");
     std::fs::write(&fitted_path, &fitted_source.text)
         .with_context(|| format!("cannot write {}", fitted_path.display()))?;
 
@@ -195,9 +218,10 @@ pub(super) fn write(
     let _ = writeln!(md, "- objective: {measure}, the weighted sum of its terms");
     let _ = writeln!(
         md,
-        "- optimiser: {:?}, seed {}, budget {}: {} evaluations ({} replayed from the journal), {:.1} s on {} threads",
+        "- optimiser: {:?}, seed {}{}, budget {}: {} evaluations ({} replayed from the journal), {:.1} s on {} threads",
         args.optimiser,
-        args.seed,
+        args.restart_seed(),
+        args.shard.map_or_else(String::new, |s| format!(" (restart {s})")),
         prepared.budget,
         outcome.evaluations,
         journal.replayed,
@@ -271,10 +295,11 @@ pub(super) fn write(
             front_path.display()
         );
     }
-    let report_path = args.out.join("report.md");
+    write_result(args, prepared, outcome, at_fit.total)?;
+    let report_path = args.out().join("report.md");
     std::fs::write(&report_path, &md).with_context(|| format!("cannot write {}", report_path.display()))?;
 
-    let figure_path = args.out.join("fit.png");
+    let figure_path = args.out().join("fit.png");
     figure::draw(&figure_path, problem, (&at_start, &start_track), (&at_fit, &fit_track))?;
 
     let mut summary = format!(

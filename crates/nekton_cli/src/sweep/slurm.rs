@@ -6,26 +6,17 @@
 
 use super::folder;
 use crate::args::SweepArgs;
+use crate::slurm::{self, quoted};
 use crate::{EXIT_BAD_INPUT, report};
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Context, Result, bail};
 use nekton_run::MAX_SHARDS;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::ExitCode;
-
-/// Most cores one array task may ask for.
-const MAX_CPUS_PER_TASK: usize = 1024;
-/// Longest `--sbatch` option.
-const MAX_OPTION_LEN: usize = 200;
 
 /// The array script's file name.
 const SWEEP_SCRIPT: &str = "sweep.sbatch";
 /// The merge script's file name.
 const MERGE_SCRIPT: &str = "merge.sbatch";
-
-/// `text` quoted for a POSIX shell.
-fn quoted(text: &str) -> String {
-    format!("'{}'", text.replace('\'', "'\\''"))
-}
 
 /// Checks the job's settings before anything is written.
 fn check(args: &SweepArgs, shards: usize, points: usize) -> Result<()> {
@@ -35,40 +26,13 @@ fn check(args: &SweepArgs, shards: usize, points: usize) -> Result<()> {
     if shards > points {
         bail!("--slurm {shards}: the sweep has {points} points, fewer than the shards; give at most {points}");
     }
-    if !(1..=MAX_CPUS_PER_TASK).contains(&args.cpus_per_task) {
-        bail!("--cpus-per-task {}: expected between 1 and {MAX_CPUS_PER_TASK}", args.cpus_per_task);
-    }
-    for option in &args.sbatch {
-        if !option.starts_with("--") || option.len() > MAX_OPTION_LEN || option.chars().any(char::is_control) {
-            bail!(
-                "--sbatch {option:?}: expected one long sbatch option such as --partition=short, on one line, at most \
-                 {MAX_OPTION_LEN} characters"
-            );
-        }
-    }
-    Ok(())
-}
-
-/// The folder, made absolute and then made, refused if its path would not survive an `#SBATCH`
-/// line (Slurm reads `%` as a file-name pattern and splits at blanks) or if it holds results.
-fn job_folder(out: &Path) -> Result<PathBuf> {
-    let dir = std::path::absolute(out).with_context(|| format!("cannot find {}", out.display()))?;
-    let text = dir.to_string_lossy();
-    if text.chars().any(|c| c.is_whitespace() || c.is_control() || "%'\"\\".contains(c)) {
-        bail!("--out {}: a Slurm job's folder may not hold blanks, quotes, backslashes or `%`", dir.display());
-    }
-    if folder::holds_results(&dir) {
-        bail!("{} already holds results: give another --out", dir.display());
-    }
-    std::fs::create_dir_all(dir.join("slurm")).with_context(|| format!("cannot make {}", dir.display()))?;
-    Ok(dir)
+    slurm::check_options(args.cpus_per_task, &args.sbatch)
 }
 
 /// The two scripts' text: the job array's and the merge's.
 fn scripts(args: &SweepArgs, shards: usize, scene: &Path, dir: &Path) -> Result<(String, String)> {
-    let binary = std::env::current_exe().context("cannot find this program's own path for the job")?;
-    let (binary, shown) = (quoted(&binary.to_string_lossy()), dir.display());
-    let extra: String = args.sbatch.iter().map(|o| format!("#SBATCH {o}\n")).collect();
+    let (binary, shown) = (slurm::this_binary()?, dir.display());
+    let extra = slurm::extra_lines(&args.sbatch);
     let mut sweep = format!("{binary} sweep {}", quoted(&scene.to_string_lossy()));
     for set in &args.set {
         sweep.push_str(&format!(" --set {}", quoted(set)));
@@ -118,43 +82,11 @@ fn scripts(args: &SweepArgs, shards: usize, scene: &Path, dir: &Path) -> Result<
     Ok((array, merge))
 }
 
-/// Writes a script, refusing to replace another.
-fn write_script(path: &Path, text: &str) -> Result<()> {
-    if let Ok(old) = std::fs::read_to_string(path)
-        && old != text
-    {
-        bail!("{} holds another sweep's script: give another --out", path.display());
-    }
-    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
-}
-
-/// Submits a script with `sbatch --parsable`, returning the job's id.
-fn submit(script: &Path, dependency: Option<&str>) -> Result<String> {
-    let mut sbatch = std::process::Command::new("sbatch");
-    sbatch.arg("--parsable");
-    if let Some(job) = dependency {
-        sbatch.arg(format!("--dependency=afterany:{job}"));
-    }
-    let output = sbatch
-        .arg(script)
-        .output()
-        .map_err(|e| anyhow!("cannot run sbatch ({e}): --submit needs Slurm's sbatch on PATH, as on a login node"))?;
-    if !output.status.success() {
-        bail!("sbatch refused {}: {}", script.display(), String::from_utf8_lossy(&output.stderr).trim());
-    }
-    let said = String::from_utf8_lossy(&output.stdout);
-    let job = said.trim().split(';').next().unwrap_or_default().to_owned();
-    if job.is_empty() || !job.chars().all(|c| c.is_ascii_digit()) {
-        bail!("sbatch answered `{}`, not a job id", said.trim());
-    }
-    Ok(job)
-}
-
 /// Writes (and with `--submit`, submits) the scripts; returns what to tell the user.
 fn slurm(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usize) -> Result<String> {
     check(args, shards, points)?;
     let scene = scene.canonicalize().with_context(|| format!("cannot find {}", scene.display()))?;
-    let dir = job_folder(out)?;
+    let dir = slurm::job_folder(out, folder::holds_results)?;
     let (array, merge) = scripts(args, shards, &scene, &dir)?;
     let (array_path, merge_path) = (dir.join(SWEEP_SCRIPT), dir.join(MERGE_SCRIPT));
     if args.submit && array_path.exists() {
@@ -167,8 +99,8 @@ fn slurm(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usiz
             merge_path.display()
         );
     }
-    write_script(&array_path, &array)?;
-    write_script(&merge_path, &merge)?;
+    slurm::write_script(&array_path, &array, "sweep")?;
+    slurm::write_script(&merge_path, &merge, "sweep")?;
     if !args.submit {
         return Ok(format!(
             "wrote {} ({points} points in {shards} shards) and {}; submit them with\n  job=$(sbatch --parsable {})\n  \
@@ -182,8 +114,8 @@ fn slurm(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usiz
     let written = |e: anyhow::Error| {
         e.context(format!("the scripts are written in {}: submit them where Slurm runs", dir.display()))
     };
-    let job = submit(&array_path, None).map_err(written)?;
-    let merge_job = submit(&merge_path, Some(&job)).map_err(written)?;
+    let job = slurm::submit(&array_path, None).map_err(written)?;
+    let merge_job = slurm::submit(&merge_path, Some(&job)).map_err(written)?;
     Ok(format!(
         "submitted job array {job} ({points} points in {shards} shards) and merge job {merge_job}; when they end, the \
          results are in {} (squeue -j {job},{merge_job} shows them)",

@@ -1,0 +1,139 @@
+//! `nekton calibrate ... --slurm N`: the calibration as a Slurm job array of N restarts
+//! (`--shard I/N`, each from its own seed, into `DIR/shards/I`) and a merge job that keeps the best
+//! in `DIR`; with `--submit`, both submitted, the merge after every restart has ended.
+
+use super::report::RESULT;
+use crate::args::CalibrateArgs;
+use crate::slurm::{self, quoted};
+use anyhow::{Context, Result, bail};
+use clap::ValueEnum;
+use nekton_run::MAX_SHARDS;
+use std::path::Path;
+
+/// The array script's file name.
+const CALIBRATE_SCRIPT: &str = "calibrate.sbatch";
+/// The merge script's file name.
+const MERGE_SCRIPT: &str = "merge.sbatch";
+
+/// A value enum's name on the command line.
+fn name_of(value: &impl ValueEnum) -> String {
+    value.to_possible_value().map(|v| v.get_name().to_owned()).unwrap_or_default()
+}
+
+/// The command one restart runs, without its `--shard` and `--out`.
+fn restart_command(args: &CalibrateArgs, binary: &str, scene: &Path, target: &Path) -> String {
+    let mut command = format!(
+        "{binary} calibrate {} --target {}",
+        quoted(&scene.to_string_lossy()),
+        quoted(&target.to_string_lossy())
+    );
+    for fit in &args.fit {
+        command.push_str(&format!(" --fit {}", quoted(fit)));
+    }
+    if let Some(robot) = &args.robot {
+        command.push_str(&format!(" --robot {}", quoted(robot)));
+    }
+    command.push_str(&format!(" --objective {}", name_of(&args.objective)));
+    for weight in &args.weights {
+        command.push_str(&format!(" --weights {}", quoted(weight)));
+    }
+    command.push_str(&format!(
+        " --align {} --max-offset {:?} --window {:?} --optimiser {} --seed {}",
+        name_of(&args.align),
+        args.max_offset,
+        args.window,
+        name_of(&args.optimiser),
+        args.seed
+    ));
+    if let Some(budget) = args.budget {
+        command.push_str(&format!(" --budget {budget}"));
+    }
+    if args.pareto {
+        command.push_str(" --pareto");
+    }
+    command
+}
+
+/// The two scripts' text: the job array's and the merge's.
+fn scripts(args: &CalibrateArgs, restarts: usize, dir: &Path) -> Result<(String, String)> {
+    let scene = args.scene().canonicalize().with_context(|| format!("cannot find {}", args.scene().display()))?;
+    let target = args.target().canonicalize().with_context(|| format!("cannot find {}", args.target().display()))?;
+    let binary = slurm::this_binary()?;
+    let shown = dir.display();
+    let extra = slurm::extra_lines(&args.sbatch);
+    let shards = quoted(&format!("{}/shards/", dir.to_string_lossy()));
+    let array = format!(
+        "#!/bin/bash\n\
+         # Written by `nekton calibrate --slurm {restarts}`: the calibration as a job array of {restarts}\n\
+         # restarts (restart I from seed {seed} + I - 1) into {shown}/shards/I. Submit it, then the merge:\n\
+         #   job=$(sbatch --parsable {shown}/{CALIBRATE_SCRIPT})\n\
+         #   sbatch --dependency=afterany:$job {shown}/{MERGE_SCRIPT}\n\
+         # (`--submit` does both). A restart that stopped resumes from its journal when run again.\n\
+         #SBATCH --job-name=nekton-calibrate\n\
+         #SBATCH --array=1-{restarts}\n\
+         #SBATCH --cpus-per-task={cpus}\n\
+         #SBATCH --output={shown}/slurm/restart-%a.out\n\
+         {extra}\
+         set -euo pipefail\n\
+         export RAYON_NUM_THREADS=\"${{SLURM_CPUS_PER_TASK:-1}}\"\n\
+         exec {command} --shard \"${{SLURM_ARRAY_TASK_ID}}/{restarts}\" --out {shards}\"${{SLURM_ARRAY_TASK_ID}}\" --quiet\n",
+        seed = args.seed,
+        cpus = args.cpus_per_task,
+        command = restart_command(args, &binary, &scene, &target),
+    );
+    let merge = format!(
+        "#!/bin/bash\n\
+         # Written by `nekton calibrate --slurm {restarts}`: keeps the best of the restarts in {shown}/shards in {shown}.\n\
+         #SBATCH --job-name=nekton-calibrate-merge\n\
+         #SBATCH --cpus-per-task=1\n\
+         #SBATCH --output={shown}/slurm/merge-%j.out\n\
+         {extra}\
+         set -euo pipefail\n\
+         exec {binary} calibrate merge {shards}* --out {}\n",
+        quoted(&dir.to_string_lossy()),
+    );
+    Ok((array, merge))
+}
+
+/// Writes (and with `--submit`, submits) the scripts, the calibration already checked; returns
+/// what to tell the user.
+pub(super) fn slurm(args: &CalibrateArgs, restarts: usize) -> Result<String> {
+    if !(1..=MAX_SHARDS).contains(&restarts) {
+        bail!("--slurm {restarts}: expected between 1 and {MAX_SHARDS} restarts");
+    }
+    slurm::check_options(args.cpus_per_task, &args.sbatch)?;
+    let dir = slurm::job_folder(args.out(), |d| d.join(RESULT).exists())?;
+    let (array, merge) = scripts(args, restarts, &dir)?;
+    let (array_path, merge_path) = (dir.join(CALIBRATE_SCRIPT), dir.join(MERGE_SCRIPT));
+    if args.submit && array_path.exists() {
+        bail!(
+            "{} already holds this calibration's job scripts, perhaps submitted: check `squeue`, then submit them by \
+             hand (job=$(sbatch --parsable {}); sbatch --dependency=afterany:$job {}) or give another --out",
+            dir.display(),
+            array_path.display(),
+            merge_path.display()
+        );
+    }
+    slurm::write_script(&array_path, &array, "calibration")?;
+    slurm::write_script(&merge_path, &merge, "calibration")?;
+    if !args.submit {
+        return Ok(format!(
+            "wrote {} ({restarts} restarts) and {}; submit them with\n  job=$(sbatch --parsable {})\n  \
+             sbatch --dependency=afterany:$job {}",
+            array_path.display(),
+            merge_path.display(),
+            array_path.display(),
+            merge_path.display()
+        ));
+    }
+    let written = |e: anyhow::Error| {
+        e.context(format!("the scripts are written in {}: submit them where Slurm runs", dir.display()))
+    };
+    let job = slurm::submit(&array_path, None).map_err(written)?;
+    let merge_job = slurm::submit(&merge_path, Some(&job)).map_err(written)?;
+    Ok(format!(
+        "submitted job array {job} ({restarts} restarts) and merge job {merge_job}; when they end, the best fit is in \
+         {} (squeue -j {job},{merge_job} shows them)",
+        dir.join("fitted.ron").display()
+    ))
+}

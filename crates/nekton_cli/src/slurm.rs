@@ -1,0 +1,92 @@
+//! What the Slurm scripts of `nekton sweep --slurm` and `nekton calibrate --slurm` share: the
+//! checks of the job's options, shell quoting, the job folder, writing a script without replacing
+//! another, and submitting with `sbatch`.
+
+use anyhow::{Context, Result, anyhow, bail};
+use std::path::{Path, PathBuf};
+
+/// Most cores one array task may ask for.
+const MAX_CPUS_PER_TASK: usize = 1024;
+/// Longest `--sbatch` option.
+const MAX_OPTION_LEN: usize = 200;
+
+/// `text` quoted for a POSIX shell.
+pub(crate) fn quoted(text: &str) -> String {
+    format!("'{}'", text.replace('\'', "'\\''"))
+}
+
+/// Checks `--cpus-per-task` and every `--sbatch` option before anything is written.
+pub(crate) fn check_options(cpus_per_task: usize, sbatch: &[String]) -> Result<()> {
+    if !(1..=MAX_CPUS_PER_TASK).contains(&cpus_per_task) {
+        bail!("--cpus-per-task {cpus_per_task}: expected between 1 and {MAX_CPUS_PER_TASK}");
+    }
+    for option in sbatch {
+        if !option.starts_with("--") || option.len() > MAX_OPTION_LEN || option.chars().any(char::is_control) {
+            bail!(
+                "--sbatch {option:?}: expected one long sbatch option such as --partition=short, on one line, at most \
+                 {MAX_OPTION_LEN} characters"
+            );
+        }
+    }
+    Ok(())
+}
+
+/// The `#SBATCH` lines of the `--sbatch` options.
+pub(crate) fn extra_lines(sbatch: &[String]) -> String {
+    sbatch.iter().map(|o| format!("#SBATCH {o}\n")).collect()
+}
+
+/// The folder, made absolute and then made (with its `slurm/` folder for the jobs' output),
+/// refused if its path would not survive an `#SBATCH` line (Slurm reads `%` as a file-name pattern
+/// and splits at blanks) or if `holds_results` says it already has results.
+pub(crate) fn job_folder(out: &Path, holds_results: impl Fn(&Path) -> bool) -> Result<PathBuf> {
+    let dir = std::path::absolute(out).with_context(|| format!("cannot find {}", out.display()))?;
+    let text = dir.to_string_lossy();
+    if text.chars().any(|c| c.is_whitespace() || c.is_control() || "%'\"\\".contains(c)) {
+        bail!("--out {}: a Slurm job's folder may not hold blanks, quotes, backslashes or `%`", dir.display());
+    }
+    if holds_results(&dir) {
+        bail!("{} already holds results: give another --out", dir.display());
+    }
+    std::fs::create_dir_all(dir.join("slurm")).with_context(|| format!("cannot make {}", dir.display()))?;
+    Ok(dir)
+}
+
+/// This program's own path, quoted, for a job to run.
+pub(crate) fn this_binary() -> Result<String> {
+    let binary = std::env::current_exe().context("cannot find this program's own path for the job")?;
+    Ok(quoted(&binary.to_string_lossy()))
+}
+
+/// Writes a script, refusing to replace another (`what` names the job in the error).
+pub(crate) fn write_script(path: &Path, text: &str, what: &str) -> Result<()> {
+    if let Ok(old) = std::fs::read_to_string(path)
+        && old != text
+    {
+        bail!("{} holds another {what}'s script: give another --out", path.display());
+    }
+    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Submits a script with `sbatch --parsable`, after `dependency` has ended if given; returns the
+/// job's id.
+pub(crate) fn submit(script: &Path, dependency: Option<&str>) -> Result<String> {
+    let mut sbatch = std::process::Command::new("sbatch");
+    sbatch.arg("--parsable");
+    if let Some(job) = dependency {
+        sbatch.arg(format!("--dependency=afterany:{job}"));
+    }
+    let output = sbatch
+        .arg(script)
+        .output()
+        .map_err(|e| anyhow!("cannot run sbatch ({e}): --submit needs Slurm's sbatch on PATH, as on a login node"))?;
+    if !output.status.success() {
+        bail!("sbatch refused {}: {}", script.display(), String::from_utf8_lossy(&output.stderr).trim());
+    }
+    let said = String::from_utf8_lossy(&output.stdout);
+    let job = said.trim().split(';').next().unwrap_or_default().to_owned();
+    if job.is_empty() || !job.chars().all(|c| c.is_ascii_digit()) {
+        bail!("sbatch answered `{}`, not a job id", said.trim());
+    }
+    Ok(job)
+}
