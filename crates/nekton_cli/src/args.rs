@@ -179,15 +179,23 @@ pub struct CalibrateArgs {
     /// into DIR/shards/I), and DIR/merge.sbatch, which keeps the best in DIR.
     #[arg(long, value_name = "N")]
     pub slurm: Option<usize>,
-    /// With --slurm, submit both scripts (`sbatch`), the merge to start after every restart ends.
+    /// The job's options.
+    #[command(flatten)]
+    pub job: SlurmJobArgs,
+}
+
+/// The options of a Slurm job that `--slurm` writes (a sweep's or a calibration's).
+#[derive(Args, Debug, Clone, Default)]
+pub struct SlurmJobArgs {
+    /// With --slurm, submit both scripts (`sbatch`), the merge to start after every array task
+    /// ends.
     #[arg(long, requires = "slurm")]
     pub submit: bool,
-    /// With --slurm, the cores of each array task (a generation's points run on that many
-    /// threads).
+    /// With --slurm, the cores of each array task (its points run on that many threads).
     #[arg(long, value_name = "C", requires = "slurm", default_value_t = 1)]
     pub cpus_per_task: usize,
-    /// With --slurm, an option for both scripts' `#SBATCH` lines, e.g. `--sbatch=--partition=short`.
-    /// Repeatable.
+    /// With --slurm, an option for both scripts' `#SBATCH` lines, e.g. `--sbatch=--partition=short`
+    /// or `--sbatch=--time=02:00:00`. Repeatable.
     #[arg(long = "sbatch", value_name = "OPTION", requires = "slurm", allow_hyphen_values = true)]
     pub sbatch: Vec<String>,
 }
@@ -377,16 +385,9 @@ pub struct SweepArgs {
     /// DIR/shards/I), and DIR/merge.sbatch, which joins them into DIR.
     #[arg(long, value_name = "N")]
     pub slurm: Option<usize>,
-    /// With --slurm, submit both scripts (`sbatch`), the merge to start after every shard ends.
-    #[arg(long, requires = "slurm")]
-    pub submit: bool,
-    /// With --slurm, the cores of each array task (its points run on that many threads).
-    #[arg(long, value_name = "C", requires = "slurm", default_value_t = 1)]
-    pub cpus_per_task: usize,
-    /// With --slurm, an option for both scripts' `#SBATCH` lines, e.g. `--sbatch=--partition=short`
-    /// or `--sbatch=--time=02:00:00`. Repeatable.
-    #[arg(long = "sbatch", value_name = "OPTION", requires = "slurm", allow_hyphen_values = true)]
-    pub sbatch: Vec<String>,
+    /// The job's options.
+    #[command(flatten)]
+    pub job: SlurmJobArgs,
 }
 
 impl Default for Command {
@@ -428,9 +429,9 @@ pub struct RunArgs {
     /// No progress bar (it is also off when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
-    /// Threads to step the pool on, 1 to 256 (default: every core). With contacts off the robots
-    /// are split over this many rapier worlds stepped in parallel; with contacts on the pool is
-    /// one world. The numbers are the same for every value.
+    /// Threads to step the pool on, 1 to 256 (default: every core for 8 robots or more, else 1).
+    /// With contacts off the robots are split over this many rapier worlds stepped in parallel;
+    /// with contacts on the pool is one world. The numbers are the same for every value.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// Refuse the scene (exit 2, nothing run) if it has warnings: values that have no effect

@@ -31,6 +31,11 @@ fn stop_on_signal() -> Option<Arc<AtomicBool>> {
 }
 
 /// Loads the scene named by `args` (or the demo scene).
+/// Fewest robots for which `nekton run` splits a pool over the cores by default: the worlds meet
+/// twice a step (about 20 us on the 2-core machine this was measured on), which a few small robots
+/// do not repay (10 four-link chains: 121 -> 115 us per step on two threads).
+const MIN_ROBOTS_TO_SPLIT: usize = 8;
+
 pub(crate) fn load(args: &RunArgs, registry: &Registry) -> Result<LoadedScene> {
     match &args.scene {
         Some(path) => Ok(load_scene_with(&path.to_string_lossy(), registry, &args.set)?),
@@ -102,6 +107,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         Some(n) => {
             nekton_core::rules::threads(n).map_err(|problem| bad(anyhow::anyhow!("--threads {n}: {problem}")))?
         }
+        None if scene.robots.len() < MIN_ROBOTS_TO_SPLIT => 1,
         None => std::thread::available_parallelism().map_or(1, |n| n.get().min(nekton_core::rules::MAX_THREADS)),
     };
     let duration = match args.duration {

@@ -90,3 +90,59 @@ pub(crate) fn submit(script: &Path, dependency: Option<&str>) -> Result<String> 
     }
     Ok(job)
 }
+
+/// A job ready to write: its folder, its array and merge scripts (file name, text), what it is
+/// (`sweep`, `calibration`), what the array holds (`5 points in 4 shards`) and where its results
+/// will be.
+pub(crate) struct Job<'a> {
+    pub dir: &'a Path,
+    pub array: (&'a str, String),
+    pub merge: (&'a str, String),
+    pub what: &'a str,
+    pub holds: String,
+    pub results: PathBuf,
+}
+
+/// Writes the job's scripts (refusing another job's) and, with `submit`, submits both, the merge
+/// after every array task has ended; returns what to tell the user.
+pub(crate) fn write_and_submit(job: &Job<'_>, submit_now: bool) -> Result<String> {
+    let (array_path, merge_path) = (job.dir.join(job.array.0), job.dir.join(job.merge.0));
+    let by_hand = format!(
+        "job=$(sbatch --parsable {}); sbatch --dependency=afterany:$job {}",
+        array_path.display(),
+        merge_path.display()
+    );
+    if submit_now && array_path.exists() {
+        // Its jobs may be queued or running: a second array would write the same folders.
+        bail!(
+            "{} already holds this {}'s job scripts, perhaps submitted: check `squeue`, then submit them by hand \
+             ({by_hand}) or give another --out",
+            job.dir.display(),
+            job.what
+        );
+    }
+    write_script(&array_path, &job.array.1, job.what)?;
+    write_script(&merge_path, &job.merge.1, job.what)?;
+    if !submit_now {
+        return Ok(format!(
+            "wrote {} ({}) and {}; submit them with\n  job=$(sbatch --parsable {})\n  \
+             sbatch --dependency=afterany:$job {}",
+            array_path.display(),
+            job.holds,
+            merge_path.display(),
+            array_path.display(),
+            merge_path.display()
+        ));
+    }
+    let written = |e: anyhow::Error| {
+        e.context(format!("the scripts are written in {}: submit them where Slurm runs", job.dir.display()))
+    };
+    let array_job = submit(&array_path, None).map_err(written)?;
+    let merge_job = submit(&merge_path, Some(&array_job)).map_err(written)?;
+    Ok(format!(
+        "submitted job array {array_job} ({}) and merge job {merge_job}; when they end, the results are in {} \
+         (squeue -j {array_job},{merge_job} shows them)",
+        job.holds,
+        job.results.display()
+    ))
+}

@@ -60,7 +60,7 @@ fn scripts(args: &CalibrateArgs, restarts: usize, dir: &Path) -> Result<(String,
     let target = args.target().canonicalize().with_context(|| format!("cannot find {}", args.target().display()))?;
     let binary = slurm::this_binary()?;
     let shown = dir.display();
-    let extra = slurm::extra_lines(&args.sbatch);
+    let extra = slurm::extra_lines(&args.job.sbatch);
     let shards = quoted(&format!("{}/shards/", dir.to_string_lossy()));
     let array = format!(
         "#!/bin/bash\n\
@@ -78,7 +78,7 @@ fn scripts(args: &CalibrateArgs, restarts: usize, dir: &Path) -> Result<(String,
          export RAYON_NUM_THREADS=\"${{SLURM_CPUS_PER_TASK:-1}}\"\n\
          exec {command} --shard \"${{SLURM_ARRAY_TASK_ID}}/{restarts}\" --out {shards}\"${{SLURM_ARRAY_TASK_ID}}\" --quiet\n",
         seed = args.seed,
-        cpus = args.cpus_per_task,
+        cpus = args.job.cpus_per_task,
         command = restart_command(args, &binary, &scene, &target),
     );
     let merge = format!(
@@ -101,39 +101,16 @@ pub(super) fn slurm(args: &CalibrateArgs, restarts: usize) -> Result<String> {
     if !(1..=MAX_SHARDS).contains(&restarts) {
         bail!("--slurm {restarts}: expected between 1 and {MAX_SHARDS} restarts");
     }
-    slurm::check_options(args.cpus_per_task, &args.sbatch)?;
+    slurm::check_options(args.job.cpus_per_task, &args.job.sbatch)?;
     let dir = slurm::job_folder(args.out(), |d| d.join(RESULT).exists())?;
     let (array, merge) = scripts(args, restarts, &dir)?;
-    let (array_path, merge_path) = (dir.join(CALIBRATE_SCRIPT), dir.join(MERGE_SCRIPT));
-    if args.submit && array_path.exists() {
-        bail!(
-            "{} already holds this calibration's job scripts, perhaps submitted: check `squeue`, then submit them by \
-             hand (job=$(sbatch --parsable {}); sbatch --dependency=afterany:$job {}) or give another --out",
-            dir.display(),
-            array_path.display(),
-            merge_path.display()
-        );
-    }
-    slurm::write_script(&array_path, &array, "calibration")?;
-    slurm::write_script(&merge_path, &merge, "calibration")?;
-    if !args.submit {
-        return Ok(format!(
-            "wrote {} ({restarts} restarts) and {}; submit them with\n  job=$(sbatch --parsable {})\n  \
-             sbatch --dependency=afterany:$job {}",
-            array_path.display(),
-            merge_path.display(),
-            array_path.display(),
-            merge_path.display()
-        ));
-    }
-    let written = |e: anyhow::Error| {
-        e.context(format!("the scripts are written in {}: submit them where Slurm runs", dir.display()))
+    let job = slurm::Job {
+        dir: &dir,
+        array: (CALIBRATE_SCRIPT, array),
+        merge: (MERGE_SCRIPT, merge),
+        what: "calibration",
+        holds: format!("{restarts} restarts"),
+        results: dir.join("fitted.ron"),
     };
-    let job = slurm::submit(&array_path, None).map_err(written)?;
-    let merge_job = slurm::submit(&merge_path, Some(&job)).map_err(written)?;
-    Ok(format!(
-        "submitted job array {job} ({restarts} restarts) and merge job {merge_job}; when they end, the best fit is in \
-         {} (squeue -j {job},{merge_job} shows them)",
-        dir.join("fitted.ron").display()
-    ))
+    slurm::write_and_submit(&job, args.job.submit)
 }

@@ -26,13 +26,13 @@ fn check(args: &SweepArgs, shards: usize, points: usize) -> Result<()> {
     if shards > points {
         bail!("--slurm {shards}: the sweep has {points} points, fewer than the shards; give at most {points}");
     }
-    slurm::check_options(args.cpus_per_task, &args.sbatch)
+    slurm::check_options(args.job.cpus_per_task, &args.job.sbatch)
 }
 
 /// The two scripts' text: the job array's and the merge's.
 fn scripts(args: &SweepArgs, shards: usize, scene: &Path, dir: &Path) -> Result<(String, String)> {
     let (binary, shown) = (slurm::this_binary()?, dir.display());
-    let extra = slurm::extra_lines(&args.sbatch);
+    let extra = slurm::extra_lines(&args.job.sbatch);
     let mut sweep = format!("{binary} sweep {}", quoted(&scene.to_string_lossy()));
     for set in &args.set {
         sweep.push_str(&format!(" --set {}", quoted(set)));
@@ -65,7 +65,7 @@ fn scripts(args: &SweepArgs, shards: usize, scene: &Path, dir: &Path) -> Result<
          export RAYON_NUM_THREADS=\"${{SLURM_CPUS_PER_TASK:-1}}\"\n\
          exec {sweep} --shard \"${{SLURM_ARRAY_TASK_ID}}/{shards}\" --out {}\"${{SLURM_ARRAY_TASK_ID}}\" --quiet\n",
         quoted(&format!("{}/shards/", dir.to_string_lossy())),
-        cpus = args.cpus_per_task,
+        cpus = args.job.cpus_per_task,
     );
     let merge = format!(
         "#!/bin/bash\n\
@@ -88,39 +88,15 @@ fn slurm(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usiz
     let scene = scene.canonicalize().with_context(|| format!("cannot find {}", scene.display()))?;
     let dir = slurm::job_folder(out, folder::holds_results)?;
     let (array, merge) = scripts(args, shards, &scene, &dir)?;
-    let (array_path, merge_path) = (dir.join(SWEEP_SCRIPT), dir.join(MERGE_SCRIPT));
-    if args.submit && array_path.exists() {
-        // Its jobs may be queued or running: a second array would write the same shards' folders.
-        bail!(
-            "{} already holds this sweep's job scripts, perhaps submitted: check `squeue`, then submit them by hand \
-             (job=$(sbatch --parsable {}); sbatch --dependency=afterany:$job {}) or give another --out",
-            dir.display(),
-            array_path.display(),
-            merge_path.display()
-        );
-    }
-    slurm::write_script(&array_path, &array, "sweep")?;
-    slurm::write_script(&merge_path, &merge, "sweep")?;
-    if !args.submit {
-        return Ok(format!(
-            "wrote {} ({points} points in {shards} shards) and {}; submit them with\n  job=$(sbatch --parsable {})\n  \
-             sbatch --dependency=afterany:$job {}",
-            array_path.display(),
-            merge_path.display(),
-            array_path.display(),
-            merge_path.display()
-        ));
-    }
-    let written = |e: anyhow::Error| {
-        e.context(format!("the scripts are written in {}: submit them where Slurm runs", dir.display()))
+    let job = slurm::Job {
+        dir: &dir,
+        array: (SWEEP_SCRIPT, array),
+        merge: (MERGE_SCRIPT, merge),
+        what: "sweep",
+        holds: format!("{points} points in {shards} shards"),
+        results: dir.join(folder::CSV),
     };
-    let job = slurm::submit(&array_path, None).map_err(written)?;
-    let merge_job = slurm::submit(&merge_path, Some(&job)).map_err(written)?;
-    Ok(format!(
-        "submitted job array {job} ({points} points in {shards} shards) and merge job {merge_job}; when they end, the \
-         results are in {} (squeue -j {job},{merge_job} shows them)",
-        dir.join(folder::CSV).display()
-    ))
+    slurm::write_and_submit(&job, args.job.submit)
 }
 
 /// `nekton sweep ... --slurm N`.
