@@ -135,3 +135,29 @@ fn nektons_part_of_the_steady_state_step_allocates_nothing() {
     assert_eq!(seen.count_total, 1);
     assert_eq!(counted.count_total, 0, "Nekton's part of 300 steps allocated: {counted:?}");
 }
+
+#[test]
+fn nektons_part_of_the_step_allocates_nothing_on_several_threads_either() {
+    // The same robots in three partitions, stepped on three threads: what the calling thread does
+    // (the ECS systems, handing the partitions to the threads) allocates nothing of Nekton's. The
+    // counter counts this thread; the partitions run the code counted above. What it sees is
+    // rayon's queue of jobs handed in from outside its threads (crossbeam-deque's `Injector`):
+    // one block of 63 slots of 24 bytes and a pointer, 1520 bytes, each time 63 jobs have
+    // passed, so at most ceil(300 / 63) = 5 blocks in 300 steps.
+    let settings = EngineSettings { threads: 3, ..EngineSettings::default() };
+    let mut engine = Engine::new(settings).expect("three threads");
+    for spec in [chain("a", 0.0), chain("b", 0.5), tapered("c", 1.0)] {
+        engine.spawn_robot(spec).expect("a valid robot");
+    }
+    assert_eq!(engine.partitions(), 3);
+    for _ in 0..700 {
+        engine.step().expect("steps");
+    }
+    let counted = allocation_counter::measure(|| {
+        for _ in 0..300 {
+            engine.step().expect("steps");
+        }
+    });
+    assert!(counted.count_total <= 5, "300 steps on three threads allocated: {counted:?}");
+    assert_eq!(counted.bytes_total, 1520 * counted.count_total, "only rayon's queue blocks: {counted:?}");
+}

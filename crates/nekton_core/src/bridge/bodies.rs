@@ -79,7 +79,7 @@ pub struct PhysicsBridge {
     robots: usize,
     /// How many partitions robots are spread over (1 with contacts on).
     spread: usize,
-    /// The threads that step the partitions beside the caller's (none for one partition).
+    /// The threads that step the partitions (none for one partition).
     threads: Option<rayon::ThreadPool>,
     /// Speed beyond which a link counts as diverged, m/s.
     pub(crate) max_speed: f32,
@@ -135,7 +135,7 @@ impl PhysicsBridge {
     pub(crate) fn spread_over(&mut self, partitions: usize) -> Result<(), rayon::ThreadPoolBuildError> {
         self.spread = partitions.max(1);
         self.threads = if self.spread > 1 {
-            Some(rayon::ThreadPoolBuilder::new().num_threads(self.spread - 1).build()?)
+            Some(rayon::ThreadPoolBuilder::new().num_threads(self.spread).build()?)
         } else {
             None
         };
@@ -160,18 +160,13 @@ impl PhysicsBridge {
         &mut self.partitions[self.current].world
     }
 
-    /// Runs `step` on every partition: in parallel when there are several, the first on the
-    /// calling thread and the others on the bridge's threads.
+    /// Runs `step` on every partition: in parallel on the bridge's threads when there are
+    /// several (the calling thread waits).
     pub(crate) fn each_partition(&mut self, step: impl Fn(&mut Partition) + Sync) {
-        match (&self.threads, self.partitions.split_first_mut()) {
-            (Some(threads), Some((first, rest))) if !rest.is_empty() => {
-                let step = &step;
-                threads.in_place_scope(|scope| {
-                    for partition in rest {
-                        scope.spawn(move |_| step(partition));
-                    }
-                    step(first);
-                });
+        match &self.threads {
+            Some(threads) if self.partitions.len() > 1 => {
+                let partitions = &mut self.partitions[..];
+                threads.install(|| step_halves(partitions, &step));
             }
             _ => self.partitions.iter_mut().for_each(step),
         }
@@ -355,6 +350,19 @@ impl PhysicsBridge {
         let body = self.partitions.get(body.partition)?.world.bodies.get(body.handle)?;
         let props = body.mass_properties().local_mprops;
         Some((props.mass() as f64, props.principal_inertia().as_dvec3()))
+    }
+}
+
+/// `step` on every partition, the two halves of the slice in parallel (`rayon::join`: its jobs
+/// live on the stack, so a step allocates nothing for them).
+fn step_halves(partitions: &mut [Partition], step: &(impl Fn(&mut Partition) + Sync)) {
+    match partitions {
+        [] => {}
+        [one] => step(one),
+        _ => {
+            let (left, right) = partitions.split_at_mut(partitions.len() / 2);
+            rayon::join(|| step_halves(left, step), || step_halves(right, step));
+        }
     }
 }
 
