@@ -32,8 +32,9 @@ fn stop_on_signal() -> Option<Arc<AtomicBool>> {
 
 /// Loads the scene named by `args` (or the demo scene).
 /// Fewest robots for which `nekton run` splits a pool over the cores by default: the worlds meet
-/// twice a step (about 20 us on the 2-core machine this was measured on), which a few small robots
-/// do not repay (10 four-link chains: 121 -> 115 us per step on two threads).
+/// twice a step (10 to 30 us on the 2-core machine this was measured on), which a few small robots
+/// may not repay (two four-link chains: 40 us per step on one thread and on two; ten: 1.05 to
+/// 1.7 times faster on two, from one run to another).
 const MIN_ROBOTS_TO_SPLIT: usize = 8;
 
 pub(crate) fn load(args: &RunArgs, registry: &Registry) -> Result<LoadedScene> {
