@@ -167,11 +167,8 @@ impl Engine {
             settings.max_speed,
             settings.max_angular_speed,
         ));
-        if !settings.contacts && settings.threads > 1 {
-            world
-                .resource_mut::<PhysicsBridge>()
-                .spread_over(settings.threads)
-                .map_err(|e| EngineError::Threads(e.to_string()))?;
+        if !settings.contacts {
+            world.resource_mut::<PhysicsBridge>().spread_over(settings.threads);
         }
         world.insert_resource(DivergenceReport::default());
         world.insert_resource(Contacts(settings.contacts));

@@ -188,7 +188,4 @@ pub enum EngineError {
         /// What is wrong with it.
         problem: crate::Problem,
     },
-    /// The threads that step the pool's partitions could not be started.
-    #[error("threads: could not start them: {0}")]
-    Threads(String),
 }

@@ -79,8 +79,10 @@ pub struct PhysicsBridge {
     robots: usize,
     /// How many partitions robots are spread over (1 with contacts on).
     spread: usize,
-    /// The threads that step the partitions (none for one partition).
-    threads: Option<rayon::ThreadPool>,
+    /// The threads that step the partitions, one per partition, started at the first step with
+    /// several (none if they could not be: the partitions then step one after another, to the
+    /// same numbers).
+    threads: std::sync::OnceLock<Option<rayon::ThreadPool>>,
     /// Speed beyond which a link counts as diverged, m/s.
     pub(crate) max_speed: f32,
     /// Angular speed beyond which a link counts as diverged, rad/s.
@@ -123,23 +125,17 @@ impl PhysicsBridge {
             current: 0,
             robots: 0,
             spread: 1,
-            threads: None,
+            threads: std::sync::OnceLock::new(),
             max_speed: max_speed as f32,
             max_angular_speed: max_angular_speed as f32,
         }
     }
 
-    /// Spreads the robots spawned from now on over `partitions` worlds, stepped on as many
+    /// Spreads the robots spawned from now on over up to `partitions` worlds, stepped on as many
     /// threads (at least 1; call before the first robot). Only for robots that cannot touch
     /// (contacts off).
-    pub(crate) fn spread_over(&mut self, partitions: usize) -> Result<(), rayon::ThreadPoolBuildError> {
+    pub(crate) fn spread_over(&mut self, partitions: usize) {
         self.spread = partitions.max(1);
-        self.threads = if self.spread > 1 {
-            Some(rayon::ThreadPoolBuilder::new().num_threads(self.spread).build()?)
-        } else {
-            None
-        };
-        Ok(())
     }
 
     /// Begins a robot: the partition its bodies go into, the next in turn (a new world, with the
@@ -163,8 +159,14 @@ impl PhysicsBridge {
     /// Runs `step` on every partition: in parallel on the bridge's threads when there are
     /// several (the calling thread waits).
     pub(crate) fn each_partition(&mut self, step: impl Fn(&mut Partition) + Sync) {
-        match &self.threads {
-            Some(threads) if self.partitions.len() > 1 => {
+        let count = self.partitions.len();
+        let threads = if count > 1 {
+            self.threads.get_or_init(|| rayon::ThreadPoolBuilder::new().num_threads(count).build().ok()).as_ref()
+        } else {
+            None
+        };
+        match threads {
+            Some(threads) => {
                 let partitions = &mut self.partitions[..];
                 threads.install(|| step_halves(partitions, &step));
             }
