@@ -38,9 +38,17 @@ pub struct EngineSettings {
     pub threads: usize,
 }
 
-/// Whether links get colliders (a world resource read by the spawner).
-#[derive(bevy_ecs::prelude::Resource, Clone, Copy, Debug)]
-pub(crate) struct Contacts(pub bool);
+/// What the spawner reads and keeps (a world resource): whether links get colliders, and the robots
+/// spawned so far. One resource, not two: in bevy_ecs 0.20 a resource is an entity, and a second
+/// one changed the last digits of the servos' paired torques summed on a link (the actuator column
+/// of `--forces`), the order they are summed in; the motion was unchanged.
+#[derive(bevy_ecs::prelude::Resource)]
+pub(crate) struct Spawner {
+    /// Links get colliders.
+    pub contacts: bool,
+    /// The robots spawned so far.
+    pub spawned: crate::spawn::Spawned,
+}
 
 impl Default for EngineSettings {
     fn default() -> Self {
@@ -171,7 +179,7 @@ impl Engine {
             world.resource_mut::<PhysicsBridge>().spread_over(settings.threads);
         }
         world.insert_resource(DivergenceReport::default());
-        world.insert_resource(Contacts(settings.contacts));
+        world.insert_resource(Spawner { contacts: settings.contacts, spawned: Default::default() });
         world.insert_resource(extensions.models().clone());
         if let Some(pool) = &settings.pool {
             world.resource_mut::<PhysicsBridge>().insert_pool(pool);

@@ -5,7 +5,7 @@ use ron::value::RawValue;
 use serde::Deserialize;
 
 /// A scene's text and the name it was read under.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct SceneSource {
     /// Path (or name) used in error messages.
     pub path: String,
@@ -15,6 +15,13 @@ pub struct SceneSource {
     /// was found for (a changed text is indexed again): a location is then a binary search, not
     /// a scan from the start (a scene of 10 000 robots has a location per robot).
     lines: std::sync::OnceLock<LineIndex>,
+}
+
+impl Clone for SceneSource {
+    /// The path and the text; the copy indexes its own text's lines when first asked.
+    fn clone(&self) -> Self {
+        Self::new(self.path.clone(), self.text.clone())
+    }
 }
 
 /// Line starts of one text (see [`SceneSource`]).

@@ -54,15 +54,16 @@ impl Partition {
     pub(crate) fn read_states(&mut self) {
         let Self { world, links, states, .. } = self;
         states.clear();
-        states.extend(links.iter().map(|&handle| match world.bodies.get(handle) {
-            Some(rb) => {
-                let (linear_velocity, angular_velocity) = link_velocity(world, handle, rb);
-                let (position, rotation, enabled) = (rb.translation(), *rb.rotation(), rb.is_enabled());
-                BodyState { position, rotation, linear_velocity, angular_velocity, enabled }
-            }
-            None => BodyState::default(),
-        }));
+        states.extend(links.iter().map(|&handle| body_state(world, handle).unwrap_or_default()));
     }
+}
+
+/// A body's state as rapier holds it ([`BodyState`]), `None` if the world has no such body.
+fn body_state(world: &PhysicsWorld, handle: RigidBodyHandle) -> Option<BodyState> {
+    let rb = world.bodies.get(handle)?;
+    let (linear_velocity, angular_velocity) = link_velocity(world, handle, rb);
+    let (position, rotation, enabled) = (rb.translation(), *rb.rotation(), rb.is_enabled());
+    Some(BodyState { position, rotation, linear_velocity, angular_velocity, enabled })
 }
 
 /// The rapier worlds, owned by the bridge: one, or with contacts off up to one per thread, each
@@ -320,10 +321,8 @@ impl PhysicsBridge {
     /// angular velocity (for a multibody link, its body Jacobian times the generalized velocity).
     #[must_use]
     pub fn link_state(&self, body: LinkBody) -> Option<(Vec3, glam::Quat, Vec3, Vec3)> {
-        let world = &self.partitions.get(body.partition)?.world;
-        let rb = world.bodies.get(body.handle)?;
-        let (v, w) = link_velocity(world, body.handle, rb);
-        Some((rb.translation(), *rb.rotation(), v, w))
+        let s = body_state(&self.partitions.get(body.partition)?.world, body.handle)?;
+        Some((s.position, s.rotation, s.linear_velocity, s.angular_velocity))
     }
 
     /// How deep a link of `shape` at `position`, `rotation` would start inside a link already in

@@ -105,9 +105,10 @@ fn extra_force_ids(table: &ForceModels, spec: &RobotSpec) -> Result<Vec<Vec<Forc
         .collect()
 }
 
-/// The robots spawned so far: their names (a new one is checked against them) and their links.
-#[derive(bevy_ecs::prelude::Resource, Default)]
-struct Spawned {
+/// The robots spawned so far: their names (a new one is checked against them) and their links
+/// (kept in [`crate::engine::Spawner`]).
+#[derive(Default)]
+pub(crate) struct Spawned {
     names: crate::rules::RobotNames<()>,
     links: usize,
     /// Each robot's link count cubed, summed ([`crate::rules::MAX_SCENE_CUBED_LINKS`]).
@@ -120,7 +121,7 @@ struct Spawned {
 pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, SpawnError> {
     spec.validate().map_err(SpawnError::Invalid)?;
     let extras = extra_force_ids(world.resource::<ForceModels>(), &spec)?;
-    if world.get_resource_or_insert_with(Spawned::default).names.same(&spec.name).is_some() {
+    if world.resource::<crate::engine::Spawner>().spawned.names.same(&spec.name).is_some() {
         return Err(SpawnError::DuplicateRobot(spec.name));
     }
     let dt = world.resource::<crate::water::SimClock>().dt;
@@ -134,7 +135,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
             crate::rules::period_in_steps(period, dt).map_err(|problem| SpawnError::Setting { what, problem })?;
         }
     }
-    let spawned = world.resource::<Spawned>();
+    let spawned = &world.resource::<crate::engine::Spawner>().spawned;
     let (in_scene, cubed) = (spawned.links, spawned.cubed_links);
     let own = spec.expanded_links();
     crate::rules::count(in_scene + own, 1, crate::rules::MAX_SCENE_LINKS, "links in the scene")
@@ -149,7 +150,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     let spawn_order = world.query::<&Robot>().iter(world).count();
     let poses = rest_poses(&spec);
     check_gait_order(&spec, &poses)?;
-    if world.resource::<crate::engine::Contacts>().0 {
+    if world.resource::<crate::engine::Spawner>().contacts {
         if let Some(pool) = world.get_resource::<PoolSpec>() {
             in_pool::check_inside_pool(&spec, &poses, pool)?;
         }
@@ -182,7 +183,7 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
         start_moving(world, spec.velocity, &links);
     }
     let motion = Motion { prescribed, towing };
-    let mut spawned = world.resource_mut::<Spawned>();
+    let spawned = &mut world.resource_mut::<crate::engine::Spawner>().into_inner().spawned;
     spawned.names.insert(&spec.name, ());
     spawned.links += links.len();
     spawned.cubed_links += links.len().pow(3);
@@ -228,7 +229,7 @@ fn spawn_links(
     extras: &[Vec<ForceModelId>],
     robot: Entity,
 ) -> Vec<Entity> {
-    let contacts = world.resource::<crate::engine::Contacts>().0;
+    let contacts = world.resource::<crate::engine::Spawner>().contacts;
     let models = world.resource::<ForceModels>().len();
     let axis = spec.rotation * DVec3::X;
     let mut entities = Vec::with_capacity(spec.links.len());
