@@ -4,6 +4,10 @@
 //!
 //! - `bare_rapier`: four bodies per chain with the same mass properties, three revolute multibody
 //!   joints, no forces but rapier's own (gravity off, default joint damping cleared as Nekton does).
+//! - `bare_rapier_forces`: the same world stepped by a minimal loop that applies the forces of
+//!   `nekton_isotropic` without ECS (issue 13, goal 2's "bare rapier"): every link's velocity
+//!   `J qd` read from its multibody as Nekton reads it, weight, buoyancy at its centre, quadratic
+//!   drag from `nekton_hydro`, the tail's load, pushed into rapier as one force and torque.
 //! - `nekton_isotropic`: the full Nekton step: weight, buoyancy, quadratic drag and isotropic added
 //!   mass (spheroids' smallest added mass carried in rapier's mass, the rest turned off).
 //! - `nekton_anisotropic`: the same robots with their full ellipsoid added mass: the velocity
@@ -16,10 +20,14 @@
 
 #![allow(missing_docs)]
 
+use glam::DVec3;
 use nekton::core::Engine;
+use nekton::hydro::buoyancy::{buoyancy_wrench, weight_wrench};
+use nekton::hydro::drag::QuadraticDrag;
+use nekton::hydro::{BodyVelocity, Shape, Wrench};
 use nekton::scene::{Registry, SceneSource, load_scene_str};
 use rapier3d::prelude::{
-    IntegrationParameters, MassProperties, PhysicsWorld, Pose, RevoluteJointBuilder, RigidBodyBuilder,
+    IntegrationParameters, MassProperties, PhysicsWorld, Pose, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle,
 };
 
 fn main() {
@@ -88,7 +96,13 @@ fn nekton_engine_on(count: usize, links: usize, added_mass: &str, threads: usize
 }
 
 fn bare_world(count: usize, links: usize) -> PhysicsWorld {
+    bare_world_with_handles(count, links).0
+}
+
+/// The bare world, with every link's body handle and half-length in spawn order.
+fn bare_world_with_handles(count: usize, links: usize) -> (PhysicsWorld, Vec<(RigidBodyHandle, f64)>) {
     let half = half_lengths(links);
+    let mut handles = Vec::new();
     let mut world = PhysicsWorld::new();
     world.gravity = glam::Vec3::ZERO;
     world.integration_parameters = IntegrationParameters { dt: 0.001, num_solver_iterations: 1, ..Default::default() };
@@ -110,6 +124,7 @@ fn bare_world(count: usize, links: usize) -> PhysicsWorld {
                 .can_sleep(false)
                 .build();
             let handle = world.insert_body(body);
+            handles.push((handle, f64::from(a)));
             if let Some((parent, parent_half)) = previous {
                 let joint = RevoluteJointBuilder::new(glam::Vec3::Z)
                     .local_anchor1(glam::Vec3::new(-parent_half, 0.0, 0.0))
@@ -123,13 +138,79 @@ fn bare_world(count: usize, links: usize) -> PhysicsWorld {
     for _ in 0..100 {
         world.step();
     }
-    world
+    (world, handles)
+}
+
+/// Water density, kg/m^3, and gravity, m/s^2, as the scene's defaults.
+const RHO: f64 = 1000.0;
+const G: f64 = 9.81;
+
+/// One link's forces, as `scene_text` gives them: its mass (neutral), its displaced volume with
+/// the centre of buoyancy 2 mm above the centre of mass, quadratic drag with `C_D = (0.05, 1, 1)`
+/// on the ellipsoid's projected areas, and the tail's 0.01 N sideways load.
+struct BareLink {
+    handle: RigidBodyHandle,
+    mass: f64,
+    volume: f64,
+    drag: QuadraticDrag,
+    load: DVec3,
+}
+
+fn bare_links(handles: &[(RigidBodyHandle, f64)], links_per_chain: usize) -> Vec<BareLink> {
+    handles
+        .iter()
+        .enumerate()
+        .map(|(i, &(handle, a))| {
+            let shape = Shape::Ellipsoid { semi_axes: DVec3::new(a, 0.02, 0.025) };
+            let volume = 4.0 / 3.0 * std::f64::consts::PI * a * 0.02 * 0.025;
+            let tail = i % links_per_chain == links_per_chain - 1;
+            BareLink {
+                handle,
+                mass: RHO * volume,
+                volume,
+                drag: QuadraticDrag::from_coefficients(RHO, DVec3::new(0.05, 1.0, 1.0), shape.projected_areas()),
+                load: if tail { DVec3::new(0.0, 0.01, 0.0) } else { DVec3::ZERO },
+            }
+        })
+        .collect()
+}
+
+/// One step of the minimal loop: every link's wrench from its start-of-step state, then rapier.
+fn bare_forces_step(world: &mut PhysicsWorld, links: &[BareLink]) {
+    for link in links {
+        let rb = &world.bodies[link.handle];
+        let rotation = rb.rotation().as_dquat().normalize();
+        let mb_link = world.multibody_joints.rigid_body_link(link.handle).expect("a chain link");
+        let multibody = world.multibody_joints.get_multibody(mb_link.multibody).expect("its multibody");
+        let (j, qd) = (multibody.body_jacobian(mb_link.id), multibody.generalized_velocity());
+        let row = |r: usize| (0..qd.len()).map(|c| j[(r, c)] * qd[c]).sum::<f32>();
+        let linear = DVec3::new(f64::from(row(0)), f64::from(row(1)), f64::from(row(2)));
+        let angular = DVec3::new(f64::from(row(3)), f64::from(row(4)), f64::from(row(5)));
+        let v = BodyVelocity::relative_to_water(rotation, linear, angular, DVec3::ZERO);
+        let mut wrench = weight_wrench(link.mass, G);
+        wrench += buoyancy_wrench(RHO, link.volume, G, rotation, DVec3::new(0.0, 0.0, 0.002));
+        wrench += link.drag.wrench(&v).rotated(rotation);
+        wrench += Wrench::new(link.load, DVec3::ZERO);
+        let rb = world.bodies.get_mut(link.handle).expect("the link's body");
+        rb.reset_forces(false);
+        rb.reset_torques(false);
+        rb.add_force(wrench.force.as_vec3(), false);
+        rb.add_torque(wrench.torque.as_vec3(), false);
+    }
+    world.step();
 }
 
 #[divan::bench(args = COUNTS)]
 fn bare_rapier(bencher: divan::Bencher, count: usize) {
     let mut world = bare_world(count, 4);
     bencher.counter(divan::counter::ItemsCount::new(4 * count)).bench_local(|| world.step());
+}
+
+#[divan::bench(args = COUNTS)]
+fn bare_rapier_forces(bencher: divan::Bencher, count: usize) {
+    let (mut world, handles) = bare_world_with_handles(count, 4);
+    let links = bare_links(&handles, 4);
+    bencher.counter(divan::counter::ItemsCount::new(4 * count)).bench_local(|| bare_forces_step(&mut world, &links));
 }
 
 #[divan::bench(args = LONG)]

@@ -231,3 +231,29 @@ fn an_attached_model_pushes_a_chain_link_and_is_recorded() {
     let reports = engine.link_reports();
     assert!(reports[1].models.iter().any(|m| m.name == "nudge"), "listed for inspect");
 }
+
+#[test]
+fn models_put_on_a_link_after_spawning_join_the_step() {
+    // A system that acts on one component joins the step once some entity carries it (issue 13:
+    // a scene without it does not pay for it). Here the arm carries neither the plugin's nudge
+    // nor an applied load when it is built; both are put on its tip after two steps, and the next
+    // step adds both, as the model entries of the tip's wrench.
+    use nekton::core::bevy_ecs::prelude::Entity;
+    use nekton::core::{AppliedLoad, ForceModelId, Link};
+    let scene = load_scene_str(SceneSource::new("arm.ron", arm("Hold(angle_deg: 0.0)")), &registry()).expect("valid");
+    let mut engine = scene.build_engine().expect("builds");
+    let id = engine.force_models().find("nudge").expect("registered");
+    for _ in 0..2 {
+        engine.step().expect("steps");
+    }
+    let before = engine.link_wrench("arm", "tip").expect("the tip");
+    assert_eq!((before.of(id), before.of(ForceModelId::APPLIED)), (Wrench::ZERO, Wrench::ZERO));
+    let world = engine.world_mut();
+    let tip = world.query::<(Entity, &Link)>().iter(world).find(|(_, l)| l.name == "tip").expect("the tip").0;
+    let load = AppliedLoad { loads: vec![(DVec3::new(0.0, 0.0, 0.3), DVec3::ZERO, 0.0, 10.0)] };
+    world.entity_mut(tip).insert((Nudge(DVec3::new(0.0, 0.1, 0.0)), load));
+    engine.step().expect("steps");
+    let after = engine.link_wrench("arm", "tip").expect("the tip");
+    assert_eq!(after.of(id).force, DVec3::new(0.0, 0.1, 0.0), "the plugin's model joined the step");
+    assert_eq!(after.of(ForceModelId::APPLIED).force, DVec3::new(0.0, 0.0, 0.3), "so did the applied load");
+}

@@ -6,10 +6,10 @@ use crate::error::{Divergence, EngineError, SpawnError};
 use crate::extensions::Extensions;
 use crate::forces::{AddedMass, Buoyancy, ForceModelId, ForceModels, LinkModels, LinkWrench, Parameter};
 use crate::measure::{CycleRecord, JointMetrics, RobotMetrics, RobotSummary};
-use crate::schedule::build_schedule;
+use crate::schedule::{StepSchedule, build_schedule};
 use crate::spawn::{RobotSpec, spawn_robot};
 use crate::water::{SimClock, Water};
-use bevy_ecs::prelude::{Entity, Schedule, World};
+use bevy_ecs::prelude::{Entity, World};
 use glam::{DVec3, Quat, Vec3};
 use nekton_hydro::{AddedMassMatrices, Shape};
 
@@ -69,7 +69,7 @@ impl Default for EngineSettings {
 /// It is `Send`: sweeps run one engine per worker thread.
 pub struct Engine {
     world: World,
-    schedule: Schedule,
+    schedule: StepSchedule,
     /// Robot entities in spawn order.
     robots: Vec<Entity>,
 }

@@ -8,25 +8,19 @@
 
 use crate::components::{Link, LinkState};
 use crate::control::Deployable;
-use crate::forces::{ForceModelId, ForceModelInfo, ForceModels, LinkWrench, TableError, builtin_models};
+use crate::forces::{
+    AddedMass, AppliedLoad, Buoyancy, Drag, EllipsoidFluidModel, Fin, ForceModelId, ForceModelInfo, ForceModels,
+    LinkWrench, TableError, TrailingEdge, builtin_models,
+};
+use crate::schedule::{AddSystems, Needs, Slot, StepSchedule, adder, has};
 use crate::water::{SimClock, Water};
 use crate::{control, hydro_systems as hydro};
-use bevy_ecs::prelude::{Component, IntoScheduleConfigs, Query, Res, Schedule, SystemSet};
+use bevy_ecs::prelude::{Component, IntoScheduleConfigs, Query, Res};
 use bevy_ecs::system::ScheduleSystem;
 use nekton_hydro::{BodyVelocity, Wrench};
-use std::sync::Arc;
 
-/// One place in a step set: the systems of one registration.
-#[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub(crate) enum Slot {
-    /// The k-th controller of the Control set.
-    Control(usize),
-    /// The k-th system of the Hydro set.
-    Hydro(usize),
-}
-
-/// Adds one registration's systems to a schedule, in its slot.
-type AddSystems = Arc<dyn Fn(&mut Schedule, Slot) + Send + Sync>;
+/// A registration: what its systems wait for (none: they run from the first step), and its adder.
+type Registration = (Option<Needs>, AddSystems);
 
 /// What a force model's function sees of a link, each step.
 pub struct LinkContext<'a> {
@@ -54,8 +48,8 @@ pub type LinkForce<C> = fn(&C, &LinkContext<'_>) -> Wrench;
 #[derive(Clone)]
 pub struct Extensions {
     models: ForceModels,
-    control: Vec<AddSystems>,
-    hydro: Vec<AddSystems>,
+    control: Vec<Registration>,
+    hydro: Vec<Registration>,
 }
 
 impl std::fmt::Debug for Extensions {
@@ -83,18 +77,20 @@ impl Extensions {
             ext.add_force_model(info).expect("the built-in models have valid, distinct names");
         }
         debug_assert_eq!(ext.models.find("fluid"), Some(ForceModelId::FLUID));
-        ext.add_control_system(control::drive_gaits);
-        ext.add_control_system(control::deploy_links);
-        ext.add_control_system(crate::towing::drive_towing);
-        ext.add_control_system(crate::computed_torque::compute_feed_forward);
+        ext.add_control_system_for::<control::RobotGait, _>(control::drive_gaits);
+        ext.add_control_system_for::<control::Deployment, _>(control::deploy_links);
+        ext.add_control_system_for::<crate::towing::Towing, _>(crate::towing::drive_towing);
+        ext.add_control_system_for::<crate::computed_torque::ComputedTorque, _>(
+            crate::computed_torque::compute_feed_forward,
+        );
         ext.add_hydro_system(hydro::compute_weight);
-        ext.add_hydro_system(hydro::compute_buoyancy);
-        ext.add_hydro_system(hydro::compute_drag);
-        ext.add_hydro_system(hydro::compute_added_mass);
-        ext.add_hydro_system(hydro::compute_applied_loads);
-        ext.add_hydro_system(hydro::compute_trailing_edge);
-        ext.add_hydro_system(hydro::compute_fins);
-        ext.add_hydro_system(hydro::compute_ellipsoid_fluid);
+        ext.add_hydro_system_for::<Buoyancy, _>(hydro::compute_buoyancy);
+        ext.add_hydro_system_for::<Drag, _>(hydro::compute_drag);
+        ext.add_hydro_system_for::<AddedMass, _>(hydro::compute_added_mass);
+        ext.add_hydro_system_for::<AppliedLoad, _>(hydro::compute_applied_loads);
+        ext.add_hydro_system_for::<TrailingEdge, _>(hydro::compute_trailing_edge);
+        ext.add_hydro_system_for::<Fin, _>(hydro::compute_fins);
+        ext.add_hydro_system_for::<EllipsoidFluidModel, _>(hydro::compute_ellipsoid_fluid);
         ext
     }
 
@@ -119,9 +115,17 @@ impl Extensions {
         &mut self,
         system: impl IntoScheduleConfigs<ScheduleSystem, M> + Clone + Send + Sync + 'static,
     ) {
-        self.hydro.push(Arc::new(move |schedule, slot| {
-            schedule.add_systems(system.clone().in_set(slot));
-        }));
+        self.hydro.push((None, adder(system)));
+    }
+
+    /// As [`Self::add_hydro_system`], for a system that acts only on entities carrying a `C`: it
+    /// joins the step (in its place) once some entity carries one, so that a scene without any
+    /// does not pay for it (about 150 ns a step in bevy's executor).
+    pub fn add_hydro_system_for<C: Component, M>(
+        &mut self,
+        system: impl IntoScheduleConfigs<ScheduleSystem, M> + Clone + Send + Sync + 'static,
+    ) {
+        self.hydro.push((Some(has::<C>), adder(system)));
     }
 
     /// Adds a controller to the Control set, after every one registered before it (the gaits
@@ -130,9 +134,16 @@ impl Extensions {
         &mut self,
         system: impl IntoScheduleConfigs<ScheduleSystem, M> + Clone + Send + Sync + 'static,
     ) {
-        self.control.push(Arc::new(move |schedule, slot| {
-            schedule.add_systems(system.clone().in_set(slot));
-        }));
+        self.control.push((None, adder(system)));
+    }
+
+    /// As [`Self::add_control_system`], for a controller that acts only on entities carrying a
+    /// `C` (see [`Self::add_hydro_system_for`]).
+    pub fn add_control_system_for<C: Component, M>(
+        &mut self,
+        system: impl IntoScheduleConfigs<ScheduleSystem, M> + Clone + Send + Sync + 'static,
+    ) {
+        self.control.push((Some(has::<C>), adder(system)));
     }
 
     /// Adds a force model computed by a function of its component `C` and the link: every link
@@ -147,7 +158,7 @@ impl Extensions {
         model: LinkForce<C>,
     ) -> Result<ForceModelId, TableError> {
         let id = self.add_force_model(info)?;
-        self.add_hydro_system(
+        self.add_hydro_system_for::<C, _>(
             move |water: Res<Water>,
                   clock: Res<SimClock>,
                   mut links: Query<(&C, &Link, &LinkState, &mut LinkWrench, Option<&Deployable>)>| {
@@ -168,20 +179,17 @@ impl Extensions {
         Ok(id)
     }
 
-    /// Adds every registered system to `schedule`, each in its own slot of its set, the slots
+    /// Places every registered system in `step`, each in its own slot of its set, the slots
     /// chained in registration order.
-    pub(crate) fn install(&self, schedule: &mut Schedule) {
+    pub(crate) fn install(&self, step: &mut StepSchedule) {
         use crate::schedule::StepSet;
-        for (set, adders, slot) in [
+        for (set, registrations, slot) in [
             (StepSet::Control, &self.control, Slot::Control as fn(usize) -> Slot),
             (StepSet::Hydro, &self.hydro, Slot::Hydro as fn(usize) -> Slot),
         ] {
-            for (k, add) in adders.iter().enumerate() {
-                schedule.configure_sets(slot(k).in_set(set));
-                if k > 0 {
-                    schedule.configure_sets(slot(k).after(slot(k - 1)));
-                }
-                add(schedule, slot(k));
+            for (k, (needs, add)) in registrations.iter().enumerate() {
+                let after = k.checked_sub(1).map(slot);
+                step.place(slot(k), set, after, *needs, add.clone());
             }
         }
     }
