@@ -40,6 +40,7 @@ mod scenery;
 mod servo_limits;
 mod shards;
 mod soak;
+mod storage_order;
 mod strip_coupling;
 mod sweep;
 mod swimmer;

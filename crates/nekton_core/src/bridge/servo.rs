@@ -20,7 +20,7 @@
 //! matrix holds them, `dt D + dt^2 K`, and the armature.) A PID servo's integral term is explicit.
 
 use super::bodies::{LinkBody, PhysicsBridge};
-use crate::components::{ImplicitServo, Joint, JointKind, JointServo, JointState, JointTarget, LinkState};
+use crate::components::{ImplicitServo, Joint, JointKind, JointServo, JointState, JointTarget, LinkState, Robot};
 use crate::forces::{ForceModelId, LinkWrench};
 use bevy_ecs::prelude::{Entity, Query, ResMut};
 use bevy_ecs::query::QueryData;
@@ -32,6 +32,10 @@ use nekton_hydro::Wrench;
 /// frame's x, angular).
 const REVOLUTE_AXIS: usize = 3;
 
+/// Adds a joint's torque to its child link and its reaction to the parent. The servo systems
+/// call it robot by robot, each robot's joints in the order of its spec (not in the order the
+/// ECS stores the joints, which changes with the components the world holds), so that a link
+/// between several joints sums their torques in the same order in every world.
 fn add_pair(wrenches: &mut Query<&mut LinkWrench>, child: Entity, parent: Option<Entity>, torque: DVec3) {
     if let Ok(mut w) = wrenches.get_mut(child) {
         w.add(ForceModelId::ACTUATOR, Wrench::new(DVec3::ZERO, torque));
@@ -85,12 +89,14 @@ fn split(gains: &PdGains, state: &JointState, target: &JointTarget, integral: f6
 pub(crate) fn push_servos(
     mut bridge: ResMut<PhysicsBridge>,
     clock: bevy_ecs::prelude::Res<crate::water::SimClock>,
+    robots: Query<&Robot>,
     mut joints: Query<(Entity, &Joint, &LinkBody, &JointServo, &JointTarget, &mut JointState)>,
     states: Query<&LinkState>,
     mut wrenches: Query<&mut LinkWrench>,
 ) {
     let dt = clock.dt;
-    for (child, joint, body, servo, target, mut state) in &mut joints {
+    for &entity in robots.iter().flat_map(|r| &r.joints) {
+        let Ok((child, joint, body, servo, target, mut state)) = joints.get_mut(entity) else { continue };
         let Some(axis) = world_axis(joint, &states) else { continue };
         let world = &mut bridge.partitions[body.partition].world;
         let Some(link) = world.multibody_joints.rigid_body_link(body.handle).copied() else { continue };
@@ -134,12 +140,15 @@ pub(crate) struct JointWriteBack {
 pub(crate) fn write_back_joint_states(
     bridge: ResMut<PhysicsBridge>,
     clock: bevy_ecs::prelude::Res<crate::water::SimClock>,
+    robots: Query<&Robot>,
     mut joints: Query<JointWriteBack>,
     states: Query<&LinkState>,
     mut wrenches: Query<&mut LinkWrench>,
 ) {
-    for item in &mut joints {
-        let JointWriteBackItem { entity: child, joint, body, mut state, servo } = item;
+    for &entity in robots.iter().flat_map(|r| &r.joints) {
+        let Ok(JointWriteBackItem { entity: child, joint, body, mut state, servo }) = joints.get_mut(entity) else {
+            continue;
+        };
         let JointKind::Revolute { .. } = joint.kind else { continue };
         let world = &bridge.partitions[body.partition].world;
         let Some(link) = world.multibody_joints.rigid_body_link(body.handle).copied() else { continue };
