@@ -174,8 +174,8 @@ pub enum Problem {
         /// What the joint lacks.
         lacks: &'static str,
     },
-    /// A value that has no effect where it is (a warning, from [`RobotSpec::warnings`]
-    /// (crate::RobotSpec::warnings)): why.
+    /// A value that has no effect where it is (a warning, from
+    /// [`RobotSpec::warnings`](crate::RobotSpec::warnings)): why.
     NoEffect {
         /// Why it has none.
         because: &'static str,

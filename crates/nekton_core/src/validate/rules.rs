@@ -1,7 +1,7 @@
-//! The rules every value of a robot is held to, each written once. [`RobotSpec::validate`]
-//! (crate::RobotSpec::validate) applies them to a whole robot; the scene's checker and the
-//! plugins call the same functions on their parameters, so that their errors name the place in
-//! the file.
+//! The rules every value of a robot is held to, each written once.
+//! [`RobotSpec::validate`](crate::RobotSpec::validate) applies them to a whole robot; the scene's
+//! checker and the plugins call the same functions on their parameters, so that their errors
+//! name the place in the file.
 
 use super::Problem;
 pub use super::bounds::{
