@@ -283,8 +283,8 @@ impl BladeFin {
 
     /// The fin's lift and drag, each summed over the strips as a wrench about the link's centre of
     /// mass, body frame, for body-frame velocity `v` relative to the water (the module's
-    /// equations: drag along `-v_hat`, lift along `e_L`), each strip's chord resolved by
-    /// [`Self::chord_elements`].
+    /// equations: drag along `-v_hat`, lift along `e_L`), each strip's chord cut where its
+    /// normal velocity changes sign and each piece integrated by 3-point Gauss-Legendre.
     #[must_use]
     pub fn forces(&self, density: f64, v: &BodyVelocity) -> FinForces {
         let mut total = FinForces { lift: Wrench::ZERO, drag: Wrench::ZERO };
