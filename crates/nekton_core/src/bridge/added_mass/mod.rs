@@ -73,6 +73,8 @@ struct RestedLink {
     change: AddedMassMatrices,
     /// The deployment factor at the start and at the end of the step.
     factors: (f64, f64),
+    /// Whether the link deploys (its `change` is not zero), decided once at registration.
+    deploys: bool,
     /// The rows of the link's velocity the rest involves: 3 (linear) without a coupling or a
     /// deploying fin, 6 with.
     rows: usize,
@@ -206,6 +208,7 @@ impl ImplicitAddedMass {
                 rest,
                 change,
                 factors: (0.0, 0.0),
+                deploys: change != AddedMassMatrices::ZERO,
                 rows: if rest.coupling == DMat3::ZERO && change == AddedMassMatrices::ZERO { 3 } else { 6 },
                 impulse: Vector6::zeros(),
                 predicted: Vector6::zeros(),
@@ -221,7 +224,7 @@ impl ImplicitAddedMass {
     /// fin.
     pub(crate) fn set_deployment(&mut self, factors: impl Fn(Entity) -> Option<(f64, f64)>) {
         for link in self.groups.iter_mut().flat_map(|g| g.links.iter_mut()) {
-            if link.change != AddedMassMatrices::ZERO
+            if link.deploys
                 && let Some(f) = factors(link.entity)
             {
                 link.factors = f;
