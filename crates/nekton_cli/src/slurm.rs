@@ -52,6 +52,39 @@ pub(crate) fn job_folder(out: &Path, holds_results: impl Fn(&Path) -> bool) -> R
     Ok(dir)
 }
 
+/// What a job array runs: its name, its task count, each task's cores and output file's stem,
+/// the `--sbatch` lines, and the command task I runs with `--shard I/N --out <shards>I --quiet`
+/// added.
+pub(crate) struct ArrayJob<'a> {
+    pub(crate) name: &'a str,
+    pub(crate) tasks: usize,
+    pub(crate) cpus: usize,
+    pub(crate) dir: &'a Path,
+    pub(crate) output: &'a str,
+    pub(crate) extra: &'a str,
+    pub(crate) command: &'a str,
+}
+
+impl ArrayJob<'_> {
+    /// The array script's lines after its header comment: the `#SBATCH` lines, and each task's
+    /// command into `DIR/shards/I`, one rayon thread per core Slurm gave it.
+    pub(crate) fn body(&self) -> String {
+        let ArrayJob { name, tasks, cpus, dir, output, extra, command } = self;
+        format!(
+            "#SBATCH --job-name={name}\n\
+             #SBATCH --array=1-{tasks}\n\
+             #SBATCH --cpus-per-task={cpus}\n\
+             #SBATCH --output={shown}/slurm/{output}-%a.out\n\
+             {extra}\
+             set -euo pipefail\n\
+             export RAYON_NUM_THREADS=\"${{SLURM_CPUS_PER_TASK:-1}}\"\n\
+             exec {command} --shard \"${{SLURM_ARRAY_TASK_ID}}/{tasks}\" --out {shards}\"${{SLURM_ARRAY_TASK_ID}}\" --quiet\n",
+            shown = dir.display(),
+            shards = quoted(&format!("{}/shards/", dir.to_string_lossy())),
+        )
+    }
+}
+
 /// This program's own path, quoted, for a job to run.
 pub(crate) fn this_binary() -> Result<String> {
     let binary = std::env::current_exe().context("cannot find this program's own path for the job")?;

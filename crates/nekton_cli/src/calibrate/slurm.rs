@@ -62,6 +62,16 @@ fn scripts(args: &CalibrateArgs, restarts: usize, dir: &Path) -> Result<(String,
     let shown = dir.display();
     let extra = slurm::extra_lines(&args.job.sbatch);
     let shards = quoted(&format!("{}/shards/", dir.to_string_lossy()));
+    let command = restart_command(args, &binary, &scene, &target);
+    let job = slurm::ArrayJob {
+        name: "nekton-calibrate",
+        tasks: restarts,
+        cpus: args.job.cpus_per_task,
+        dir,
+        output: "restart",
+        extra: &extra,
+        command: &command,
+    };
     let array = format!(
         "#!/bin/bash\n\
          # Written by `nekton calibrate --slurm {restarts}`: the calibration as a job array of {restarts}\n\
@@ -69,17 +79,9 @@ fn scripts(args: &CalibrateArgs, restarts: usize, dir: &Path) -> Result<(String,
          #   job=$(sbatch --parsable {shown}/{CALIBRATE_SCRIPT})\n\
          #   sbatch --dependency=afterany:$job {shown}/{MERGE_SCRIPT}\n\
          # (`--submit` does both). A restart that stopped resumes from its journal when run again.\n\
-         #SBATCH --job-name=nekton-calibrate\n\
-         #SBATCH --array=1-{restarts}\n\
-         #SBATCH --cpus-per-task={cpus}\n\
-         #SBATCH --output={shown}/slurm/restart-%a.out\n\
-         {extra}\
-         set -euo pipefail\n\
-         export RAYON_NUM_THREADS=\"${{SLURM_CPUS_PER_TASK:-1}}\"\n\
-         exec {command} --shard \"${{SLURM_ARRAY_TASK_ID}}/{restarts}\" --out {shards}\"${{SLURM_ARRAY_TASK_ID}}\" --quiet\n",
+         {body}",
         seed = args.seed,
-        cpus = args.job.cpus_per_task,
-        command = restart_command(args, &binary, &scene, &target),
+        body = job.body(),
     );
     let merge = format!(
         "#!/bin/bash\n\

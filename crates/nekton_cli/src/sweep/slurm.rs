@@ -49,6 +49,15 @@ fn scripts(args: &SweepArgs, shards: usize, scene: &Path, dir: &Path) -> Result<
     if args.forces {
         sweep.push_str(" --forces");
     }
+    let job = slurm::ArrayJob {
+        name: "nekton-sweep",
+        tasks: shards,
+        cpus: args.job.cpus_per_task,
+        dir,
+        output: "shard",
+        extra: &extra,
+        command: &sweep,
+    };
     let array = format!(
         "#!/bin/bash\n\
          # Written by `nekton sweep --slurm {shards}`: the sweep as a job array, shard I of {shards} into\n\
@@ -56,16 +65,8 @@ fn scripts(args: &SweepArgs, shards: usize, scene: &Path, dir: &Path) -> Result<
          #   job=$(sbatch --parsable {shown}/{SWEEP_SCRIPT})\n\
          #   sbatch --dependency=afterany:$job {shown}/{MERGE_SCRIPT}\n\
          # (`--submit` does both). A shard that stopped resumes where it was when run again.\n\
-         #SBATCH --job-name=nekton-sweep\n\
-         #SBATCH --array=1-{shards}\n\
-         #SBATCH --cpus-per-task={cpus}\n\
-         #SBATCH --output={shown}/slurm/shard-%a.out\n\
-         {extra}\
-         set -euo pipefail\n\
-         export RAYON_NUM_THREADS=\"${{SLURM_CPUS_PER_TASK:-1}}\"\n\
-         exec {sweep} --shard \"${{SLURM_ARRAY_TASK_ID}}/{shards}\" --out {}\"${{SLURM_ARRAY_TASK_ID}}\" --quiet\n",
-        quoted(&format!("{}/shards/", dir.to_string_lossy())),
-        cpus = args.job.cpus_per_task,
+         {body}",
+        body = job.body(),
     );
     let merge = format!(
         "#!/bin/bash\n\
