@@ -145,3 +145,115 @@ fn the_shipped_report_is_what_validate_writes_and_bad_case_ids_are_refused() {
     assert!(err.contains("no case [\"Z9\"]; the cases are A1, A2"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every `#[test]` function under `dir` (recursively): (file, name, ignored).
+fn test_functions(dir: &std::path::Path, out: &mut Vec<(std::path::PathBuf, String, bool)>) {
+    for entry in std::fs::read_dir(dir).expect("a folder").map(|e| e.expect("an entry").path()) {
+        if entry.is_dir() {
+            test_functions(&entry, out);
+        } else if entry.extension().is_some_and(|e| e == "rs") {
+            let text = std::fs::read_to_string(&entry).expect("a source file");
+            let (mut test, mut ignored) = (false, false);
+            for line in text.lines().map(str::trim) {
+                if line.starts_with("#[test]") {
+                    test = true;
+                } else if line.starts_with("#[ignore") {
+                    ignored = true;
+                } else if let Some(rest) = line.strip_prefix("fn ").or_else(|| line.strip_prefix("pub fn ")) {
+                    if test {
+                        let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+                        out.push((entry.clone(), name, ignored));
+                    }
+                    (test, ignored) = (false, false);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn every_test_the_validation_page_names_exists_and_runs() {
+    // docs/validation.md names the test of each case (`file.rs::name`, a table's file and function
+    // cells, "unit test `name`") and files (`file.rs`, `file.rs:line`). Each named test must be a
+    // `#[test]` of that file, not ignored unless .ci/run runs it with `--ignored`; each file must
+    // exist (and reach the line).
+    let root = crate::support::root();
+    let page = std::fs::read_to_string(root.join("docs/validation.md")).expect("docs/validation.md");
+    let ci = std::fs::read_to_string(root.join(".ci/run")).expect(".ci/run");
+    let mut tests = Vec::new();
+    for dir in ["tests/engine", "crates", "plugins"] {
+        test_functions(&root.join(dir), &mut tests);
+    }
+    let file_of = |path: &str| if path.contains('/') { root.join(path) } else { root.join("tests/engine").join(path) };
+    let ran_by_ci = |name: &str| {
+        ci.lines().filter(|l| l.contains("-- --ignored")).any(|l| {
+            l.split_whitespace().skip_while(|w| *w != "engine").nth(1).is_some_and(|filter| name.contains(filter))
+        })
+    };
+    let mut problems = Vec::new();
+    let check_test = |file: Option<&std::path::Path>, name: &str, problems: &mut Vec<String>| {
+        let found: Vec<_> = tests.iter().filter(|(f, n, _)| n == name && file.is_none_or(|file| f == file)).collect();
+        match found.first() {
+            None => problems.push(format!(
+                "no #[test] fn {name} in {}",
+                file.map_or("the workspace".into(), |f| f.display().to_string())
+            )),
+            Some((_, _, true)) if !ran_by_ci(name) => {
+                problems.push(format!("{name} is ignored and .ci/run does not run it"))
+            }
+            Some(_) => {}
+        }
+    };
+    let mut named = 0;
+    // Spans may cross a line break: pair the backticks over the whole page.
+    let mut offset = 0;
+    for (k, part) in page.split('`').enumerate() {
+        let line_number = 1 + page[..offset].matches('\n').count();
+        offset += part.len() + 1;
+        let span = part.trim();
+        if k % 2 == 0 || span.contains(char::is_whitespace) {
+            continue;
+        }
+        if let Some((path, name)) = span.split_once("::") {
+            if path.ends_with(".rs") {
+                named += 1;
+                check_test(Some(&file_of(path)), name, &mut problems);
+            }
+        } else if let Some((path, at)) = span.rsplit_once(':').or(Some((span, ""))).filter(|(p, _)| p.ends_with(".rs"))
+        {
+            let text = std::fs::read_to_string(file_of(path)).unwrap_or_default();
+            if text.is_empty() {
+                problems.push(format!("docs/validation.md:{line_number}: no file {path}"));
+            } else if at.parse::<usize>().is_ok_and(|at| text.lines().count() < at) {
+                problems.push(format!("docs/validation.md:{line_number}: {path} has no line {at}"));
+            }
+        }
+    }
+    // The table of which test asserts which case: `| case | `file` | `function` | asserted |`.
+    for line in page.lines() {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        if cells.len() == 6 && cells[2].starts_with("`tests/") && cells[3].starts_with('`') {
+            named += 1;
+            check_test(Some(&file_of(cells[2].trim_matches('`'))), cells[3].trim_matches('`'), &mut problems);
+        }
+    }
+    // "unit test `name`", "unit tests `a` and `b`", over line breaks.
+    let flowing = page.split_whitespace().collect::<Vec<_>>().join(" ");
+    for (at, _) in flowing.match_indices("unit test") {
+        let words: Vec<&str> = flowing[at..].split('`').collect();
+        if !matches!(words[0], "unit test " | "unit tests ") {
+            continue;
+        }
+        let mut k = 1;
+        while k < words.len() {
+            named += 1;
+            check_test(None, words[k], &mut problems);
+            if !matches!(words.get(k + 1).map(|w| w.trim()), Some("and" | ",")) {
+                break;
+            }
+            k += 2;
+        }
+    }
+    assert!(named >= 40, "the page names its tests ({named} found)");
+    assert!(problems.is_empty(), "docs/validation.md names tests that do not run:\n{}", problems.join("\n"));
+}

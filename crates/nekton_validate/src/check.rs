@@ -1,4 +1,7 @@
-//! A check: one simulated number against its expected one, held to a band.
+//! A check: one simulated number against its expected one, held to a band. The expected number is
+//! a literal from the check's source, except for the two relations between simulated numbers
+//! ([`Band::Ordering`], [`Band::Agrees`]), where it is the other simulated number and the source
+//! names the claim, not a value.
 
 /// How a simulated value is held to its expected one.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,6 +19,12 @@ pub enum Band {
     /// Printed with its relative error, not asserted: the relative band it is to be held to once
     /// the engine can calibrate what the paper does not give.
     Printed(f64),
+    /// `simulated < expected`, both simulated: the ordering a source claims (the check's
+    /// [`Check::claim`] names where), not a reference value.
+    Ordering,
+    /// `|simulated - expected| <= r |expected|`, both simulated: two routes to one quantity that
+    /// must agree (the check's [`Check::claim`] says why they must).
+    Agrees(f64),
 }
 
 /// A fraction in percent, without the float's tail (0.3 shows 30, not 30.000000000000004).
@@ -30,19 +39,48 @@ pub struct Check {
     pub case: &'static str,
     /// What is compared, with its unit.
     pub quantity: String,
-    /// The expected value: a literal from the case's source.
+    /// The expected value: a literal from the case's source; for [`Band::Ordering`] and
+    /// [`Band::Agrees`], the other simulated number.
     pub expected: f64,
     /// What the engine gave.
     pub simulated: f64,
     /// How close it must be.
     pub band: Band,
+    /// The source of this check's claim where it is not the case's (always set for the relations
+    /// between simulated numbers): paper and page, or the law that makes it hold.
+    pub claim: Option<&'static str>,
 }
 
 impl Check {
     /// A check of `quantity` in `case`.
     #[must_use]
     pub fn new(case: &'static str, quantity: impl Into<String>, expected: f64, simulated: f64, band: Band) -> Self {
-        Self { case, quantity: quantity.into(), expected, simulated, band }
+        Self { case, quantity: quantity.into(), expected, simulated, band, claim: None }
+    }
+
+    /// The claim that `lower < higher`, two simulated numbers, as `claim` states it.
+    #[must_use]
+    pub fn ordering(
+        case: &'static str,
+        quantity: impl Into<String>,
+        lower: f64,
+        higher: f64,
+        claim: &'static str,
+    ) -> Self {
+        Self { claim: Some(claim), ..Self::new(case, quantity, higher, lower, Band::Ordering) }
+    }
+
+    /// The claim that two simulated numbers agree within `r` of `reference`'s size.
+    #[must_use]
+    pub fn agrees(
+        case: &'static str,
+        quantity: impl Into<String>,
+        reference: f64,
+        simulated: f64,
+        r: f64,
+        claim: &'static str,
+    ) -> Self {
+        Self { claim: Some(claim), ..Self::new(case, quantity, reference, simulated, Band::Agrees(r)) }
     }
 
     /// A property that holds or not.
@@ -59,10 +97,11 @@ impl Check {
             return (!matches!(self.band, Band::Printed(_))).then_some(false);
         }
         match self.band {
-            Band::Relative(r) => Some((s - e).abs() <= r * e.abs()),
+            Band::Relative(r) | Band::Agrees(r) => Some(e.is_finite() && (s - e).abs() <= r * e.abs()),
             Band::Absolute(a) => Some((s - e).abs() <= a),
             Band::Within(lo, hi) => Some((lo..=hi).contains(&s)),
             Band::Below => Some(s < e),
+            Band::Ordering => Some(e.is_finite() && s < e),
             Band::Holds => Some(s == 1.0),
             Band::Printed(_) => None,
         }
@@ -75,11 +114,11 @@ impl Check {
     pub fn scaled_error(&self) -> Option<f64> {
         let (e, s) = (self.expected, self.simulated);
         let scaled = match self.band {
-            Band::Relative(r) | Band::Printed(r) => (s - e) / (r * e.abs()),
+            Band::Relative(r) | Band::Printed(r) | Band::Agrees(r) => (s - e) / (r * e.abs()),
             Band::Absolute(a) => (s - e) / a,
             Band::Within(lo, hi) => (s - 0.5 * (lo + hi)) / (0.5 * (hi - lo)),
-            Band::Below if e > 0.0 => s / e,
-            Band::Below | Band::Holds => return None,
+            Band::Below | Band::Ordering if e > 0.0 => s / e,
+            Band::Below | Band::Ordering | Band::Holds => return None,
         };
         scaled.is_finite().then_some(scaled)
     }
@@ -88,7 +127,7 @@ impl Check {
     #[must_use]
     pub fn error_text(&self) -> String {
         match self.band {
-            Band::Relative(_) | Band::Printed(_) if self.expected != 0.0 => {
+            Band::Relative(_) | Band::Printed(_) | Band::Agrees(_) if self.expected != 0.0 => {
                 format!("{:+.2} %", 100.0 * (self.simulated - self.expected) / self.expected.abs())
             }
             Band::Absolute(_) => format!("{:+.2e}", self.simulated - self.expected),
@@ -106,6 +145,8 @@ impl Check {
             Band::Below => "below".to_owned(),
             Band::Holds => "holds".to_owned(),
             Band::Printed(r) => format!("+-{} % (printed)", percent(r)),
+            Band::Ordering => "ordering".to_owned(),
+            Band::Agrees(r) => format!("agree +-{} %", percent(r)),
         }
     }
 
@@ -145,5 +186,13 @@ mod tests {
         );
         assert!((Check::new("A", "x", 0.2, 0.1, Band::Below).scaled_error().unwrap_or(0.0) - 0.5).abs() < 1e-12);
         assert_eq!(Check::holds("A", "x", true).scaled_error(), None);
+        // Relations between simulated numbers: the first number of `ordering` is the lower one.
+        assert_eq!(Check::ordering("A", "x", 1.0, 2.0, "claim").passed(), Some(true));
+        assert_eq!(Check::ordering("A", "x", 2.0, 1.0, "claim").passed(), Some(false));
+        assert_eq!(Check::ordering("A", "x", 1.0, f64::NAN, "claim").passed(), Some(false));
+        assert_eq!(Check::agrees("A", "x", 2.0, 2.019, 0.01, "claim").passed(), Some(true));
+        assert_eq!(Check::agrees("A", "x", 2.0, 2.021, 0.01, "claim").passed(), Some(false));
+        assert_eq!(Check::agrees("A", "x", f64::NAN, 2.0, 0.01, "claim").passed(), Some(false));
+        assert_eq!(Check::ordering("A", "x", 1.0, 2.0, "claim").claim, Some("claim"));
     }
 }

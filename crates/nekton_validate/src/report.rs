@@ -16,7 +16,9 @@ fn shown(value: f64) -> String {
 }
 
 /// The report: a table of every check of every case run (case, quantity, source, expected,
-/// simulated, error, band, verdict), and the cases that could not run.
+/// simulated, error, band, verdict), and the cases that could not run. A relation between two
+/// simulated numbers shows "ordering" or "agreement" as its expected value, both numbers as its
+/// simulated one, and its claim's source.
 #[must_use]
 pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> String {
     let checks: Vec<(&Case, &Check)> = results
@@ -43,10 +45,12 @@ pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> Strin
         let (expected, simulated) = match k.band {
             Band::Holds => ("yes".to_owned(), (if k.simulated == 1.0 { "yes" } else { "no" }).to_owned()),
             Band::Within(..) => (String::new(), shown(k.simulated)),
+            Band::Ordering => ("ordering".to_owned(), format!("{} < {}", shown(k.simulated), shown(k.expected))),
+            Band::Agrees(_) => ("agreement".to_owned(), format!("{} vs {}", shown(k.simulated), shown(k.expected))),
             _ => (shown(k.expected), shown(k.simulated)),
         };
-        let cells =
-            [k.case, &k.quantity, case.source, &expected, &simulated, &k.error_text(), &k.band_text(), k.verdict()];
+        let source = k.claim.unwrap_or(case.source);
+        let cells = [k.case, &k.quantity, source, &expected, &simulated, &k.error_text(), &k.band_text(), k.verdict()];
         let cells: Vec<String> = cells.iter().map(|c| c.replace('|', "\\|")).collect();
         let _ = writeln!(out, "| {} |", cells.join(" | "));
     }
@@ -78,6 +82,18 @@ mod tests {
         let text = markdown(&[(&case, Ok(checks))]);
         assert!(text.contains("2 checks in 1 cases: 1 pass, 1 fail, 0 printed"), "{text}");
         assert!(text.contains("| X1 | a \\|b\\| | s | 1.000 | 1.500 | +50.00 % | +-10 % | FAIL |"), "{text}");
+        let relations = vec![
+            Check::ordering("X1", "d", 2.0, 3.0, "paper 9, p. 4"),
+            Check::agrees("X1", "e", 2.0, 2.5, 0.1, "the same momentum two ways"),
+        ];
+        let text = markdown(&[(&case, Ok(relations))]);
+        assert!(text.contains("| X1 | d | paper 9, p. 4 | ordering | 2.000 < 3.000 |  | ordering | pass |"), "{text}");
+        assert!(
+            text.contains(
+                "| X1 | e | the same momentum two ways | agreement | 2.500 vs 2.000 | +25.00 % | agree +-10 % | FAIL |"
+            ),
+            "{text}"
+        );
     }
 
     #[test]

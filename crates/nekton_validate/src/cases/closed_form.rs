@@ -63,10 +63,21 @@ pub(crate) fn a2(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     ])
 }
 
+/// The `i`-th of `found`, or not-a-number (a check of it then fails) when there are fewer.
+fn nth<T: Copy>(found: &[T], i: usize, none: T) -> T {
+    found.get(i).copied().unwrap_or(none)
+}
+
 /// A3: a pendulum in water: period and amplitude decay.
 pub(crate) fn a3(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    a3_with(registry, &[])
+}
+
+/// A3 on the shipped scene with values set. A run with fewer than ten swings fails: the count is a
+/// check of its own, and the period and amplitudes of swings that did not happen are not numbers.
+pub(crate) fn a3_with(registry: &Registry, sets: &[(&str, String)]) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a3_pendulum.ron";
-    let (_, mut e) = load(registry, path, &[])?;
+    let (_, mut e) = load(registry, path, sets)?;
     // The hinge is the mount's anchor, 0.2 m from the bob along its pitched z axis; the angle is
     // from the vertical below it, positive on the side the bob is released from.
     let start = state(&e, "pendulum", "bob")?;
@@ -85,13 +96,12 @@ pub(crate) fn a3(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
         }
         (before, now) = (now, next);
     }
-    if peaks.len() < 10 {
-        return Ok(vec![Check::new("A3", "positive swings in 10.5 s", 10.0, peaks.len() as f64, Band::Holds)]);
-    }
+    let (first, tenth) = (nth(&peaks, 0, (f64::NAN, f64::NAN)), nth(&peaks, 9, (f64::NAN, f64::NAN)));
     Ok(vec![
-        Check::new("A3", "period, s", 0.9931, (peaks[9].0 - peaks[0].0) / 9.0, rel(0.02)),
-        Check::new("A3", "amplitude after one cycle, deg", 9.10, peaks[0].1, rel(0.02)),
-        Check::new("A3", "amplitude after ten cycles, deg", 5.03, peaks[9].1, rel(0.02)),
+        Check::holds("A3", "at least ten positive swings in 10.5 s", peaks.len() >= 10),
+        Check::new("A3", "period, s", 0.9931, (tenth.0 - first.0) / 9.0, rel(0.02)),
+        Check::new("A3", "amplitude after one cycle, deg", 9.10, first.1, rel(0.02)),
+        Check::new("A3", "amplitude after ten cycles, deg", 5.03, tenth.1, rel(0.02)),
     ])
 }
 
@@ -157,8 +167,13 @@ pub(crate) fn a6(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
 
 /// A7: the roll period of a floating cylinder.
 pub(crate) fn a7(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    a7_with(registry, &[])
+}
+
+/// A7 on the shipped scene with values set; fewer than three swings fail, as in A3.
+pub(crate) fn a7_with(registry: &Registry, sets: &[(&str, String)]) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a7_cylinder_roll.ron";
-    let (_, mut e) = load(registry, path, &[])?;
+    let (_, mut e) = load(registry, path, sets)?;
     // The mount angle starts at its maximum (0) and swings to -10 deg; its maxima are a period apart.
     let mut maxima = Vec::new();
     let (mut before, mut now) = (f64::NEG_INFINITY, joint_angle(&e, "cylinder")?);
@@ -170,12 +185,11 @@ pub(crate) fn a7(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
         }
         (before, now) = (now, next);
     }
-    if maxima.len() < 3 {
-        return Ok(vec![Check::new("A7", "swings in 4.5 s", 3.0, maxima.len() as f64, Band::Holds)]);
-    }
+    let (first, third) = (nth(&maxima, 0, f64::NAN), nth(&maxima, 2, f64::NAN));
     Ok(vec![
-        Check::new("A7", "roll period, s", 1.003, (maxima[2] - maxima[0]) / 2.0, rel(0.01)),
-        Check::new("A7", "first period, s", 1.003, maxima[0], rel(0.01)),
+        Check::holds("A7", "at least three swings in 4.5 s", maxima.len() >= 3),
+        Check::new("A7", "roll period, s", 1.003, (third - first) / 2.0, rel(0.01)),
+        Check::new("A7", "first period, s", 1.003, first, rel(0.01)),
     ])
 }
 
@@ -202,4 +216,30 @@ pub(crate) fn a8(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
         Check::new("A8", "in-plane acceleration F / m, m/s^2", 1.0, (v4.x - v3.x) / 0.02, rel(0.01)),
         Check::holds("A8", "the Munk moment turns it broadside", turning),
     ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The number of checks of `checks` that fail.
+    fn failures(checks: &[Check]) -> usize {
+        checks.iter().filter(|k| k.passed() == Some(false)).count()
+    }
+
+    #[test]
+    fn a_pendulum_released_at_rest_fails_a3() {
+        // Released hanging straight down, it never swings: the swing count and every number read
+        // off the swings fail (four checks).
+        let registry = Registry::with_builtins();
+        let checks = a3_with(&registry, &[("robots[pendulum].pose.pitch_deg", "0.0".to_owned())]).expect("runs");
+        assert_eq!(failures(&checks), 4, "{checks:#?}");
+    }
+
+    #[test]
+    fn a_cylinder_released_upright_fails_a7() {
+        let registry = Registry::with_builtins();
+        let checks = a7_with(&registry, &[("robots[cylinder].pose.roll_deg", "0.0".to_owned())]).expect("runs");
+        assert_eq!(failures(&checks), 3, "{checks:#?}");
+    }
 }

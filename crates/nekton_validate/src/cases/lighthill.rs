@@ -103,10 +103,24 @@ fn rig(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
         Check::new("A9", "rig: mean power, W", 0.005953, power, Band::Relative(0.10)),
         // Over whole cycles the body's momentum comes back: the carriage holds back what the
         // water pushes, up to the step's O(dt) (0.8 % at 0.5 ms).
-        Check::new("A9", "rig: minus the tow force against the thrust, N", thrust, -tow, Band::Relative(0.01)),
+        Check::agrees(
+            "A9",
+            "rig: minus the mean tow force against the mean thrust, N",
+            thrust,
+            -tow,
+            0.01,
+            "momentum over whole cycles: the carriage holds back what the water pushes",
+        ),
         // The carriage follows its sway target to 1 % of the wave's amplitude H = 0.01 m.
         Check::new("A9", "rig: worst sway lag behind the target, m", 1e-4, lag, Band::Below),
-        Check::new("A9", "rig: the summary's tow force against the mean, N", tow, summary_tow, Band::Relative(1e-6)),
+        Check::agrees(
+            "A9",
+            "rig: the summary's tow force against the mean of the steps', N",
+            tow,
+            summary_tow,
+            1e-6,
+            "one quantity two ways: the summary's mean and this case's",
+        ),
     ])
 }
 

@@ -94,12 +94,12 @@ pub(crate) fn b4(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     ];
     let u = 0.5 * (lo + hi);
     if let (Some(a), Some(c)) = (cost_at(&ang, u), cost_at(&car, u)) {
-        checks.push(Check::new(
+        checks.push(Check::ordering(
             "B4",
-            format!("carangiform COT at {u:.4} m/s, below the anguilliform's"),
-            a,
+            format!("COT at {u:.4} m/s: carangiform < anguilliform"),
             c,
-            Band::Below,
+            a,
+            "paper 003, Discussion: the carangiform robot's energy consumption is low, the anguilliform's high",
         ));
     }
     Ok(checks)
@@ -178,26 +178,53 @@ pub(crate) fn c2(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let Some(nekton_core::Gait::BodyWave { wave, .. }) = engine.gait("fish000") else {
         return Err(missing("fish000's body wave"));
     };
+    // Each row's claim carries Table 4's numbers for it (curve fitting against rigid-body fitting,
+    // linear then square error, no units in the paper): the ordering is what is held.
+    let rows: [(Vec<f64>, &str, &str); 4] = [
+        (
+            vec![1.0],
+            "paper 000, Table 4, 1 link: linear 282 (curve) > -31 (rigid body)",
+            "paper 000, Table 4, 1 link: square 117 (curve) > 74 (rigid body)",
+        ),
+        (
+            vec![1.0, 0.5],
+            "paper 000, Table 4, 2 links: linear 299 (curve) > -18 (rigid body)",
+            "paper 000, Table 4, 2 links: square 135 (curve) > 86 (rigid body)",
+        ),
+        (
+            vec![1.0, 0.75, 0.5],
+            "paper 000, Table 4, 3 links: linear 244 (curve) > -10 (rigid body)",
+            "paper 000, Table 4, 3 links: square 116 (curve) > 75 (rigid body)",
+        ),
+        (
+            vec![1.0, 0.8, 0.4, 0.2],
+            "paper 000, Table 4, 4 links: linear 169 (curve) > 11 (rigid body)",
+            "paper 000, Table 4, 4 links: square 71 (curve) > 42 (rigid body)",
+        ),
+    ];
     let mut checks = Vec::new();
-    for ratios in [vec![1.0], vec![1.0, 0.5], vec![1.0, 0.75, 0.5], vec![1.0, 0.8, 0.4, 0.2]] {
+    for (ratios, linear_claim, square_claim) in rows {
         let total: f64 = ratios.iter().sum();
         let lengths: Vec<f64> = ratios.iter().map(|r| 0.2 * r / total).collect();
         let (lc, sc) = mean_errors(wave, &lengths, Fitting::Curve, 64);
         let (lr, sr) = mean_errors(wave, &lengths, Fitting::RigidBody, 64);
-        let n = ratios.len();
-        checks.push(Check::new(
+        let n = match ratios.len() {
+            1 => "1 link".to_owned(),
+            n => format!("{n} links"),
+        };
+        checks.push(Check::ordering(
             "C2",
-            format!("{n} links: rigid-body linear error, below curve fitting's, m^2"),
-            lc,
+            format!("{n}: linear error, rigid-body fitting < curve fitting, m^2"),
             lr,
-            Band::Below,
+            lc,
+            linear_claim,
         ));
-        checks.push(Check::new(
+        checks.push(Check::ordering(
             "C2",
-            format!("{n} links: rigid-body square error, below curve fitting's, m^3"),
-            sc,
+            format!("{n}: square error, rigid-body fitting < curve fitting, m^3"),
             sr,
-            Band::Below,
+            sc,
+            square_claim,
         ));
     }
     Ok(checks)
@@ -232,12 +259,12 @@ pub(crate) fn b5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let (before, after) = (cost(&|c| c.end <= 30.0), cost(&|c| c.start >= 40.0));
     Ok(vec![
         Check::new("B5", "largest change of a joint target in one step, rad", 0.01, largest, Band::Below),
-        Check::new(
+        Check::ordering(
             "B5",
-            "COT after the switch (from 40 s), below the COT before it (to 30 s)",
-            before,
+            "COT: after the switch to carangiform (from 40 s) < before it (to 30 s)",
             after,
-            Band::Below,
+            before,
+            "paper 003, Discussion: the combined robot preserves its power in carangiform mode",
         ),
     ])
 }
