@@ -6,6 +6,7 @@ use crate::args::PlotArgs;
 use crate::sweep::cells;
 use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
+use nekton_run::Outputs;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -213,10 +214,14 @@ fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
     let reference = args.reference.as_deref().map(references).transpose()?.unwrap_or_default();
     register_font()?;
     let dir = args.out.as_ref().unwrap_or(&args.dirs[0]);
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
     let (png, svg) = (dir.join(format!("{}.png", stem(args))), dir.join(format!("{}.svg", stem(args))));
+    // Both figures are made before either is drawn; until `keep`, a refusal removes what was made.
+    let mut outputs = Outputs::new();
+    outputs.file(&png)?;
+    outputs.file(&svg)?;
     draw(&BitMapBackend::new(&png, (900, 600)).into_drawing_area(), &series, &reference, args)?;
     draw(&SVGBackend::new(&svg, (900, 600)).into_drawing_area(), &series, &reference, args)?;
+    outputs.keep();
     Ok((png, svg))
 }
 

@@ -5,7 +5,7 @@ use crate::{DEMO_SCENE, DEMO_SCENE_NAME, EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::RobotSummary;
-use nekton_run::{CsvRecorder, Recorder, RunControl, RunOutcome, record_every, run_scene};
+use nekton_run::{CsvRecorder, Outputs, Recorder, RunControl, RunOutcome, record_every, run_scene};
 use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene_with};
 use std::io::IsTerminal;
 use std::process::ExitCode;
@@ -141,11 +141,17 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         warnings.extend(scene.unused_recording_rate());
     }
     crate::warn(&warnings, args.deny_warnings).map_err(bad)?;
+    // Every output is made before any is written; until `keep`, a refusal removes what was made.
+    let sink = args.sink();
+    let mut outputs = Outputs::new();
+    if let Some(sink) = &sink {
+        sink.reserve(&mut outputs).map_err(|e| bad(e.into()))?;
+    }
     let mut csv = match &args.csv {
-        Some(dir) => Some(CsvRecorder::create(dir, &engine, args.forces).map_err(|e| (e.into(), EXIT_BAD_INPUT))?),
+        Some(dir) => Some(CsvRecorder::create_in(&mut outputs, dir, &engine, args.forces).map_err(|e| bad(e.into()))?),
         None => None,
     };
-    let mut rerun = match args.sink() {
+    let mut rerun = match sink {
         Some(sink) => {
             let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
             let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
@@ -160,6 +166,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         }
         None => None,
     };
+    outputs.keep();
     let steps = (duration / dt).round() as u64;
     let bar = (!args.quiet && std::io::stderr().is_terminal() && steps > 2000).then(|| {
         let bar = ProgressBar::new(steps);

@@ -3,6 +3,7 @@
 //! another, and submitting with `sbatch`.
 
 use anyhow::{Context, Result, anyhow, bail};
+use nekton_run::Outputs;
 use std::path::{Path, PathBuf};
 
 /// Most cores one array task may ask for.
@@ -36,9 +37,10 @@ pub(crate) fn extra_lines(sbatch: &[String]) -> String {
     sbatch.iter().map(|o| format!("#SBATCH {o}\n")).collect()
 }
 
-/// The folder, made absolute and then made (with its `slurm/` folder for the jobs' output),
-/// refused if its path would not survive an `#SBATCH` line (Slurm reads `%` as a file-name pattern
-/// and splits at blanks) or if `holds_results` says it already has results.
+/// The folder, made absolute and checked (it and its `slurm/` folder for the jobs' output are made
+/// with the scripts, by [`write_and_submit`]), refused if its path would not survive an `#SBATCH`
+/// line (Slurm reads `%` as a file-name pattern and splits at blanks), if it cannot be a folder, or
+/// if `holds_results` says it already has results.
 pub(crate) fn job_folder(out: &Path, holds_results: impl Fn(&Path) -> bool) -> Result<PathBuf> {
     let dir = std::path::absolute(out).with_context(|| format!("cannot find {}", out.display()))?;
     let text = dir.to_string_lossy();
@@ -48,7 +50,7 @@ pub(crate) fn job_folder(out: &Path, holds_results: impl Fn(&Path) -> bool) -> R
     if holds_results(&dir) {
         bail!("{} already holds results: give another --out", dir.display());
     }
-    std::fs::create_dir_all(dir.join("slurm")).with_context(|| format!("cannot make {}", dir.display()))?;
+    Outputs::check_folder(&dir.join("slurm"))?;
     Ok(dir)
 }
 
@@ -91,13 +93,18 @@ pub(crate) fn this_binary() -> Result<String> {
     Ok(quoted(&binary.to_string_lossy()))
 }
 
-/// Writes a script, refusing to replace another (`what` names the job in the error).
-pub(crate) fn write_script(path: &Path, text: &str, what: &str) -> Result<()> {
+/// Refuses to replace another job's script at `path` (`what` names the job in the error).
+fn check_script(path: &Path, text: &str, what: &str) -> Result<()> {
     if let Ok(old) = std::fs::read_to_string(path)
         && old != text
     {
         bail!("{} holds another {what}'s script: give another --out", path.display());
     }
+    Ok(())
+}
+
+/// Writes a script.
+fn write_script(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
 }
 
@@ -154,8 +161,17 @@ pub(crate) fn write_and_submit(job: &Job<'_>, submit_now: bool) -> Result<String
             job.what
         );
     }
-    write_script(&array_path, &job.array.1, job.what)?;
-    write_script(&merge_path, &job.merge.1, job.what)?;
+    check_script(&array_path, &job.array.1, job.what)?;
+    check_script(&merge_path, &job.merge.1, job.what)?;
+    // Both scripts and the jobs' output folder are made before either is written; until `keep`, a
+    // refusal removes what was made.
+    let mut outputs = Outputs::new();
+    outputs.folder(&job.dir.join("slurm"))?;
+    outputs.file(&array_path)?;
+    outputs.file(&merge_path)?;
+    write_script(&array_path, &job.array.1)?;
+    write_script(&merge_path, &job.merge.1)?;
+    outputs.keep();
     if !submit_now {
         return Ok(format!(
             "wrote {} ({}) and {}; submit them with\n  job=$(sbatch --parsable {})\n  \

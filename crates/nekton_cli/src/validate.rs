@@ -4,10 +4,14 @@
 use crate::args::ValidateArgs;
 use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
 use anyhow::{Context, anyhow};
+use nekton_run::Outputs;
 use nekton_scene::Registry;
 use nekton_validate::{Case, Check, ValidateError, cases, markdown};
 use rayon::prelude::*;
 use std::process::ExitCode;
+
+/// The report's file name, in `--out`.
+const REPORT: &str = "validation_report.md";
 
 /// `nekton validate`.
 pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
@@ -19,6 +23,14 @@ pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
         report(&anyhow!("--cases: no case {:?}; the cases are {}", unknown, ids.join(", ")));
         return ExitCode::from(EXIT_BAD_INPUT);
     }
+    // The report's folder and files are checked before the cases run (they are written at the end).
+    let report_files = args.out.as_ref().map(|dir| (dir.join(REPORT), dir.join(crate::validate_figure::FIGURE)));
+    if let (Some(dir), Some((path, figure))) = (&args.out, &report_files)
+        && let Err(e) = Outputs::check_file(path).and_then(|()| Outputs::check_file(figure))
+    {
+        report(&anyhow::Error::new(e).context(format!("--out {}: the report cannot be written there", dir.display())));
+        return ExitCode::from(EXIT_BAD_INPUT);
+    }
     let chosen: Vec<&Case> = all
         .iter()
         .filter(|c| args.cases.is_empty() || c.each_id().any(|i| args.cases.iter().any(|a| a == i)))
@@ -26,24 +38,27 @@ pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
     let results: Vec<(&Case, Result<Vec<Check>, ValidateError>)> =
         chosen.par_iter().map(|case| (*case, case.run(registry))).collect();
     let mut text = markdown(&results);
-    match &args.out {
-        Some(dir) => {
-            let path = dir.join("validation_report.md");
+    match &report_files {
+        Some((path, figure)) => {
             let checks: Vec<&Check> = results.iter().filter_map(|(_, r)| r.as_ref().ok()).flatten().collect();
-            let figure = dir.join(crate::validate_figure::FIGURE);
             text.push_str(&format!(
                 "\n## Every check against its band\n\n![each check's error in units of its band]({})\n",
                 crate::validate_figure::FIGURE
             ));
-            let written = std::fs::create_dir_all(dir)
+            // Both files are made before either is written; until `keep`, a refusal removes them.
+            let mut outputs = Outputs::new();
+            let written = outputs
+                .file(path)
+                .and_then(|()| outputs.file(figure))
                 .map_err(anyhow::Error::from)
-                .and_then(|()| crate::validate_figure::draw(&checks, &figure))
-                .and_then(|()| std::fs::write(&path, &text).map_err(anyhow::Error::from))
+                .and_then(|()| crate::validate_figure::draw(&checks, figure))
+                .and_then(|()| std::fs::write(path, &text).map_err(anyhow::Error::from))
                 .with_context(|| format!("cannot write {}", path.display()));
             if let Err(e) = written {
                 report(&e);
                 return ExitCode::from(EXIT_BAD_INPUT);
             }
+            outputs.keep();
             out!("{}", text.lines().nth(2).unwrap_or_default());
             out!("report in {}", path.display());
         }

@@ -1,5 +1,6 @@
 //! Where a recording goes.
 
+use nekton_run::{OutputError, Outputs};
 use rerun::log::ChunkBatcherConfig;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::PathBuf;
@@ -58,7 +59,15 @@ pub enum RecorderError {
         /// The file.
         path: PathBuf,
         /// Why.
-        source: std::io::Error,
+        source: OutputError,
+    },
+    /// The file cannot be made where it is asked for (a folder is there, no permission).
+    #[error("cannot create the recording {path}")]
+    Output {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: OutputError,
     },
     /// The URL of `--connect` is not a viewer's.
     #[error(
@@ -98,25 +107,40 @@ pub enum RecorderError {
 }
 
 impl Sink {
+    /// Makes a file sink's folder (like the CSV folder, it is created when missing) and its file
+    /// through `outputs`, a command's plan of all its outputs, so that a command checks every
+    /// output before it writes any; nothing for a viewer.
+    ///
+    /// # Errors
+    /// [`RecorderError::Folder`] when the folder cannot be made, [`RecorderError::Output`] when the
+    /// file cannot (a folder is there).
+    pub fn reserve(&self, outputs: &mut Outputs) -> Result<(), RecorderError> {
+        let Sink::File(path) = self else { return Ok(()) };
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            outputs.folder(dir).map_err(|source| RecorderError::Folder { path: path.clone(), source })?;
+        }
+        outputs.file(path).map_err(|source| RecorderError::Output { path: path.clone(), source })
+    }
+
     /// Opens a recording stream named after the scene.
     ///
     /// # Errors
     /// [`RecorderError::NoViewer`] for `Spawn` without a `rerun` binary on PATH,
-    /// [`RecorderError::NotAViewerUrl`] for a URL without a Rerun scheme, the SDK's error when the
-    /// file cannot be created or the stream cannot start.
+    /// [`RecorderError::NotAViewerUrl`] for a URL without a Rerun scheme, those of
+    /// [`Sink::reserve`] and the SDK's error when the file cannot be created or the stream cannot
+    /// start (nothing is left of the file then, nor of a folder made for it).
     pub fn open(&self, scene_name: &str) -> Result<RecordingStream, RecorderError> {
         let builder = RecordingStreamBuilder::new(APPLICATION_ID).recording_name(scene_name);
         match self {
             Sink::File(path) => {
-                // Like the CSV folder, the file's folder is created when missing.
-                if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                    std::fs::create_dir_all(dir)
-                        .map_err(|source| RecorderError::Folder { path: path.clone(), source })?;
-                }
-                builder
+                let mut outputs = Outputs::new();
+                self.reserve(&mut outputs)?;
+                let stream = builder
                     .batcher_config(FILE_BATCHING)
                     .save(path)
-                    .map_err(|source| RecorderError::File { path: path.clone(), source })
+                    .map_err(|source| RecorderError::File { path: path.clone(), source })?;
+                outputs.keep();
+                Ok(stream)
             }
             Sink::Spawn => {
                 if !rerun_on_path() {

@@ -4,6 +4,7 @@
 //! Floats are written with Rust's shortest round-trip formatting, so they read back exactly
 //! (f32 state as f32, f64 values as f64). Quaternions are written w, x, y, z.
 
+use crate::Outputs;
 use crate::recorder::{RecordError, Recorder};
 use nekton_core::bevy_ecs::prelude::Entity;
 use nekton_core::rules::{CYCLES_FILE, FORCES_FILE, JOINTS_FILE};
@@ -64,22 +65,39 @@ pub struct CsvRecorder {
 
 impl CsvRecorder {
     /// Creates `<dir>/<robot>.csv` and `<dir>/<robot>_joints.csv` for every robot, with headers,
-    /// and with `forces`, `<dir>/<robot>_forces.csv`.
+    /// and with `forces`, `<dir>/<robot>_forces.csv`; checks that `<dir>/<robot>_cycles.csv`, written
+    /// at the end, can be. When one of them cannot be made, none is left (nor the folder, if it was
+    /// made).
     ///
     /// # Errors
     /// The folder or a file cannot be created.
     pub fn create(dir: &Path, engine: &Engine, forces: bool) -> Result<Self, RecordError> {
-        std::fs::create_dir_all(dir).map_err(|source| RecordError::Io {
-            what: "cannot create CSV folder",
-            path: dir.display().to_string(),
-            source,
-        })?;
+        let mut outputs = Outputs::new();
+        let recorder = Self::create_in(&mut outputs, dir, engine, forces)?;
+        outputs.keep();
+        Ok(recorder)
+    }
+
+    /// As [`CsvRecorder::create`], the folder and files made through `outputs`, a command's plan of
+    /// all its outputs: what they made is removed if the command is refused before it keeps them.
+    ///
+    /// # Errors
+    /// The folder or a file cannot be created.
+    pub fn create_in(outputs: &mut Outputs, dir: &Path, engine: &Engine, forces: bool) -> Result<Self, RecordError> {
+        let reports = engine.robot_reports();
+        outputs.folder(dir)?;
+        for report in &reports {
+            for path in started_files(dir, &report.name, forces) {
+                outputs.file(&path)?;
+            }
+            Outputs::check_file(&cycles_file(dir, &report.name))?;
+        }
         let mut robots = Vec::new();
         let mut joints = Vec::new();
-        for report in engine.robot_reports() {
-            let mut robot = CsvFile::create(dir.join(format!("{}.csv", report.name)))?;
+        for report in &reports {
+            let mut robot = CsvFile::create(robot_file(dir, &report.name))?;
             robot.write(|w| writeln!(w, "{ROBOT_COLUMNS}"))?;
-            let mut joint = CsvFile::create(dir.join(format!("{}{JOINTS_FILE}.csv", report.name)))?;
+            let mut joint = CsvFile::create(joints_file(dir, &report.name))?;
             let mut header = String::from("step,time");
             for j in &report.joints {
                 header.push_str(&format!(",{0}_angle,{0}_target,{0}_torque,{0}_power", j.name));
@@ -100,11 +118,25 @@ impl CsvRecorder {
         Ok(Self { dir: dir.to_owned(), robots, joints, forces })
     }
 
+    /// Every file a recorder writes in `dir` for robots of these names, with `forces` their forces
+    /// files too: `<robot>.csv`, `<robot>_joints.csv`, `<robot>_forces.csv`, `<robot>_cycles.csv`.
+    #[must_use]
+    pub fn files<'a>(dir: &Path, robots: impl IntoIterator<Item = &'a str>, forces: bool) -> Vec<PathBuf> {
+        robots
+            .into_iter()
+            .flat_map(|name| {
+                let mut files = started_files(dir, name, forces);
+                files.push(cycles_file(dir, name));
+                files
+            })
+            .collect()
+    }
+
     /// Writes `<dir>/<robot>_cycles.csv` for every robot: one row per whole gait cycle after
     /// settling (none for a robot without a gait).
     fn write_cycles(&self, engine: &Engine) -> Result<(), RecordError> {
         for (name, cycles) in engine.cycles() {
-            let mut file = CsvFile::create(self.dir.join(format!("{name}{CYCLES_FILE}.csv")))?;
+            let mut file = CsvFile::create(cycles_file(&self.dir, &name))?;
             file.write(|w| {
                 writeln!(w, "{CYCLE_COLUMNS}")?;
                 for c in cycles {
@@ -176,6 +208,35 @@ impl Recorder for CsvRecorder {
     }
 }
 
+/// `<dir>/<robot>.csv`.
+fn robot_file(dir: &Path, robot: &str) -> PathBuf {
+    dir.join(format!("{robot}.csv"))
+}
+
+/// `<dir>/<robot>_joints.csv`.
+fn joints_file(dir: &Path, robot: &str) -> PathBuf {
+    dir.join(format!("{robot}{JOINTS_FILE}.csv"))
+}
+
+/// `<dir>/<robot>_forces.csv`.
+fn forces_path(dir: &Path, robot: &str) -> PathBuf {
+    dir.join(format!("{robot}{FORCES_FILE}.csv"))
+}
+
+/// `<dir>/<robot>_cycles.csv`, written at the end of a run.
+fn cycles_file(dir: &Path, robot: &str) -> PathBuf {
+    dir.join(format!("{robot}{CYCLES_FILE}.csv"))
+}
+
+/// The files a robot's recording opens at its start (all but the cycles table).
+fn started_files(dir: &Path, robot: &str, forces: bool) -> Vec<PathBuf> {
+    let mut files = vec![robot_file(dir, robot), joints_file(dir, robot)];
+    if forces {
+        files.push(forces_path(dir, robot));
+    }
+    files
+}
+
 /// A robot's forces file with its header: `step,time`, then for every link and every force model
 /// attached to it, `<link>/<model>/fx,fy,fz,tx,ty,tz` (N and N m, world frame, about the link's
 /// centre of mass).
@@ -184,7 +245,7 @@ fn forces_file(dir: &Path, engine: &Engine, robot: Entity) -> Result<ForcesFile,
     let Some(robot) = world.get::<Robot>(robot) else {
         return Err(RecordError::Other("a robot entity without its robot".into()));
     };
-    let mut file = CsvFile::create(dir.join(format!("{}{FORCES_FILE}.csv", robot.name)))?;
+    let mut file = CsvFile::create(forces_path(dir, &robot.name))?;
     let table = engine.force_models();
     let mut header = String::from("step,time");
     let mut links = Vec::new();

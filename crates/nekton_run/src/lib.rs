@@ -7,17 +7,22 @@
 //! (the command line's Ctrl-C, a sweep's cancellation). An [`Engine`](nekton_core::Engine) is
 //! `Send`, so that runs go one per worker thread.
 //!
+//! [`Outputs`] makes a command's folders and files before any is written, and removes what it
+//! made if one of them cannot be made, so that a refused command leaves nothing behind.
+//!
 //! [`calibration`] runs a scene as the objective of a fit to a measured trajectory.
 
 pub mod calibration;
 mod csv;
 mod memory;
+mod outputs;
 mod recorder;
 mod run;
 mod sweep;
 
 pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS};
 pub use memory::{MemoryRecorder, Sample};
+pub use outputs::{OutputError, Outputs};
 pub use recorder::{RecordError, Recorder, RunEvent};
 pub use run::{RunControl, RunError, RunOutcome, record_every, run_scene};
 pub use sweep::{

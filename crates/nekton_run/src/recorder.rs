@@ -26,6 +26,9 @@ pub enum RecordError {
         /// The cause.
         source: std::io::Error,
     },
+    /// A folder or file could not be made where it was asked for.
+    #[error(transparent)]
+    Output(#[from] crate::OutputError),
     /// The recorder's own failure (a viewer that went away, a full disk reported late).
     #[error("{0}")]
     Other(Box<dyn std::error::Error + Send + Sync>),

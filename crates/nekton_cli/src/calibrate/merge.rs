@@ -13,8 +13,9 @@ use std::path::{Path, PathBuf};
 
 /// The merged list of restarts.
 const RESTARTS: &str = "restarts.csv";
-/// The files of the best restart copied into the merged folder (those it has).
-const COPIED: [&str; 5] = ["fitted.ron", "report.md", "fit.png", RESULT, "pareto.csv"];
+/// The files a calibration writes at its end, which merge copies from the best restart (those it
+/// has).
+pub(super) const WRITTEN: [&str; 5] = ["fitted.ron", "report.md", "fit.png", RESULT, "pareto.csv"];
 
 /// One finished restart.
 struct Restart {
@@ -85,13 +86,20 @@ fn merge(args: &MergeArgs) -> Result<String> {
     if out.join(RESTARTS).exists() {
         bail!("{} already holds merged restarts ({RESTARTS}): give another --out", out.display());
     }
-    std::fs::create_dir_all(out).with_context(|| format!("cannot make {}", out.display()))?;
-    for name in COPIED {
+    // The folder, the list and every copy are made before any is written: a merge refused for
+    // one of them leaves nothing behind.
+    let copied: Vec<&str> = WRITTEN.into_iter().filter(|name| best.dir.join(name).exists()).collect();
+    let mut outputs = nekton_run::Outputs::new();
+    outputs.folder(out)?;
+    outputs.file(&out.join(RESTARTS))?;
+    for name in &copied {
+        outputs.file(&out.join(name))?;
+    }
+    outputs.keep();
+    for name in copied {
         let from = best.dir.join(name);
-        if from.exists() {
-            std::fs::copy(&from, out.join(name))
-                .with_context(|| format!("cannot copy {} into {}", from.display(), out.display()))?;
-        }
+        std::fs::copy(&from, out.join(name))
+            .with_context(|| format!("cannot copy {} into {}", from.display(), out.display()))?;
     }
     let paths = first.header.split(',').skip(4).collect::<Vec<_>>();
     let mut list = format!("dir,best,{}\n", first.header);

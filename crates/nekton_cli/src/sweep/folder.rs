@@ -4,7 +4,7 @@
 
 use crate::args::SweepArgs;
 use anyhow::{Context, Result, anyhow, bail};
-use nekton_run::{PointResult, Shard};
+use nekton_run::{Outputs, PointResult, Shard};
 use nekton_scene::Assignment;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
@@ -158,6 +158,44 @@ pub(crate) struct Results {
     jsonl: BufWriter<File>,
 }
 
+/// A sweep's folder checked ([`Results::check`]), not written yet.
+pub(crate) struct Opening<'a> {
+    dir: &'a Path,
+    record: &'a Record,
+    /// results.csv's header.
+    header: String,
+    /// The points done, when the folder holds this sweep already (`None`: a new folder).
+    done: Option<BTreeSet<usize>>,
+}
+
+impl Opening<'_> {
+    /// The points the folder holds already.
+    pub fn done(&self) -> BTreeSet<usize> {
+        self.done.clone().unwrap_or_default()
+    }
+
+    /// Makes the folder and its result files through `outputs` (the record too, for a new folder),
+    /// then writes the record and results.csv's header where they are missing.
+    pub fn open(self, outputs: &mut Outputs) -> Result<Results> {
+        let Opening { dir, record, header, done } = self;
+        let csv = dir.join(CSV);
+        outputs.folder(dir)?;
+        let fresh = std::fs::metadata(&csv).map_or(true, |m| m.len() == 0);
+        let names: &[&str] = if done.is_none() { &[RECORD, CSV, JSONL] } else { &[CSV, JSONL] };
+        for name in names {
+            outputs.file(&dir.join(name))?;
+        }
+        if done.is_none() {
+            record.write(dir)?;
+        }
+        let mut results = Results { csv: append(&csv)?, jsonl: append(&dir.join(JSONL))? };
+        if fresh {
+            writeln!(results.csv, "{header}").context("cannot write results.csv")?;
+        }
+        Ok(results)
+    }
+}
+
 /// A file opened to append, made if missing.
 fn append(path: &Path) -> Result<BufWriter<File>> {
     std::fs::OpenOptions::new()
@@ -175,11 +213,10 @@ pub(crate) fn header(paths: &[String]) -> String {
 }
 
 impl Results {
-    /// The folder's result files: new, or, for the same sweep and slice, opened to append (with
-    /// the points already done). A folder of another sweep or slice is refused.
-    pub fn open(dir: &Path, record: &Record, paths: &[String]) -> Result<(Self, BTreeSet<usize>)> {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
-        let csv = dir.join(CSV);
+    /// Reads what the folder holds of this sweep, writing nothing: new, or, for the same sweep and
+    /// slice, the points already done. A folder of another sweep or slice is refused.
+    pub fn check<'a>(dir: &'a Path, record: &'a Record, paths: &[String]) -> Result<Opening<'a>> {
+        let header = header(paths);
         let done = if dir.join(RECORD).exists() {
             let found = Record::read(dir)?;
             if found.key != record.key {
@@ -196,37 +233,42 @@ impl Results {
                     slice_name(record.shard)
                 );
             }
+            let csv = dir.join(CSV);
             let text = std::fs::read_to_string(&csv).unwrap_or_default();
             if let Some(found) = text.lines().next()
-                && found != header(paths)
+                && found != header
             {
                 bail!(
                     "{} has other columns than this version of nekton writes (an older version made it): give another --out",
                     csv.display()
                 );
             }
-            text.lines().skip(1).filter_map(point_of).collect()
+            Some(text.lines().skip(1).filter_map(point_of).collect())
         } else if holds_results(dir) {
             bail!("{} already holds results of unknown origin: give another --out", dir.display());
         } else {
-            record.write(dir)?;
-            BTreeSet::new()
+            None
         };
-        let fresh = std::fs::metadata(&csv).map_or(true, |m| m.len() == 0);
-        let mut results = Self { csv: append(&csv)?, jsonl: append(&dir.join(JSONL))? };
-        if fresh {
-            writeln!(results.csv, "{}", header(paths)).context("cannot write results.csv")?;
-        }
-        Ok((results, done))
+        Ok(Opening { dir, record, header, done })
     }
 
-    /// A folder's results made whole at once (a merge): its header and rows, then its record (last,
-    /// so that a folder with a record has all its rows).
-    pub fn create(dir: &Path, record: &Record, header: &str, csv_rows: &[&str], json_rows: &[&str]) -> Result<()> {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot make {}", dir.display()))?;
+    /// Makes a folder for results made whole at once (a merge) through `outputs`: the folder and
+    /// its two result files, and checks that its record can be written. A folder that holds
+    /// results already is refused.
+    pub fn reserve(dir: &Path, outputs: &mut Outputs) -> Result<()> {
         if holds_results(dir) {
             bail!("{} already holds results: give another --out", dir.display());
         }
+        outputs.folder(dir)?;
+        outputs.file(&dir.join(CSV))?;
+        outputs.file(&dir.join(JSONL))?;
+        Outputs::check_file(&dir.join(RECORD))?;
+        Ok(())
+    }
+
+    /// Writes a folder's results made whole at once ([`Results::reserve`] first): its header and
+    /// rows, then its record (last, so that a folder with a record has all its rows).
+    pub fn create(dir: &Path, record: &Record, header: &str, csv_rows: &[&str], json_rows: &[&str]) -> Result<()> {
         let write = |name: &str, lines: &mut dyn Iterator<Item = &str>| -> Result<()> {
             let path: PathBuf = dir.join(name);
             let mut file =

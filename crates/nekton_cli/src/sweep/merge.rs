@@ -6,8 +6,9 @@ use super::folder::{self, Record, Results};
 use crate::args::MergeArgs;
 use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Result, anyhow, bail};
+use nekton_run::Outputs;
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// One shard's folder, read.
@@ -107,22 +108,22 @@ fn check(dirs: &[&Path], shards: &[ShardFolder]) -> Result<usize> {
     Ok(total)
 }
 
-/// Copies a shard's time series (`points/<point>/*.csv`, from `--csv`) into `out/points`.
-fn copy_series(dir: &Path, out: &Path) -> Result<()> {
+/// A shard's time series (`points/<point>/*.csv`, from `--csv`) and where each goes in `out/points`.
+fn series(dir: &Path, out: &Path) -> Result<Vec<(PathBuf, PathBuf)>> {
     let points = dir.join("points");
-    let Ok(entries) = std::fs::read_dir(&points) else { return Ok(()) };
-    let cannot = |what: &str, path: &Path, e: std::io::Error| anyhow!("cannot {what} {}: {e}", path.display());
+    let Ok(entries) = std::fs::read_dir(&points) else { return Ok(Vec::new()) };
+    let cannot = |path: &Path, e: std::io::Error| anyhow!("cannot read {}: {e}", path.display());
+    let mut copies = Vec::new();
     for entry in entries {
-        let from = entry.map_err(|e| cannot("read", &points, e))?.path();
+        let from = entry.map_err(|e| cannot(&points, e))?.path();
         let to = out.join("points").join(from.file_name().unwrap_or_default());
-        std::fs::create_dir_all(&to).map_err(|e| cannot("make", &to, e))?;
-        for file in std::fs::read_dir(&from).map_err(|e| cannot("read", &from, e))? {
-            let file = file.map_err(|e| cannot("read", &from, e))?.path();
+        for file in std::fs::read_dir(&from).map_err(|e| cannot(&from, e))? {
+            let file = file.map_err(|e| cannot(&from, e))?.path();
             let target = to.join(file.file_name().unwrap_or_default());
-            std::fs::copy(&file, &target).map_err(|e| cannot("copy", &file, e))?;
+            copies.push((file, target));
         }
     }
-    Ok(())
+    Ok(copies)
 }
 
 /// Joins the shards' folders into `args.out`.
@@ -144,13 +145,18 @@ fn merge(args: &MergeArgs) -> Result<(usize, usize)> {
     record.shard = None;
     record.command = std::env::args().collect::<Vec<_>>().join(" ");
     record.merged_from = dirs.iter().map(|d| d.to_string_lossy().into_owned()).collect();
-    if folder::holds_results(&args.out) {
-        bail!("{} already holds results: give another --out", args.out.display());
+    // Every output is made before any is written; until `keep`, a refusal removes what was made.
+    let copies = dirs.iter().map(|d| series(d, &args.out)).collect::<Result<Vec<_>>>()?.concat();
+    let mut outputs = Outputs::new();
+    Results::reserve(&args.out, &mut outputs)?;
+    for (_, to) in &copies {
+        outputs.file(to)?;
     }
-    for dir in &dirs {
-        copy_series(dir, &args.out)?;
+    for (from, to) in &copies {
+        std::fs::copy(from, to).map_err(|e| anyhow!("cannot copy {}: {e}", from.display()))?;
     }
     Results::create(&args.out, &record, &shards[0].header, &csv, &jsonl)?;
+    outputs.keep();
     Ok((total, failed))
 }
 

@@ -1,0 +1,246 @@
+//! A command's outputs, made before any of them is written: [`Outputs`] makes the folders and
+//! creates the files a command will write (an existing file is only checked), remembering what it
+//! made; dropped before [`Outputs::keep`], it removes what it made, so that a command refused
+//! because one of its outputs cannot be made leaves nothing behind.
+//!
+//! [`Outputs::check_folder`] and [`Outputs::check_file`] make nothing: they check an output that is
+//! written later (at the end of a long run), or before a long computation whose results are
+//! written at its end.
+
+use std::fs::OpenOptions;
+use std::io::ErrorKind;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// An output that cannot be made where it is asked for.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum OutputError {
+    /// A folder is asked for below something that is not a folder.
+    #[error("{}", not_a_folder(.folder, .blocker))]
+    NotAFolder {
+        /// The folder asked for.
+        folder: PathBuf,
+        /// It, or the ancestor of it, that exists and is not a folder.
+        blocker: PathBuf,
+    },
+    /// A file is asked for where a folder is.
+    #[error("{} is a folder, expected a file (or nothing) there", .path.display())]
+    NotAFile {
+        /// The file asked for.
+        path: PathBuf,
+    },
+    /// The system refused (no permission, a read-only disk...).
+    #[error("{what} {}: {source}", .path.display())]
+    Io {
+        /// What was being done (`cannot make the folder`, `cannot create`, `cannot write`).
+        what: &'static str,
+        /// The file or folder.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+}
+
+fn not_a_folder(folder: &Path, blocker: &Path) -> String {
+    if folder == blocker {
+        format!("{} is a file, expected a folder", folder.display())
+    } else {
+        format!("cannot make the folder {}: {} is a file, expected a folder", folder.display(), blocker.display())
+    }
+}
+
+/// What [`Outputs`] made.
+#[derive(Debug)]
+enum Made {
+    Folder(PathBuf),
+    File(PathBuf),
+}
+
+/// The folders and files a command writes, made before it writes any. Without [`Outputs::keep`],
+/// dropping it removes every folder and file it made (a folder only when empty: nothing it did not
+/// make is removed).
+#[derive(Debug, Default)]
+#[must_use = "dropped without `keep`, it removes what it made"]
+pub struct Outputs {
+    /// What was made, in order.
+    made: Vec<Made>,
+}
+
+/// A path's folder, `None` for a bare file name (the current folder).
+fn parent(path: &Path) -> Option<&Path> {
+    path.parent().filter(|p| !p.as_os_str().is_empty())
+}
+
+/// The nearest of `path` and its ancestors that exists, and whether it is a folder; `None` when
+/// none of them exists (a relative path in the current folder).
+fn nearest_existing(path: &Path) -> Option<(&Path, bool)> {
+    path.ancestors()
+        .filter(|a| !a.as_os_str().is_empty())
+        .find_map(|a| std::fs::metadata(a).ok().map(|m| (a, m.is_dir())))
+}
+
+impl Outputs {
+    /// Nothing made yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Checks, making nothing, that `dir` is a folder or can be made one: the nearest of it and its
+    /// ancestors that exists is a folder.
+    ///
+    /// # Errors
+    /// [`OutputError::NotAFolder`].
+    pub fn check_folder(dir: &Path) -> Result<(), OutputError> {
+        match nearest_existing(dir) {
+            Some((blocker, false)) => {
+                Err(OutputError::NotAFolder { folder: dir.to_path_buf(), blocker: blocker.to_path_buf() })
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Checks, making nothing, that `path` can be written as a file: it is a file that opens for
+    /// writing (it is not changed), or it is missing and its folder is one or can be made one.
+    ///
+    /// # Errors
+    /// [`OutputError::NotAFile`] for a folder, [`OutputError::NotAFolder`] for a file where its
+    /// folder should be, [`OutputError::Io`] for a file that does not open for writing.
+    pub fn check_file(path: &Path) -> Result<(), OutputError> {
+        match std::fs::metadata(path) {
+            Ok(found) if found.is_dir() => Err(OutputError::NotAFile { path: path.to_path_buf() }),
+            Ok(_) => OpenOptions::new().write(true).open(path).map(drop).map_err(|source| OutputError::Io {
+                what: "cannot write",
+                path: path.to_path_buf(),
+                source,
+            }),
+            Err(missing) => {
+                if let Some(dir) = parent(path) {
+                    Self::check_folder(dir)?;
+                }
+                match missing.kind() {
+                    ErrorKind::NotFound => Ok(()),
+                    _ => Err(OutputError::Io { what: "cannot reach", path: path.to_path_buf(), source: missing }),
+                }
+            }
+        }
+    }
+
+    /// Makes `dir` and every missing ancestor of it, remembering each.
+    ///
+    /// # Errors
+    /// [`OutputError::NotAFolder`] below a file, [`OutputError::Io`] when a folder cannot be made.
+    pub fn folder(&mut self, dir: &Path) -> Result<(), OutputError> {
+        Self::check_folder(dir)?;
+        let missing: Vec<&Path> = dir
+            .ancestors()
+            .filter(|a| !a.as_os_str().is_empty())
+            .take_while(|a| std::fs::metadata(a).is_err())
+            .collect();
+        for folder in missing.into_iter().rev() {
+            match std::fs::create_dir(folder) {
+                Ok(()) => self.made.push(Made::Folder(folder.to_path_buf())),
+                // Made meanwhile, by another thread of the same command (a sweep's points).
+                Err(e) if e.kind() == ErrorKind::AlreadyExists && folder.is_dir() => {}
+                Err(source) => {
+                    return Err(OutputError::Io { what: "cannot make the folder", path: folder.to_path_buf(), source });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Makes `path`'s folder and, when `path` is missing, creates it empty, remembering both; an
+    /// existing file is checked to open for writing and left as it is (its writer replaces it).
+    ///
+    /// # Errors
+    /// As [`Outputs::check_file`] and [`Outputs::folder`]; [`OutputError::Io`] when the file cannot
+    /// be created.
+    pub fn file(&mut self, path: &Path) -> Result<(), OutputError> {
+        Self::check_file(path)?;
+        if let Some(dir) = parent(path) {
+            self.folder(dir)?;
+        }
+        match OpenOptions::new().write(true).create_new(true).open(path) {
+            Ok(_) => {
+                self.made.push(Made::File(path.to_path_buf()));
+                Ok(())
+            }
+            Err(e) if e.kind() == ErrorKind::AlreadyExists => Self::check_file(path),
+            Err(source) => Err(OutputError::Io { what: "cannot create", path: path.to_path_buf(), source }),
+        }
+    }
+
+    /// Keeps everything made: every output is open, the command goes on.
+    pub fn keep(mut self) {
+        self.made.clear();
+    }
+}
+
+impl Drop for Outputs {
+    /// Removes what was made, the last first (a folder only when empty).
+    fn drop(&mut self) {
+        for made in self.made.drain(..).rev() {
+            let _ = match made {
+                Made::Folder(dir) => std::fs::remove_dir(dir),
+                Made::File(path) => std::fs::remove_file(path),
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh folder under the system's temporary one.
+    fn temp(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("nekton-outputs-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("a temporary folder");
+        dir
+    }
+
+    fn listing(dir: &Path) -> Vec<PathBuf> {
+        let mut found: Vec<PathBuf> =
+            std::fs::read_dir(dir).expect("listed").map(|e| e.expect("an entry").path()).collect();
+        found.sort();
+        found
+    }
+
+    #[test]
+    fn what_was_made_is_removed_unless_kept() {
+        let dir = temp("rollback");
+        std::fs::write(dir.join("old.csv"), "kept").expect("written");
+        let mut outputs = Outputs::new();
+        outputs.file(&dir.join("a/b/new.csv")).expect("made");
+        outputs.file(&dir.join("old.csv")).expect("checked");
+        assert!(dir.join("a/b/new.csv").is_file());
+        drop(outputs);
+        assert_eq!(listing(&dir), [dir.join("old.csv")], "the new folders and file are gone");
+        assert_eq!(std::fs::read_to_string(dir.join("old.csv")).expect("read"), "kept", "the old file is as it was");
+        let mut outputs = Outputs::new();
+        outputs.file(&dir.join("a/new.csv")).expect("made");
+        outputs.keep();
+        assert!(dir.join("a/new.csv").is_file(), "kept");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_folder_where_a_file_goes_and_a_file_where_a_folder_goes_are_named() {
+        let dir = temp("refused");
+        std::fs::create_dir(dir.join("taken")).expect("made");
+        std::fs::write(dir.join("file"), "").expect("written");
+        let mut outputs = Outputs::new();
+        let e = outputs.file(&dir.join("taken")).expect_err("a folder is there");
+        assert!(matches!(e, OutputError::NotAFile { .. }), "{e}");
+        assert!(e.to_string().contains(&dir.join("taken").display().to_string()), "{e}");
+        let e = outputs.folder(&dir.join("file/sub")).expect_err("a file is there");
+        assert!(e.to_string().contains("is a file, expected a folder"), "{e}");
+        let e = Outputs::check_file(&dir.join("file/sub/x.csv")).expect_err("a file is there");
+        assert!(matches!(e, OutputError::NotAFolder { .. }), "{e}");
+        drop(outputs);
+        assert_eq!(listing(&dir), [dir.join("file"), dir.join("taken")], "nothing made");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
