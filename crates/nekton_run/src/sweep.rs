@@ -106,8 +106,8 @@ pub enum SweepError {
         index: usize,
         /// Its values.
         values: String,
-        /// The loader's error.
-        error: SceneError,
+        /// The loader's error (boxed: a scene error is large, and a sweep's result is passed on).
+        error: Box<SceneError>,
     },
 }
 
@@ -232,7 +232,7 @@ pub fn load_points(
             load_source_with(source, registry, point).map_err(|error| SweepError::Point {
                 index,
                 values: describe(point),
-                error,
+                error: Box::new(error),
             })
         })
         .collect()

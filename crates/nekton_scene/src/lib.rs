@@ -6,13 +6,16 @@
 //! robot, and every morphology's parameter block, as raw text that still knows where it sits in
 //! the file; the second builds each robot and passes it through the engine's validator. Every
 //! error names the file, line and column, the field path (`robots[fish].params.links[2].mass`)
-//! and what was expected. Nothing is built into an engine until the whole scene is valid.
+//! and what was expected; an error of a value set by path (`--set PATH=VALUE`, [`assign`]) names
+//! the assignment and its column instead. Nothing is built into an engine until the whole scene
+//! is valid.
 
 mod assign;
 mod attach;
 mod chain;
 mod checker;
 mod context;
+mod edits;
 mod error;
 mod gait;
 mod located;
@@ -27,7 +30,7 @@ pub use attach::ForceAttachment;
 pub use chain::Chain;
 pub use checker::{Checker, Vec3Spec};
 pub use context::PluginContext;
-pub use error::{Collected, Location, SceneError, SceneWarning};
+pub use error::{Collected, Location, SceneError, SceneWarning, SetPlace};
 pub use gait::{BUILTIN_GAITS, CpgChange, GaitContext, GaitFactory, GaitSpec, TrackSpec};
 pub use located::SceneSource;
 pub use morphology::{EntrySource, Morphology, RobotBody};

@@ -66,18 +66,19 @@ impl SceneSource {
         if at >= base && at + part.len() <= base + self.text.len() { at - base } else { 0 }
     }
 
+    /// The text's line starts: the index found once, or found again for a changed text.
+    fn line_index(&self) -> std::borrow::Cow<'_, LineIndex> {
+        match self.lines.get_or_init(|| LineIndex::of(&self.text)) {
+            index if index.is_for(&self.text) => std::borrow::Cow::Borrowed(index),
+            _ => std::borrow::Cow::Owned(LineIndex::of(&self.text)),
+        }
+    }
+
     /// Line and column of a byte offset.
     #[must_use]
     pub fn location_at(&self, offset: usize) -> Location {
         let offset = offset.min(self.text.len());
-        let fresh;
-        let index = match self.lines.get_or_init(|| LineIndex::of(&self.text)) {
-            index if index.is_for(&self.text) => index,
-            _ => {
-                fresh = LineIndex::of(&self.text);
-                &fresh
-            }
-        };
+        let index = self.line_index();
         // The last line start at or before the offset (the first is 0).
         let line = index.starts.partition_point(|&start| start <= offset);
         let line_start = index.starts[line - 1];
@@ -86,6 +87,24 @@ impl SceneSource {
             _ => offset - line_start,
         } + 1;
         Location { file: self.path.clone(), line, col }
+    }
+
+    /// The byte offset of a line and column of this text (the inverse of
+    /// [`location_at`](Self::location_at)); a place past a line's end is its end, past the
+    /// text's, the text's.
+    #[must_use]
+    pub(crate) fn offset_at(&self, location: &Location) -> usize {
+        let index = self.line_index();
+        let Some(&line_start) = index.starts.get(location.line.saturating_sub(1)) else {
+            return self.text.len();
+        };
+        let line_end = self.text[line_start..].find('\n').map_or(self.text.len(), |n| line_start + n);
+        let col = location.col.saturating_sub(1);
+        if index.ascii {
+            return (line_start + col).min(line_end);
+        }
+        let line = &self.text[line_start..line_end];
+        line_start + line.char_indices().nth(col).map_or(line.len(), |(i, _)| i)
     }
 
     /// Where a raw value starts (its first non-blank character).
@@ -110,11 +129,8 @@ impl SceneSource {
     /// Converts a ron error in text that starts at byte `offset` of this source.
     pub(crate) fn syntax_error(&self, offset: usize, error: &ron::error::SpannedError) -> SceneError {
         let part = &self.text[offset..];
-        let (line, col) = (error.span.start.line.max(1), error.span.start.col.max(1));
-        let line_start: usize = part.split_inclusive('\n').take(line - 1).map(str::len).sum();
-        let within: usize = part[line_start.min(part.len())..].chars().take(col - 1).map(char::len_utf8).sum();
         // ron points at the blank before a value it could not read; point at the value.
-        let at = offset + line_start + within;
+        let at = offset + ron_offset(part, &error.span.start);
         let at =
             at + self.text[at.min(self.text.len())..].len() - self.text[at.min(self.text.len())..].trim_start().len();
         SceneError::Syntax { location: self.location_at(at), message: error.code.to_string() }
@@ -131,6 +147,14 @@ impl SceneSource {
     pub fn invalid(&self, raw: &RawValue, key: &str, field: String, message: impl Into<String>) -> SceneError {
         SceneError::Invalid { location: self.field_location(raw, key), field, message: message.into() }
     }
+}
+
+/// The byte offset in `text` of ron's line and column (from 1, characters) in it.
+pub(crate) fn ron_offset(text: &str, position: &ron::error::Position) -> usize {
+    let (line, col) = (position.line.max(1), position.col.max(1));
+    let line_start: usize = text.split_inclusive('\n').take(line - 1).map(str::len).sum();
+    let within: usize = text[line_start.min(text.len())..].chars().take(col - 1).map(char::len_utf8).sum();
+    (line_start + within).min(text.len())
 }
 
 /// Where RON text resumes after the string or comment that starts at byte `i` (after a string's

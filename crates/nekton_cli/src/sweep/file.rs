@@ -3,6 +3,8 @@
 
 use crate::args::SweepArgs;
 use anyhow::{Context, Result, anyhow};
+use nekton_scene::SceneSource;
+use ron::value::RawValue;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -19,10 +21,18 @@ struct SweepFile {
     zip: bool,
 }
 
+/// The sweep file's `set` values as written, for where each is.
+#[derive(Deserialize)]
+struct SetEntries<'a> {
+    #[serde(borrow)]
+    set: Vec<&'a RawValue>,
+}
+
 /// The arguments with the sweep file's scene, values (before any `--set` of the command line) and
-/// `zip` in; the arguments as they are without `--from`.
-pub(crate) fn with_file(args: &SweepArgs) -> Result<SweepArgs> {
-    let Some(path) = &args.from else { return Ok(args.clone()) };
+/// `zip` in, and where each of the file's values is written in it (`file:line:col`, in the order
+/// of the values); the arguments as they are, and no places, without `--from`.
+pub(crate) fn with_file(args: &SweepArgs) -> Result<(SweepArgs, Vec<String>)> {
+    let Some(path) = &args.from else { return Ok((args.clone(), Vec::new())) };
     let text = std::fs::read_to_string(path).with_context(|| format!("cannot read sweep file `{}`", path.display()))?;
     let file: SweepFile = ron::from_str(&text).map_err(|e| {
         anyhow!("{}:{e} (expected (scene: \"FILE\", set: [\"PATH=VALUES\", ...], zip: false))", path.display())
@@ -30,11 +40,16 @@ pub(crate) fn with_file(args: &SweepArgs) -> Result<SweepArgs> {
     if file.set.is_empty() {
         return Err(anyhow!("{}: `set` is empty: give at least one \"PATH=VALUES\"", path.display()));
     }
+    let source = SceneSource::new(path.display().to_string(), text);
+    let places = match ron::from_str::<SetEntries<'_>>(&source.text) {
+        Ok(entries) => entries.set.iter().map(|raw| source.location_of(raw).to_string()).collect(),
+        Err(_) => Vec::new(),
+    };
     let scene = path.parent().unwrap_or(Path::new("")).join(&file.scene);
     let mut out = args.clone();
     out.scene = Some(scene);
     out.from = None;
     out.set = file.set.into_iter().chain(args.set.iter().cloned()).collect();
     out.zip = args.zip || file.zip;
-    Ok(out)
+    Ok((out, places))
 }

@@ -13,10 +13,13 @@ use anyhow::{Context, Result, anyhow};
 use folder::{Record, Results};
 pub(crate) use folder::{cells, fnv1a};
 use indicatif::{ProgressBar, ProgressStyle};
-use nekton_run::{PointResult, PointSeries, SweepAxis, describe, load_points, points, run_points};
+use nekton_run::{
+    CsvRecorder, Outputs, PointResult, PointSeries, SweepAxis, describe, load_points, points, run_points,
+};
 use nekton_scene::{Assignment, Registry, SceneSource};
+use std::collections::BTreeSet;
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Mutex;
 use std::time::Instant;
@@ -24,15 +27,36 @@ use std::time::Instant;
 /// Reads and checks everything before a point runs: the axes, the points and every point's
 /// scene. `Err` is bad input.
 fn prepare(args: &SweepArgs, registry: &Registry) -> Result<Prepared> {
-    let args = &file::with_file(args)?;
+    let (args, places) = file::with_file(args)?;
+    let args = &args;
     let (Some(scene), Some(out)) = (args.scene.clone(), args.out.clone()) else {
         return Err(anyhow!("nekton sweep needs a SCENE (or --from SWEEP) and --out DIR"));
     };
-    let axes = args.set.iter().map(|s| s.parse::<SweepAxis>()).collect::<Result<Vec<_>, _>>()?;
+    // An axis the sweep file gives is named by its place there (the file's come first).
+    let in_file = |axis: usize, error: anyhow::Error| match (places.get(axis), args.set.get(axis)) {
+        (Some(place), Some(value)) => error.context(format!("{place}: the sweep file's value `{value}`")),
+        _ => error,
+    };
+    let axes = args
+        .set
+        .iter()
+        .enumerate()
+        .map(|(axis, s)| s.parse::<SweepAxis>().map_err(|e| in_file(axis, e.into())))
+        .collect::<Result<Vec<_>>>()?;
     let points = points(&axes, args.zip)?;
     let path = scene.to_string_lossy().into_owned();
     let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read scene `{path}`"))?;
-    let scenes = load_points(&SceneSource::new(path, text.clone()), registry, &points)?;
+    let scenes = load_points(&SceneSource::new(path, text.clone()), registry, &points).map_err(|e| {
+        let axis = match &e {
+            nekton_run::SweepError::Point { error, .. } => error.assignment(),
+            _ => None,
+        };
+        let e = anyhow::Error::from(e);
+        match axis {
+            Some(axis) => in_file(axis, e),
+            None => e,
+        }
+    })?;
     let series =
         args.csv.then(|| PointSeries { dir: out.join("points"), record_hz: args.record_hz, forces: args.forces });
     if let Some(series) = &series {
@@ -111,17 +135,49 @@ pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> ExitCode {
     run(&args, prepared)
 }
 
+/// Checks the folder and makes every output before any is written: the folder, its record and
+/// result files, and with `--csv` the points' folder, each point to run checked to have room for
+/// its time series (they are made as it runs). Returns the results and the points done already.
+fn open(
+    out: &Path,
+    record: &Record,
+    points: &[Vec<Assignment>],
+    scenes: &[nekton_scene::LoadedScene],
+    series: Option<&PointSeries>,
+    mine: impl Fn(&usize) -> bool,
+) -> Result<(Results, BTreeSet<usize>)> {
+    let opening = Results::check(out, record, &swept_paths(points))?;
+    let done = opening.done();
+    let mut outputs = Outputs::new();
+    if let Some(series) = series {
+        outputs.folder(&series.dir)?;
+        for (index, scene) in scenes.iter().enumerate().filter(|(i, _)| mine(i) && !done.contains(i)) {
+            let dir = series.dir.join(index.to_string());
+            Outputs::check_folder(&dir)?;
+            if dir.is_dir() {
+                let robots = scene.robots.iter().map(|r| r.name.as_str());
+                for file in CsvRecorder::files(&dir, robots, series.forces) {
+                    Outputs::check_file(&file)?;
+                }
+            }
+        }
+    }
+    let results = opening.open(&mut outputs)?;
+    outputs.keep();
+    Ok((results, done))
+}
+
 /// Runs the sweep's points (those of its shard) that its folder does not hold yet.
 fn run(args: &SweepArgs, prepared: Prepared) -> ExitCode {
     let Prepared { out, points, scenes, record, series, .. } = prepared;
-    let (results, done) = match Results::open(&out, &record, &swept_paths(&points)) {
+    let mine = |i: &usize| args.shard.is_none_or(|s| s.holds(*i));
+    let (results, done) = match open(&out, &record, &points, &scenes, series.as_ref(), mine) {
         Ok((r, done)) => (Mutex::new(r), done),
         Err(e) => {
             report(&e);
             return ExitCode::from(EXIT_BAD_INPUT);
         }
     };
-    let mine = |i: &usize| args.shard.is_none_or(|s| s.holds(*i));
     let held = (0..points.len()).filter(mine).count();
     if !done.is_empty() {
         eprintln!("resuming: {} of {held} points are done already", done.len());

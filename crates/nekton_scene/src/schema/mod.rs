@@ -35,7 +35,8 @@ pub const SCHEMA_VERSION: u32 = 1;
 /// A scene that parsed and validated: ready to build an engine.
 #[derive(Clone, Debug)]
 pub struct LoadedScene {
-    /// The text it came from.
+    /// The text it was read from: the file's with the assignments made (the locations below, and
+    /// the warnings', are in the file as given).
     pub source: SceneSource,
     /// World settings.
     pub settings: EngineSettings,
@@ -50,6 +51,9 @@ pub struct LoadedScene {
     /// Where each robot's pose is written (its entry's start when it has none): where an error of
     /// its place in the pool is shown.
     pub pose_locations: Vec<Location>,
+    /// For each robot, the assignment (its index among those given, and it) that set its pose or
+    /// a value in it, if one did: an error of its place in the pool names it instead.
+    pose_sets: Vec<Option<(usize, Assignment)>>,
     /// The force models and controllers of the registry it was read with (the built-ins and the
     /// plugins'), which every engine built from it gets.
     pub extensions: Extensions,
@@ -79,13 +83,26 @@ impl LoadedScene {
         };
         let mut engine =
             Engine::with_extensions(self.settings, &self.extensions).map_err(|e| whole("settings", e.to_string()))?;
-        for ((spec, location), pose) in self.robots.iter().zip(&self.robot_locations).zip(&self.pose_locations) {
+        for (i, ((spec, location), pose)) in
+            self.robots.iter().zip(&self.robot_locations).zip(&self.pose_locations).enumerate()
+        {
             let name = spec.name.clone();
+            let pose_set = self.pose_sets.get(i).and_then(Option::as_ref);
             engine.spawn_robot(spec.clone()).map_err(|e| match e {
-                SpawnError::OutsidePool { .. } | SpawnError::Overlap { .. } => SceneError::Invalid {
-                    location: pose.clone(),
-                    field: format!("robots[{name}].pose"),
-                    message: e.to_string(),
+                SpawnError::OutsidePool { .. } | SpawnError::Overlap { .. } => match pose_set {
+                    Some((index, set)) => SceneError::Set {
+                        index: *index,
+                        path: set.path.clone(),
+                        value: set.value.clone(),
+                        at: None,
+                        field: format!("robots[{name}].pose"),
+                        message: e.to_string(),
+                    },
+                    None => SceneError::Invalid {
+                        location: pose.clone(),
+                        field: format!("robots[{name}].pose"),
+                        message: e.to_string(),
+                    },
                 },
                 _ => SceneError::Invalid {
                     location: location.clone(),
@@ -112,6 +129,10 @@ pub fn load_scene_with(path: &str, registry: &Registry, assignments: &[Assignmen
 
 /// Validates a scene given as text, with `assignments` applied first (in order).
 ///
+/// An error in what an assignment wrote, or of a value it set, names the assignment
+/// ([`SceneError::Set`]); every other error, and every warning and location of the scene read,
+/// is at its place in the file as given (a value set earlier on a line moves nothing after it).
+///
 /// # Errors
 /// As [`load_scene_with`], but for reading the file.
 pub fn load_source_with(
@@ -119,15 +140,31 @@ pub fn load_source_with(
     registry: &Registry,
     assignments: &[Assignment],
 ) -> Result<LoadedScene, SceneError> {
-    load_scene_str(crate::assign(source, assignments)?, registry)
+    if assignments.is_empty() {
+        return read_scene(source, registry);
+    }
+    let (changed, edits) = crate::assign::assigned(source, assignments)?;
+    let mut scene = read_scene(&changed, registry).map_err(|e| edits.tell(&changed, source, e))?;
+    scene.warnings =
+        std::mem::take(&mut scene.warnings).into_iter().map(|w| edits.tell_warning(&changed, source, w)).collect();
+    scene.pose_sets = scene.pose_locations.iter().map(|at| edits.set_in(&changed, at, "pose")).collect();
+    for location in scene.robot_locations.iter_mut().chain(scene.pose_locations.iter_mut()) {
+        *location = edits.file_location(&changed, source, location);
+    }
+    Ok(scene)
 }
 
 /// Validates a scene given as text.
 pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<LoadedScene, SceneError> {
+    read_scene(&source, registry)
+}
+
+/// Validates a scene given as text (the read scene holds a copy of it).
+fn read_scene(source: &SceneSource, registry: &Registry) -> Result<LoadedScene, SceneError> {
     let options = ron_options();
     let probe: VersionProbe<'_> = options.from_str(&source.text).map_err(|e| source.syntax_error(0, &e))?;
     let whole = RawValue::from_ron(&source.text).map_err(|e| source.syntax_error(0, &e))?;
-    let top = Checker::new(&source, whole, "");
+    let top = Checker::new(source, whole, "");
     if probe.version != SCHEMA_VERSION {
         return Err(top
             .error(
@@ -138,11 +175,11 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
     }
     let file: SceneFile<'_> = options.from_str(&source.text).map_err(|e| source.syntax_error(0, &e))?;
     debug_assert_eq!(file.version, probe.version, "the version was read by the probe");
-    let settings = settings::read(&file, &top, &Checker::new(&source, probe.water.unwrap_or(whole), "water"))?;
+    let settings = settings::read(&file, &top, &Checker::new(source, probe.water.unwrap_or(whole), "water"))?;
     if file.robots.is_empty() {
         return Err(top.error("robots", "expected at least one robot").unprefixed());
     }
-    let scene = SceneContext { source: &source, registry, water: settings.engine.water, dt: settings.engine.dt };
+    let scene = SceneContext { source, registry, water: settings.engine.water, dt: settings.engine.dt };
     let mut robots: Vec<RobotSpec> = Vec::new();
     let mut read = nekton_core::rules::RobotNames::default();
     let mut robot_locations = Vec::new();
@@ -173,6 +210,7 @@ pub fn load_scene_str(source: SceneSource, registry: &Registry) -> Result<Loaded
         duration: settings.duration,
         record_hz: settings.record_hz,
         robots,
+        pose_sets: vec![None; robot_locations.len()],
         robot_locations,
         pose_locations,
         extensions: registry.extensions().clone(),
