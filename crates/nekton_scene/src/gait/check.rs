@@ -1,6 +1,9 @@
 //! The checks of the built-in gaits, one function per gait, each turning a [`GaitSpec`] into the
 //! engine's [`Gait`]. Errors are located at the gait's own fields (`robots[fish].gait.frequency`).
+//! Then the rules of `silence.rs`: no field may leave a driven joint without motion, or cancel
+//! two motions, without an error or a warning.
 
+use super::silence;
 use super::spec::{CpgChange, GaitSpec, TrackSpec};
 use super::{GaitParser, ParsedGait};
 use crate::checker::Checker;
@@ -19,11 +22,13 @@ fn ramp(c: &Checker<'_>, ramp: Option<f64>, frequency: f64) -> Result<f64, Scene
 }
 
 impl GaitSpec<'_> {
-    /// The checked gait, with what it asks of the robot; a switch reads its two gaits through
-    /// `parser`.
+    /// The checked gait, with what it asks of the robot and its warnings; a switch reads its two
+    /// gaits through `parser`.
     pub(crate) fn check(self, c: &Checker<'_>, parser: &GaitParser<'_>) -> Result<ParsedGait, SceneError> {
-        let plain = |gait| ParsedGait { gait, named_joints: None, deployment: None };
-        Ok(match self {
+        let plain = |gait| ParsedGait { gait, named_joints: None, deployment: None, warnings: Vec::new() };
+        let joints = parser.driven.len();
+        let mut warnings = Vec::new();
+        let mut parsed = match self {
             GaitSpec::PhaseLag { amplitude_deg, frequency, phase_lag_deg, offset_deg, envelope, ramp, weights } => {
                 let wave = phase_lag(c, amplitude_deg, frequency, phase_lag_deg, offset_deg, envelope, ramp)?;
                 match weights {
@@ -31,29 +36,51 @@ impl GaitSpec<'_> {
                         for w in &weights {
                             c.rule("weights", rules::bounded(*w, rules::MAX_COEFFICIENT, ""))?;
                         }
+                        silence::phase_lag(c, amplitude_deg, Some(weights.as_slice()), joints, &mut warnings);
                         let named_joints = Some(weights.len());
-                        ParsedGait { gait: Gait::Weighted(Box::new(wave), weights), named_joints, deployment: None }
+                        let gait = Gait::Weighted(Box::new(wave), weights);
+                        ParsedGait { gait, named_joints, deployment: None, warnings: Vec::new() }
                     }
-                    None => plain(wave),
+                    None => {
+                        silence::phase_lag(c, amplitude_deg, None, joints, &mut warnings);
+                        plain(wave)
+                    }
                 }
             }
-            GaitSpec::Tables { tracks } => plain(tables(c, &tracks, parser.driven)?),
+            GaitSpec::Tables { tracks } => {
+                let gait = tables(c, &tracks, parser.driven)?;
+                silence::tables(c, &tracks, &mut warnings)?;
+                plain(gait)
+            }
             GaitSpec::Cpg { frequency, amplitude_deg, phase_lag_deg, coupling, convergence, changes } => {
-                plain(cpg(c, frequency, amplitude_deg, phase_lag_deg, coupling, convergence, &changes)?)
+                let gait = cpg(c, frequency, amplitude_deg, phase_lag_deg, coupling, convergence, &changes)?;
+                silence::cpg(c, amplitude_deg, &changes, &mut warnings)?;
+                plain(gait)
             }
             GaitSpec::Switch { from, to, at, blend, deploy, retract } => {
-                switch(c, parser, (from, to), (at, blend), (deploy, retract))?
+                let lists = (deploy.as_slice(), retract.as_slice());
+                let parsed = switch(c, parser, (from, to), (at, blend), lists)?;
+                silence::switch(c, (at, blend, parser.dt), lists, &mut warnings)?;
+                parsed
             }
             GaitSpec::BodyWave { amplitude, c1, c2, wavelength, frequency, fitting, ramp } => {
-                plain(body_wave(c, WaveSpec { amplitude, c1, c2, wavelength, frequency }, fitting, ramp)?)
+                let gait = body_wave(c, WaveSpec { amplitude, c1, c2, wavelength, frequency }, fitting, ramp)?;
+                silence::body_wave(c, (amplitude, c1, c2), &mut warnings);
+                plain(gait)
             }
             GaitSpec::Rowing { amplitude_deg, frequency, ratio, start_deg, mirror } => {
-                plain(rowing(c, amplitude_deg, frequency, ratio, start_deg, mirror)?)
+                let gait = rowing(c, amplitude_deg, frequency, ratio, start_deg, mirror)?;
+                silence::rowing(c, amplitude_deg, mirror, joints, &mut warnings);
+                plain(gait)
             }
             GaitSpec::Serpenoid { winding_deg, waves, frequency, offset_deg, ramp } => {
-                plain(serpenoid(c, winding_deg, waves, frequency, offset_deg, ramp)?)
+                let gait = serpenoid(c, winding_deg, waves, frequency, offset_deg, ramp)?;
+                silence::serpenoid(c, winding_deg, waves, joints, &mut warnings)?;
+                plain(gait)
             }
-        })
+        };
+        parsed.warnings.extend(warnings);
+        Ok(parsed)
     }
 }
 
@@ -148,13 +175,14 @@ fn cpg(
     Ok(Gait::Cpg { params: params(frequency, amplitude_deg)?, changes: timed, state: None })
 }
 
-/// A switch between two gaits, each read as any gait; the links it deploys and retracts.
+/// A switch between two gaits, each read as any gait (their warnings kept, `from`'s first); the
+/// links it deploys and retracts.
 fn switch(
     c: &Checker<'_>,
     parser: &GaitParser<'_>,
     (from, to): (&RawValue, &RawValue),
     (at, blend): (f64, f64),
-    (deploy, retract): (Vec<String>, Vec<String>),
+    (deploy, retract): (&[String], &[String]),
 ) -> Result<ParsedGait, SceneError> {
     let before = parser.parse(from, format!("{}.from", c.path))?;
     let after = parser.parse(to, format!("{}.to", c.path))?;
@@ -163,9 +191,12 @@ fn switch(
         (Some(a), Some(b)) => Some(a.max(b)),
         (a, b) => a.or(b),
     };
-    let deployment = (!deploy.is_empty() || !retract.is_empty()).then_some((deploy, retract, at, blend));
+    let deployment =
+        (!deploy.is_empty() || !retract.is_empty()).then(|| (deploy.to_vec(), retract.to_vec(), at, blend));
+    let mut warnings = before.warnings;
+    warnings.extend(after.warnings);
     let gait = Gait::Switch { from: Box::new(before.gait), to: Box::new(after.gait), at, blend };
-    Ok(ParsedGait { gait, named_joints, deployment })
+    Ok(ParsedGait { gait, named_joints, deployment, warnings })
 }
 
 fn body_wave(c: &Checker<'_>, wave: WaveSpec, fitting: Fitting, ramp_s: Option<f64>) -> Result<Gait, SceneError> {

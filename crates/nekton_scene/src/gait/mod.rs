@@ -2,6 +2,7 @@
 //! a robot's `gait` value by its name (`gait: Rowing(...)`, `gait: Wiggle(...)`).
 
 mod check;
+mod silence;
 mod spec;
 
 pub use spec::{CpgChange, GaitSpec, TrackSpec};
@@ -59,6 +60,9 @@ pub(crate) struct ParsedGait {
     pub named_joints: Option<usize>,
     /// The links a switch deploys and retracts, when, and over how long.
     pub deployment: Option<(Vec<String>, Vec<String>, f64, f64)>,
+    /// Its fields that hold driven joints still, legitimately but with other fields left without
+    /// effect (`silence.rs`), located like errors: the scene prints them as warnings.
+    pub warnings: Vec<SceneError>,
 }
 
 /// Reads gaits, the plugins' among them.
@@ -66,6 +70,8 @@ pub(crate) struct GaitParser<'s> {
     pub source: &'s SceneSource,
     pub driven: &'s [String],
     pub plugins: &'s BTreeMap<String, Box<dyn GaitFactory>>,
+    /// The scene's time step, s: the first step's targets are for `t = dt`.
+    pub dt: f64,
 }
 
 /// The leading name of a RON value (`Rowing` in `Rowing(ratio: 3)`).
@@ -81,7 +87,12 @@ impl GaitParser<'_> {
         if let Some(factory) = self.plugins.get(variant_name(raw.get_ron())) {
             let ctx = GaitContext { source: self.source, path, driven: self.driven };
             let law = factory.build(raw, &ctx)?;
-            return Ok(ParsedGait { gait: Gait::Custom(law), named_joints: None, deployment: None });
+            return Ok(ParsedGait {
+                gait: Gait::Custom(law),
+                named_joints: None,
+                deployment: None,
+                warnings: Vec::new(),
+            });
         }
         let spec: GaitSpec<'_> = self.source.parse(raw)?;
         spec.check(&Checker::new(self.source, raw, path), self)

@@ -57,9 +57,9 @@ pub(super) fn read(
     apply_overrides(&mut body, &entry.overrides, &c, scene.water.density)?;
     attach_models(&mut body, &entry.attach, &c, scene)?;
     let pose = entry.pose.check(&c)?;
-    let (gait, deployment) = match entry.gait {
+    let (gait, deployment, gait_warnings) = match entry.gait {
         Some(raw_gait) => read_gait(raw_gait, &body, &c, scene)?,
-        None => (None, None),
+        None => (None, None, Vec::new()),
     };
     let spec = RobotSpec {
         name: entry.name.clone(),
@@ -91,7 +91,8 @@ pub(super) fn read(
     if let Err(errors) = spec.validate() {
         return Err(SceneError::from_all(errors.iter().map(|e| locate(e, &robot, &body)).collect()));
     }
-    let warnings = spec.warnings().iter().map(|w| locate(w, &robot, &body)).collect();
+    let mut warnings = gait_warnings;
+    warnings.extend(spec.warnings().iter().map(|w| locate(w, &robot, &body)));
     Ok((spec, warnings))
 }
 
@@ -182,13 +183,17 @@ fn read_mount(mount: MountSpec, c: &Checker<'_>) -> Result<Mount, SceneError> {
     })
 }
 
-/// The gait, with the deployment of a switch's links; checked against the robot's driven joints.
+/// A robot's gait as read: the gait, the deployment of a switch's links, the gait's warnings.
+type ReadGait = (Option<Gait>, Option<DeploymentSpec>, Vec<SceneError>);
+
+/// The gait, with the deployment of a switch's links and the gait's warnings; checked against
+/// the robot's driven joints.
 fn read_gait(
     raw: &RawValue,
     body: &RobotBody,
     c: &Checker<'_>,
     scene: &SceneContext<'_>,
-) -> Result<(Option<Gait>, Option<DeploymentSpec>), SceneError> {
+) -> Result<ReadGait, SceneError> {
     // The driven joints, in order, as the spawner will name them (a two-axis joint `j` becomes
     // `j.1` and `j.2`).
     let driven: Vec<String> = body
@@ -200,7 +205,7 @@ fn read_gait(
             _ => vec![j.name.clone()],
         })
         .collect();
-    let parser = GaitParser { source: scene.source, driven: &driven, plugins: scene.registry.gaits() };
+    let parser = GaitParser { source: scene.source, driven: &driven, plugins: scene.registry.gaits(), dt: scene.dt };
     let parsed = parser.parse(raw, format!("{}.gait", c.path))?;
     let servos = body.joints.iter().filter(|j| j.servo.is_some()).count();
     if servos == 0 {
@@ -232,7 +237,7 @@ fn read_gait(
     if let Some(period) = parsed.gait.shortest_period() {
         c.rule("gait", nekton_core::rules::period_in_steps(period, scene.dt))?;
     }
-    Ok((Some(parsed.gait), deployment))
+    Ok((Some(parsed.gait), deployment, parsed.warnings))
 }
 
 fn read_loads(entry: &RobotEntry<'_>, body: &RobotBody, c: &Checker<'_>) -> Result<Vec<LoadSpec>, SceneError> {
