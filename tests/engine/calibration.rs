@@ -104,6 +104,7 @@ fn calibration_recovers_three_perturbed_coefficients_from_a_run_and_resumes_bit_
     let length: f64 = want.windows(2).map(|w| (1..4).map(|k| (w[1][k] - w[0][k]).powi(2)).sum::<f64>().sqrt()).sum();
     let squares: f64 = want.iter().zip(&got).map(|(a, b)| (1..4).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>()).sum();
     let rms = (squares / want.len() as f64).sqrt();
+    println!("the fitted scene against the target: RMS position error {rms:.2e} m on a path of {length:.4} m");
     assert!(rms < 0.01 * length, "RMS position error {rms} m against a path of {length} m");
     for file in ["report.md", "fit.png", "evaluations.csv"] {
         assert!(out.join(file).exists(), "{file}");
@@ -221,7 +222,8 @@ fn calibration_aligns_a_camera_target_in_time_and_frame() {
 
 /// `--objective cycles`: the swimmer's per-cycle table (its `_cycles.csv`, every metric) from a
 /// run of the scene as shipped, and its head's axial drag coefficient fitted back from 40 % off
-/// (0.05 -> 0.07) by CMA-ES in 80 evaluations (20 generations of 4): within 2 %.
+/// (0.05 -> 0.07) by CMA-ES in 80 evaluations (the start, 19 generations of 4 and 3 points of a
+/// 20th): within 2 %.
 #[test]
 fn calibration_fits_a_per_cycle_table() {
     let dir = temp("cycles");
@@ -332,10 +334,8 @@ fn calibration_refuses_bad_input_with_located_errors() {
         (
             vec!["--fit".into(), format!("{CD}=-1.0:2.0")],
             &target,
-            format!(
-                "{SCENE}:{}:22: robots[drop].params.links[0].drag[0]: expected drag coefficients >= 0",
-                line("cd: (")
-            ),
+            // A value the fit sets is refused as the override it is, not at the scene's line.
+            format!("--set {CD}=-1.0: robots[drop].params.links[0].drag[0]: expected drag coefficients >= 0"),
         ),
         (vec!["--fit".into(), format!("{CD}=1.5:2.0")], &target, "the scene's value 1 is outside the bounds".into()),
         (

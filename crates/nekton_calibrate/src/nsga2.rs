@@ -11,6 +11,14 @@
 //! together are sorted into non-dominated fronts and the next population filled front by front,
 //! a front that does not fit (or the first beyond its fraction) by crowding distance. The defaults
 //! are paper 004's: 80 members, 50 generations, crossover 0.8, Pareto fraction 0.4.
+//!
+//! A start, if given, takes the first member's place in the first population (as `gamultiobj`'s
+//! initial population can) and is evaluated first, on its own. With a single objective the
+//! first front is the least of all evaluations: the least of parents and children is in their
+//! first front, and the selection keeps at least one of it, so it is never lost. A budget, if
+//! given, is never exceeded: the generation it ends in (the first population, if it is smaller)
+//! is cut to its first members, as for CMA-ES (`minimise`): nothing follows, so nothing is lost
+//! but the members cut.
 
 use crate::{Bounds, CalibrateError};
 use rand::{Rng, SeedableRng};
@@ -30,13 +38,16 @@ pub struct GaSettings {
     pub pareto_fraction: f64,
     /// The seed of every draw.
     pub seed: u64,
+    /// Most evaluations, at least 1, if fewer than the generations make
+    /// (`population * (generations + 1)`); none by default.
+    pub budget: Option<usize>,
 }
 
 impl Default for GaSettings {
     /// Paper 004's (its section 2.4): population 80, 50 generations, crossover 0.8, Pareto
     /// fraction 0.4.
     fn default() -> Self {
-        Self { population: 80, generations: 50, crossover: 0.8, pareto_fraction: 0.4, seed: 0 }
+        Self { population: 80, generations: 50, crossover: 0.8, pareto_fraction: 0.4, seed: 0, budget: None }
     }
 }
 
@@ -50,14 +61,20 @@ pub struct Member {
 }
 
 /// The first front of the final population of NSGA-II on `objectives` (each to be minimised)
-/// over `bounds`, sorted by the first objective, and how many evaluations it took. A
-/// generation's children are evaluated on all cores; the same seed gives the same front.
+/// over `bounds`, from `start` (in the first population) if given, sorted by the first
+/// objective, and how many evaluations it took (within the settings' budget). A generation's
+/// children are evaluated on all cores; the same seed gives the same front.
 ///
 /// # Errors
 /// [`CalibrateError::Settings`] for a population below 4 or odd, a crossover or Pareto fraction
-/// outside [0, 1] (the fraction above 0), or an objective that returns no values or a varying
-/// number of them.
-pub fn pareto_front<F>(objectives: F, bounds: &Bounds, s: &GaSettings) -> Result<(Vec<Member>, usize), CalibrateError>
+/// outside [0, 1] (the fraction above 0), a budget of 0, or an objective that returns no values
+/// or a varying number of them; [`CalibrateError::Start`] for a start outside the bounds.
+pub fn pareto_front<F>(
+    objectives: F,
+    bounds: &Bounds,
+    start: Option<&[f64]>,
+    s: &GaSettings,
+) -> Result<(Vec<Member>, usize), CalibrateError>
 where
     F: Fn(&[f64]) -> Vec<f64> + Sync,
 {
@@ -68,29 +85,57 @@ where
     if !((0.0..=1.0).contains(&s.crossover) && fraction_ok) {
         return Err(CalibrateError::Settings("a crossover in [0, 1] and a Pareto fraction in (0, 1]".to_owned()));
     }
+    if s.budget == Some(0) {
+        return Err(CalibrateError::Settings("a budget of at least one evaluation".to_owned()));
+    }
+    let budget = s.population.saturating_mul(s.generations.saturating_add(1)).min(s.budget.unwrap_or(usize::MAX));
     let n = bounds.len();
+    let u0 = start.map(|x| bounds.to_unit(x)).transpose()?;
+    // A point in unit coordinates in the box; the start is the start as given (the unit map there
+    // and back may move it by a rounding).
+    let in_box = |u: &[f64]| -> Vec<f64> {
+        match (start, &u0) {
+            (Some(x), Some(u0)) if u == u0.as_slice() => x.to_vec(),
+            _ => {
+                let mut x = Vec::with_capacity(n);
+                bounds.from_unit(u, &mut x);
+                x
+            }
+        }
+    };
     let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
     let evaluate = |units: Vec<Vec<f64>>| -> Vec<(Vec<f64>, Vec<f64>)> {
         units
             .into_par_iter()
             .map(|u| {
-                let mut x = Vec::with_capacity(n);
-                bounds.from_unit(&u, &mut x);
-                let f = objectives(&x);
+                let f = objectives(&in_box(u.as_slice()));
                 (u, f)
             })
             .collect()
     };
-    let first: Vec<Vec<f64>> = (0..s.population).map(|_| (0..n).map(|_| rng.r#gen::<f64>()).collect()).collect();
-    let mut population = evaluate(first);
+    let mut first: Vec<Vec<f64>> = (0..s.population).map(|_| (0..n).map(|_| rng.r#gen::<f64>()).collect()).collect();
+    first.truncate(budget);
+    let mut population = match u0.clone() {
+        // The start in the first draw's place, evaluated first and on its own.
+        Some(u0) => {
+            let mut population = evaluate(vec![u0]);
+            population.extend(evaluate(first.split_off(1)));
+            population
+        }
+        None => evaluate(first),
+    };
     let count = population[0].1.len();
     if count == 0 || population.iter().any(|m| m.1.len() != count || m.1.iter().any(|v| v.is_nan())) {
         return Err(CalibrateError::Settings(
             "an objective that returns the same number of values, none NaN".to_owned(),
         ));
     }
-    let mut evaluations = s.population;
+    let mut evaluations = population.len();
     for _ in 0..s.generations {
+        let room = budget - evaluations;
+        if room == 0 {
+            break;
+        }
         let (rank, crowding) = rank_and_crowding(&population);
         let mut children = Vec::with_capacity(s.population);
         while children.len() < s.population {
@@ -105,6 +150,7 @@ where
             children.push(c);
             children.push(d);
         }
+        children.truncate(room);
         let children = evaluate(children);
         evaluations += children.len();
         if children.iter().any(|m| m.1.len() != count || m.1.iter().any(|v| v.is_nan())) {
@@ -118,11 +164,7 @@ where
     let fronts = fronts(&population);
     let mut front: Vec<Member> = fronts[0]
         .iter()
-        .map(|&i| {
-            let mut x = Vec::with_capacity(n);
-            bounds.from_unit(&population[i].0, &mut x);
-            Member { x, objectives: population[i].1.clone() }
-        })
+        .map(|&i| Member { x: in_box(population[i].0.as_slice()), objectives: population[i].1.clone() })
         .collect();
     front.sort_by(|p, q| p.objectives[0].total_cmp(&q.objectives[0]));
     Ok((front, evaluations))
@@ -271,4 +313,80 @@ fn select(mut all: Vec<(Vec<f64>, Vec<f64>)>, size: usize, fraction: f64) -> Vec
     keep.sort_unstable();
     let mut taken: Vec<Option<(Vec<f64>, Vec<f64>)>> = all.drain(..).map(Some).collect();
     keep.iter().map(|&i| taken[i].take().expect("each member kept once")).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Mutex;
+
+    /// Two objectives of three values: distances to two points, so the front is the segment
+    /// between them.
+    fn two(x: &[f64]) -> Vec<f64> {
+        let d = |c: [f64; 3]| x.iter().zip(c).map(|(v, c)| (v - c) * (v - c)).sum::<f64>();
+        vec![d([0.2, 0.2, 0.2]), d([0.8, 0.6, 0.4])]
+    }
+
+    fn unit() -> Bounds {
+        Bounds::new(vec![0.0; 3], vec![1.0; 3]).expect("valid")
+    }
+
+    #[test]
+    fn the_budget_cuts_the_last_generation_or_the_first_population() {
+        // 8 members and 5 generations make 48 evaluations; a budget cuts them anywhere.
+        for (budget, made) in
+            [(None, 48), (Some(1), 1), (Some(3), 3), (Some(8), 8), (Some(13), 13), (Some(47), 47), (Some(100), 48)]
+        {
+            let calls = Mutex::new(0usize);
+            let counted = |x: &[f64]| {
+                *calls.lock().expect("not poisoned") += 1;
+                two(x)
+            };
+            let settings = GaSettings { population: 8, generations: 5, seed: 2, budget, ..GaSettings::default() };
+            let (front, evaluations) =
+                pareto_front(counted, &unit(), Some(&[0.5, 0.5, 0.5][..]), &settings).expect("runs");
+            assert_eq!((evaluations, calls.into_inner().expect("not poisoned")), (made, made), "budget {budget:?}");
+            assert!(!front.is_empty());
+        }
+        let zero = GaSettings { population: 8, budget: Some(0), ..GaSettings::default() };
+        assert!(matches!(pareto_front(two, &unit(), None, &zero), Err(CalibrateError::Settings(_))));
+    }
+
+    #[test]
+    fn the_start_is_evaluated_first_as_given_and_one_objective_keeps_the_least_of_all() {
+        // The start is the one objective's least: the final front must still hold it, exactly.
+        let start = [0.2, 0.2, 0.2];
+        let seen = Mutex::new(Vec::new());
+        let one = |x: &[f64]| {
+            let f = vec![two(x)[0]];
+            seen.lock().expect("not poisoned").push((x.to_vec(), f[0]));
+            f
+        };
+        let settings = GaSettings { population: 8, generations: 5, seed: 4, ..GaSettings::default() };
+        let (front, evaluations) = pareto_front(one, &unit(), Some(&start[..]), &settings).expect("runs");
+        let seen = seen.into_inner().expect("not poisoned");
+        assert_eq!((seen.len(), evaluations), (48, 48));
+        assert_eq!(seen[0], (start.to_vec(), 0.0), "the start first, as given");
+        assert!(front.iter().all(|m| m.objectives[0] == 0.0), "{front:?}");
+        assert!(front.iter().any(|m| m.x == start), "{front:?}");
+        // From elsewhere, the front's least is the least of every evaluation.
+        let seen = Mutex::new(Vec::new());
+        let one = |x: &[f64]| {
+            let f = vec![two(x)[1]];
+            seen.lock().expect("not poisoned").push(f[0]);
+            f
+        };
+        let (front, _) = pareto_front(one, &unit(), Some(&start[..]), &settings).expect("runs");
+        let least = seen.into_inner().expect("not poisoned").into_iter().fold(f64::INFINITY, f64::min);
+        assert_eq!(front[0].objectives[0], least);
+    }
+
+    #[test]
+    fn a_start_outside_the_bounds_is_refused() {
+        let settings = GaSettings { population: 8, generations: 1, ..GaSettings::default() };
+        assert!(matches!(
+            pareto_front(two, &unit(), Some(&[0.5, 1.5, 0.5][..]), &settings),
+            Err(CalibrateError::Start { .. })
+        ));
+    }
 }

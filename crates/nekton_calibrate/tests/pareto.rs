@@ -19,7 +19,7 @@ fn nsga2_with_the_papers_settings_reaches_and_spans_the_zdt1_front() {
     // Three seeds, so that one lucky draw proves nothing.
     for seed in 1..=3 {
         let (front, evaluations) =
-            pareto_front(zdt1, &bounds, &GaSettings { seed, ..GaSettings::default() }).expect("runs");
+            pareto_front(zdt1, &bounds, None, &GaSettings { seed, ..GaSettings::default() }).expect("runs");
         let worst = front.iter().map(|m| m.objectives[1] - (1.0 - m.objectives[0].sqrt())).fold(0.0, f64::max);
         let gap = front.windows(2).map(|w| w[1].objectives[0] - w[0].objectives[0]).fold(0.0, f64::max);
         let (lo, hi) = (front[0].objectives[0], front[front.len() - 1].objectives[0]);
@@ -47,9 +47,9 @@ fn the_same_seed_gives_the_same_front() {
             .num_threads(threads)
             .build()
             .expect("a pool")
-            .install(|| pareto_front(zdt1, &bounds, &settings).expect("runs"))
+            .install(|| pareto_front(zdt1, &bounds, None, &settings).expect("runs"))
     };
     assert_eq!(run(1), run(2));
     let odd = GaSettings { population: 7, ..settings };
-    assert!(pareto_front(zdt1, &bounds, &odd).is_err());
+    assert!(pareto_front(zdt1, &bounds, None, &odd).is_err());
 }

@@ -153,7 +153,9 @@ pub struct CalibrateArgs {
     /// The minimiser.
     #[arg(long, value_enum, default_value_t)]
     pub optimiser: OptimiserArg,
-    /// Most evaluations (scene runs).
+    /// Evaluations (scene runs), 1 to 1000000, never exceeded: the first runs the scene at its
+    /// written values, and the fit is the least error of them all, so never worse than the start
+    /// (a generation the budget ends in is cut to fit). Default 1000, with --optimiser ga 4080.
     #[arg(long, value_name = "N")]
     pub budget: Option<usize>,
     /// With --optimiser ga and two or more terms: minimise the terms side by side (NSGA-II, as

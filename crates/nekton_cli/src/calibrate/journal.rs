@@ -1,9 +1,10 @@
 //! A calibration's evaluations, `DIR/evaluations.csv`: every point run and its error, appended
-//! (and flushed) as each finishes. A point's error depends only on the scene, the target, the
-//! fitted paths and the objective, which the journal's key names; so a rerun with the same ones
-//! replays the points it holds instead of running them, and a seeded optimiser, asking for the
-//! same points again, carries on bit for bit where the interrupted run stopped (with any
-//! optimiser, seed or budget, the points it holds are reused).
+//! (and flushed) as each finishes, the first the start's (the scene at its written values). A
+//! point's error depends only on the scene, the target, the fitted paths and the objective, which
+//! the journal's key names; so a rerun with the same ones replays the points it holds instead of
+//! running them, and a seeded optimiser, asking for the same points again, carries on bit for bit
+//! where the interrupted run stopped (with any optimiser, seed or budget, the points it holds are
+//! reused).
 
 use anyhow::{Context, Result, bail};
 use std::collections::HashMap;

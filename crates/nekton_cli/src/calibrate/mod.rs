@@ -1,7 +1,9 @@
 //! `nekton calibrate`: fits a scene's unknown values to a measured trajectory of one of its robots
 //! (`docs/calibration.md`). Everything is read and checked before the first run (bad input exits
-//! 2, located); then the minimiser runs the scene at each point it asks for, on all cores, each
-//! point's error appended to the journal; the fitted scene, the report and the figure come last.
+//! 2, located); then the scene runs at its written values (the first evaluation of the budget)
+//! and the minimiser runs it at each point it asks for, on all cores, never more often than
+//! `--budget` in all, each point's error appended to the journal; the fitted scene (the least
+//! error of all evaluations, so never worse than the start), the report and the figure come last.
 
 mod figure;
 mod journal;
@@ -14,7 +16,7 @@ use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report as print_error};
 use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use journal::{FAILED, Journal};
-use nekton_calibrate::{Bounds, GaSettings, Method, Settings, minimise, pareto_front};
+use nekton_calibrate::{Bounds, GaSettings, Least, Member, Method, Settings, minimise, pareto_front};
 use nekton_run::calibration::{Alignment, CycleTarget, Goal, Measure, Objective, Problem, Target, Term};
 use nekton_scene::{Registry, SceneSource, written_value};
 use std::io::IsTerminal;
@@ -221,9 +223,13 @@ fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<
         OptimiserArg::Ga => GA_POPULATION * 51,
         OptimiserArg::Cmaes | OptimiserArg::NelderMead => 1000,
     });
-    let least = if args.optimiser == OptimiserArg::Ga { 2 * GA_POPULATION } else { 1 };
-    if !(least..=MAX_BUDGET).contains(&budget) {
-        bail!("--budget {budget}: expected {least} to {MAX_BUDGET} evaluations");
+    // Any budget from one evaluation (the scene as written) is run exactly: the minimisers cut
+    // the last generation to fit (`nekton_calibrate::minimise`).
+    if !(1..=MAX_BUDGET).contains(&budget) {
+        bail!(
+            "--budget {budget}: expected 1 to {MAX_BUDGET} evaluations (the first runs the scene at its written \
+             values)"
+        );
     }
     if args.pareto {
         if args.optimiser != OptimiserArg::Ga {
@@ -270,7 +276,7 @@ pub(crate) struct Outcome {
     pub x: Vec<f64>,
     /// Its error.
     pub error: f64,
-    /// How many evaluations the minimiser asked for.
+    /// How many evaluations the fit made, the start's included (at most the budget).
     pub evaluations: usize,
     /// Wall time, s.
     pub seconds: f64,
@@ -336,27 +342,45 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
             (fit.x, fit.value, fit.evaluations)
         }
         OptimiserArg::Ga => {
-            let generations = prepared.budget / GA_POPULATION - 1;
-            let settings = GaSettings { generations, seed: args.restart_seed(), ..GaSettings::default() };
+            // As many generations as the budget pays for, the last one cut to fit it.
+            let generations = prepared.budget.div_ceil(GA_POPULATION).saturating_sub(1);
+            let settings = GaSettings {
+                generations,
+                seed: args.restart_seed(),
+                budget: Some(prepared.budget),
+                ..GaSettings::default()
+            };
             let weights: Vec<f64> = prepared.problem.goal.terms().iter().map(|(_, w, _)| *w).collect();
-            let weighted = |m: &nekton_calibrate::Member| -> f64 {
-                if args.pareto { m.objectives.iter().zip(&weights).map(|(e, w)| e * w).sum() } else { m.objectives[0] }
+            // The least weighted error of every evaluation, the start's included, with the point's
+            // objectives: with one objective the front's least; with --pareto the one the fitted
+            // scene takes, which no evaluated point dominates (one that did would weigh less).
+            let least: Least<Vec<f64>> = Least::new();
+            let scored = |x: &[f64]| -> Vec<f64> {
+                let (error, each) = evaluate(x);
+                let objectives = if args.pareto { each } else { vec![error] };
+                let weighted = if objectives.iter().any(|e| *e >= FAILED) {
+                    FAILED
+                } else if args.pareto {
+                    objectives.iter().zip(&weights).map(|(e, w)| e * w).sum()
+                } else {
+                    error
+                };
+                least.offer(weighted, x, || objectives.clone());
+                objectives
             };
-            let (members, evaluations) = if args.pareto {
-                pareto_front(|x: &[f64]| evaluate(x).1, &bounds, &settings)?
-            } else {
-                pareto_front(|x: &[f64]| vec![objective(x)], &bounds, &settings)?
-            };
-            let best = members
-                .iter()
-                .min_by(|a, b| weighted(a).total_cmp(&weighted(b)))
-                .cloned()
-                .ok_or_else(|| anyhow!("the genetic algorithm found no point"))?;
+            let (mut members, evaluations) = pareto_front(scored, &bounds, Some(start.as_slice()), &settings)?;
+            let (error, x, objectives) =
+                least.into_inner().ok_or_else(|| anyhow!("the genetic algorithm found no point"))?;
             if args.pareto {
+                // The selection may have dropped it from the last population; it belongs on the
+                // front all the same (no point evaluated dominates it).
+                if !members.iter().any(|m| m.x == x) {
+                    members.push(Member { x: x.clone(), objectives });
+                    members.sort_by(|p, q| p.objectives[0].total_cmp(&q.objectives[0]));
+                }
                 front = members;
             }
-            let error = weighted(&best);
-            (best.x, error, evaluations)
+            (x, error, evaluations)
         }
     };
     bar.finish_and_clear();
@@ -390,11 +414,20 @@ pub(crate) fn command(command: &CalibrateCommand, registry: &Registry) -> ExitCo
 /// A calibration (or one restart of one).
 fn calibrate(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
     let prepared = match prepare(args, registry).and_then(|p| {
-        std::fs::create_dir_all(args.out()).with_context(|| format!("cannot make {}", args.out().display()))?;
+        // The folder is made and every file the end of the fit writes is checked before the
+        // journal, the first file written, is opened: a fit whose scene, report, figure or result
+        // could not be written is refused before it runs, leaving nothing behind.
+        let mut outputs = nekton_run::Outputs::new();
+        outputs.folder(args.out())?;
+        for name in merge::WRITTEN {
+            nekton_run::Outputs::check_file(&args.out().join(name))?;
+        }
         let key = journal_key(args, &p);
         let paths: Vec<String> = p.fitted.iter().map(|f| f.path.clone()).collect();
         let terms: Vec<String> = p.problem.goal.terms().into_iter().map(|(name, _, _)| name).collect();
-        Ok((Journal::open(args.out(), &key, &paths, &terms)?, p))
+        let journal = Journal::open(args.out(), &key, &paths, &terms)?;
+        outputs.keep();
+        Ok((journal, p))
     }) {
         Ok(prepared) => prepared,
         Err(e) => {
