@@ -334,3 +334,6 @@ impl Pectorals {
         }
     }
 }
+
+#[cfg(test)]
+mod tests;

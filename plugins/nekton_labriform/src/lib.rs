@@ -178,7 +178,9 @@ impl Morphology for Labriform {
                 errors.take(c.rule(&format!("fin.cupped.{field}"), bound));
             }
         }
+        let servo = errors.take(p.servo.check(&c, "servo"));
         errors.finish()?;
+        let Some(servo) = servo else { return Err(c.error("servo", "expected servo gains")) };
         let rho = ctx.water.density;
 
         let (a, r) = (0.5 * b.length, 0.5 * b.width);
@@ -218,7 +220,6 @@ impl Morphology for Labriform {
             },
             None => flat,
         };
-        let servo = p.servo.check(&c, "servo")?;
         let mut links = vec![body];
         let mut joints = Vec::new();
         for (side, sign) in [("left", 1.0), ("right", -1.0)] {
@@ -250,3 +251,6 @@ impl Morphology for Labriform {
         Ok(RobotBody::new(links, joints))
     }
 }
+
+#[cfg(test)]
+mod tests;

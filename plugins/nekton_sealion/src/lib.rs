@@ -357,13 +357,30 @@ impl Morphology for Sealion {
                 errors.take(c.non_negative(&format!("{key}.{field}"), value));
             }
             errors.take(c.rule(&format!("{key}.mount"), rules::coordinate(v(f.mount))));
-            if let Some(s) = f.segmented {
-                errors.take(c.non_negative(&format!("{key}.segmented.hinge_stiffness"), s.hinge_stiffness));
-                errors.take(c.non_negative(&format!("{key}.segmented.hinge_damping"), s.hinge_damping));
-                if !(s.upper_length > 0.0 && s.upper_length < f.length && s.upper_mass > 0.0 && s.upper_mass < f.mass) {
-                    errors.take::<()>(Err(bad(key, "an upper segment shorter and lighter than the whole flipper")));
-                }
+        }
+        if let Some(s) = p.foreflipper.segmented {
+            let (key, f) = ("foreflipper.segmented", &p.foreflipper);
+            errors.take(c.non_negative(&format!("{key}.hinge_stiffness"), s.hinge_stiffness));
+            errors.take(c.non_negative(&format!("{key}.hinge_damping"), s.hinge_damping));
+            // The upper segment against the whole flipper, once the whole passed its own check.
+            if rules::f32_positive(f.length).is_ok() && !(s.upper_length > 0.0 && s.upper_length < f.length) {
+                let what = format!(
+                    "expected a length above 0 and below the flipper's {} m, got {} m",
+                    f.length, s.upper_length
+                );
+                errors.take::<()>(Err(c.error(&format!("{key}.upper_length"), what)));
             }
+            if rules::f32_positive(f.mass).is_ok() && !(s.upper_mass > 0.0 && s.upper_mass < f.mass) {
+                let what =
+                    format!("expected a mass above 0 and below the flipper's {} kg, got {} kg", f.mass, s.upper_mass);
+                errors.take::<()>(Err(c.error(&format!("{key}.upper_mass"), what)));
+            }
+        }
+        // Only a foreflipper is built in two segments: a hind flipper's `segmented` would be read,
+        // checked and left out of the robot without a word.
+        if p.hind_flipper.segmented.is_some() {
+            let what = "no `segmented` on a hind flipper (only a foreflipper is built in two segments)";
+            errors.take::<()>(Err(bad("hind_flipper.segmented", what)));
         }
         errors.take(c.finite("buoyancy_offset", p.buoyancy_offset));
         let servos = (
@@ -442,3 +459,6 @@ impl Morphology for Sealion {
         Ok(RobotBody::new(b.links, b.joints))
     }
 }
+
+#[cfg(test)]
+mod tests;
