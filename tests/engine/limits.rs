@@ -214,7 +214,7 @@ fn many_small_robots_are_bounded_by_their_links_not_by_their_count() {
 }
 
 #[test]
-#[ignore = "a timed check (speed goals are not CI's pass/fail): run by hand and report in the issue note"]
+#[ignore = "a timed check (not CI's pass/fail): scripts/long_checks.sh runs it and writes docs/long_checks.md"]
 fn ctrl_c_stops_a_run_at_the_link_limit_within_a_second() {
     // A robot at MAX_LINKS, its added mass implicit: a step takes about 0.2 s here. Once the run
     // is under way (its CSV exists), SIGINT must end it, summary printed, exit 130, within a

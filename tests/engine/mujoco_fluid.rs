@@ -69,6 +69,7 @@ fn mujoco_crosscheck() {
         let added = model.added_mass_terms(1000.0, &v);
         let ours = [w.force.x, w.force.y, w.force.z, w.torque.x, w.torque.y, w.torque.z];
         let added = [added.force.x, added.force.y, added.force.z, added.torque.x, added.torque.y, added.torque.z];
+        assert_eq!(row.len(), 6, "MuJoCo's six components of case {c:?}");
         let scale = row.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(1e-12);
         for (k, (a, b)) in ours.iter().zip(row).enumerate() {
             let tolerance = 1e-6 * scale + 1e-3 * added[k].abs();

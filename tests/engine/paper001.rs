@@ -25,6 +25,7 @@ fn run(text: &str) -> Run {
     for n in 1..=(loaded.duration / dt).round() as u64 {
         engine.step().expect("no divergence");
         let report = engine.robot_reports().remove(0);
+        assert_eq!(report.joints.len(), 4, "the fish's four actuated joints");
         for (p, j) in peak.iter_mut().zip(&report.joints) {
             *p = p.max(j.state.torque.abs());
         }

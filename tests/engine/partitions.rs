@@ -44,10 +44,10 @@ fn the_papers_robots_give_the_same_bits_on_one_two_and_three_threads() {
         // Seven robots dealt round robin: every thread has a world of its own.
         assert_eq!(engine.partitions(), threads, "{threads} threads");
         let got = fingerprint(&engine);
+        assert_eq!(reference.len(), got.len(), "{threads} threads: the same links and robots");
         for (a, b) in reference.iter().zip(&got) {
             assert_eq!(a, b, "{threads} threads against one");
         }
-        assert_eq!(reference.len(), got.len());
     }
 }
 

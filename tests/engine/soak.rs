@@ -1,4 +1,4 @@
-//! Issue 14, the soak: a million steps, run by hand (each takes minutes), reported in the note:
+//! The soak: a million steps each, run by hand (scripts/long_checks.sh writes docs/long_checks.md):
 //! `cargo test --test engine soak -- --ignored --nocapture`.
 
 use crate::support::{engine, steps};
@@ -22,7 +22,7 @@ fn energy(e: &Engine) -> f64 {
 }
 
 #[test]
-#[ignore = "a million steps: run by hand and report in the issue note"]
+#[ignore = "a million steps: scripts/long_checks.sh runs it and writes docs/long_checks.md"]
 fn soak_a_passive_body_keeps_its_energy_for_a_million_steps() {
     // From the end of the push (0.2 s), 1e6 steps of 1 ms; the energy is measured above its
     // least, the body upright at rest, -rho V g |b| = -2.465522 * 0.005 = -0.01232761 J. Measured:
@@ -60,7 +60,7 @@ fn resident_kb() -> u64 {
 }
 
 #[test]
-#[ignore = "a million steps: run by hand and report in the issue note"]
+#[ignore = "a million steps: scripts/long_checks.sh runs it and writes docs/long_checks.md"]
 fn soak_a_swimmer_for_a_million_steps_in_flat_memory() {
     // The demo swimmer, 1e6 steps of 1 ms (1000 s, 2000 gait cycles): its memory after the first
     // 1e4 steps and at the end. Each cycle keeps one record (a hundred bytes): 0.2 MB in all.

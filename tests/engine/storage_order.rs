@@ -56,6 +56,7 @@ fn joints_stored_in_another_order_give_the_same_bits() {
     }
     let (a, b) = (fingerprint(&plain), fingerprint(&marked));
     assert!(a.len() > 8, "every link and joint is compared: {a:?}");
+    assert_eq!(a.len(), b.len(), "the same links and joints both ways");
     for (x, y) in a.iter().zip(&b) {
         assert_eq!(x, y, "the same bits whatever order the ECS stores the joints in");
     }

@@ -71,6 +71,7 @@ fn the_same_scene_twice_gives_bit_identical_csv() {
     let first = csv_run(&a);
     let second = csv_run(&b);
     assert_eq!(first.len(), 3, "a robot file, a joints file and a cycles file");
+    assert_eq!(second.len(), first.len(), "both runs wrote the same files");
     assert!(first[0].1.len() > 100_000, "two seconds of rows were written");
     for ((name_a, bytes_a), (name_b, bytes_b)) in first.iter().zip(&second) {
         assert_eq!(name_a, name_b);
