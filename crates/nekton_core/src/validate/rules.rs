@@ -341,7 +341,8 @@ pub fn axis(v: DVec3) -> Result<DVec3, Problem> {
 }
 
 /// Servo gains: stiffness, damping and integral gain >= 0, a positive torque limit, each at most
-/// [`MAX_GAIN`]; a no-load speed (if any) above 0 and at most [`MAX_JOINT_SPEED`]; a rotor
+/// [`MAX_GAIN`]; a no-load speed (if any) at most [`MAX_JOINT_SPEED`] and at least
+/// `max_torque / MAX_GAIN` (its line's slope a damping within the damping's bound); a rotor
 /// inertia from 0 to [`MAX_INERTIA`]; a deadband from 0 to [`MAX_DEADBAND`]. The error names the
 /// field.
 ///
@@ -355,6 +356,16 @@ pub fn servo(gains: &PdGains) -> Result<(), (&'static str, Problem)> {
     bounded_non_negative(gains.integral, MAX_GAIN, "N m/(rad s)").map_err(|p| ("integral", p))?;
     if let Some(speed) = gains.no_load_speed {
         bounded_positive(speed, MAX_JOINT_SPEED, "rad/s").map_err(|p| ("no_load_speed", p))?;
+        // The torque-speed line's slope `max_torque / no_load_speed` becomes the joint's implicit
+        // damping when the motor is at its line (docs/physics.md 7.10): it is held to the
+        // damping's own bound, so the no-load speed is at least `max_torque / MAX_GAIN`.
+        let slowest = gains.max_torque / MAX_GAIN;
+        if speed < slowest {
+            return Err((
+                "no_load_speed",
+                Problem::OutOfRange { value: speed, min: slowest, max: MAX_JOINT_SPEED, unit: "rad/s" },
+            ));
+        }
     }
     bounded_non_negative(gains.rotor_inertia, MAX_INERTIA, "kg m^2").map_err(|p| ("rotor_inertia", p))?;
     bounded_non_negative(gains.deadband, MAX_DEADBAND, "rad").map_err(|p| ("deadband", p))?;
@@ -465,6 +476,19 @@ fn sizes(shape: &Shape) -> Result<(), (&'static str, Problem)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_no_load_speed_whose_line_is_steeper_than_any_damping_is_refused() {
+        // 0.353 N m over 1e-300 rad/s would be a damping of 3.5e299 N m s/rad (the fuzzer's
+        // rower diverged on it at its first step); 0.353 / 1e6 = 3.53e-7 rad/s is the slowest.
+        let mut gains = PdGains::pd(0.5, 0.02, 0.353);
+        gains.no_load_speed = Some(1e-300);
+        let (field, problem) = servo(&gains).expect_err("refused");
+        assert_eq!(field, "no_load_speed");
+        assert!(matches!(problem, Problem::OutOfRange { min, .. } if (min - 3.53e-7).abs() < 1e-15), "{problem:?}");
+        gains.no_load_speed = Some(3.6e-7);
+        assert!(servo(&gains).is_ok());
+    }
 
     #[test]
     fn names_are_safe_as_file_names_entity_paths_and_columns() {
