@@ -11,6 +11,7 @@ mod bad_input;
 mod bounds;
 mod calibrate_budget;
 mod calibration;
+mod cli_guards;
 
 mod closed_form;
 mod computed_torque;
@@ -39,6 +40,7 @@ mod plugins;
 mod readme;
 mod recording;
 mod refused_outputs;
+mod run_guards;
 mod run_library;
 mod scenery;
 mod servo_limits;

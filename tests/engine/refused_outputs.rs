@@ -16,7 +16,7 @@ fn temp(name: &str) -> PathBuf {
 }
 
 /// Every file and folder under `dir`, relative to it, sorted.
-fn contents(dir: &Path) -> Vec<PathBuf> {
+pub(crate) fn contents(dir: &Path) -> Vec<PathBuf> {
     fn walk(dir: &Path, base: &Path, found: &mut Vec<PathBuf>) {
         for entry in std::fs::read_dir(dir).expect("a listing") {
             let path = entry.expect("an entry").path();

@@ -11,7 +11,7 @@
 //!   evaluation, the fit the [`Least`] of all of them (never worse than the start), and the
 //!   budget of evaluations is never exceeded (CMA-ES's last generation is cut to fit).
 //! - [`dtw`]: dynamic time warping between two multi-column series with a Sakoe-Chiba window, the
-//!   error paper 004 fitted its model with.
+//!   error paper 004 fitted its model with; it fills only the window's band, [`dtw_cells`] cells.
 //! - [`rmse`]: the root-mean-square difference of two series sampled at the same instants.
 //! - [`pareto_front`]: NSGA-II for two or more objectives, with `gamultiobj`'s Pareto fraction and
 //!   paper 004's settings as the defaults, its first population holding the start if given, its
@@ -29,7 +29,7 @@ mod nsga2;
 mod rmse;
 
 pub use bounds::Bounds;
-pub use dtw::dtw;
+pub use dtw::{MAX_DTW_CELLS, dtw, dtw_cells};
 pub use error::CalibrateError;
 pub use least::Least;
 pub use minimise::{Fit, Method, Settings, minimise};

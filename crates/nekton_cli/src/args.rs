@@ -144,12 +144,14 @@ pub struct CalibrateArgs {
     /// What to align before comparing.
     #[arg(long, value_enum, default_value_t)]
     pub align: AlignArg,
-    /// With --align time or both, the largest start offset tried either way, s.
-    #[arg(long, value_name = "S", default_value_t = 0.5)]
-    pub max_offset: f64,
-    /// With --objective dtw, the Sakoe-Chiba band as a fraction of the target's rows, in (0, 1].
-    #[arg(long, value_name = "F", default_value_t = 0.1)]
-    pub window: f64,
+    /// With --align time or both (only), the largest start offset tried either way, 0 to 10000 s
+    /// (default 0.5).
+    #[arg(long, value_name = "S")]
+    pub max_offset: Option<f64>,
+    /// With --objective dtw (only), the Sakoe-Chiba band as a fraction of the target's rows, in
+    /// (0, 1] (default 0.1).
+    #[arg(long, value_name = "F")]
+    pub window: Option<f64>,
     /// The minimiser.
     #[arg(long, value_enum, default_value_t)]
     pub optimiser: OptimiserArg,
@@ -219,6 +221,18 @@ impl CalibrateArgs {
     #[must_use]
     pub fn out(&self) -> &std::path::Path {
         self.out.as_deref().unwrap_or(std::path::Path::new(""))
+    }
+
+    /// `--max-offset`, or its default, 0.5 s.
+    #[must_use]
+    pub fn max_offset(&self) -> f64 {
+        self.max_offset.unwrap_or(0.5)
+    }
+
+    /// `--window`, or its default, 0.1 of the rows.
+    #[must_use]
+    pub fn window(&self) -> f64 {
+        self.window.unwrap_or(0.1)
     }
 
     /// The seed this run's minimiser draws from: `--seed`, plus `I - 1` for restart `--shard I/N`.
@@ -436,8 +450,8 @@ pub struct RunArgs {
     /// with contacts on the pool is one world. The numbers are the same for every value.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
-    /// Refuse the scene (exit 2, nothing run) if it has warnings: values that have no effect
-    /// where they are. For scripted use.
+    /// Refuse the run (exit 2, nothing run) if it has warnings: values of the scene or flags that
+    /// have no effect where they are (--record-hz on a run that records nothing). For scripted use.
     #[arg(long)]
     pub deny_warnings: bool,
     /// Set a scene value before reading it, e.g. `--set robots[fish].gait.frequency=1.5`,

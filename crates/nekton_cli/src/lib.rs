@@ -77,12 +77,12 @@ fn write_line(args: std::fmt::Arguments<'_>) {
     }
 }
 
-/// Prints the warnings on stderr, each as `warning: file:line:col: field: message`; with `deny`,
-/// any of them refuses the scene.
+/// Prints the warnings on stderr, each as `warning: file:line:col: field: message` (a flag's as
+/// `warning: --flag VALUE: message`); with `deny`, any of them refuses the command.
 ///
 /// # Errors
 /// With `deny`, how many warnings there were.
-fn warn(warnings: &[nekton_scene::SceneWarning], deny: bool) -> anyhow::Result<()> {
+fn warn(warnings: &[impl std::fmt::Display], deny: bool) -> anyhow::Result<()> {
     for warning in warnings {
         eprintln!("warning: {warning}");
     }

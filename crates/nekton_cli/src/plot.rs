@@ -45,7 +45,7 @@ fn all_series(args: &PlotArgs) -> Result<Series> {
     for dir in &args.dirs {
         let csv_path = dir.join("results.csv");
         let csv = std::fs::read_to_string(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
-        let series = series(&csv, args).map_err(|e| anyhow!("{}: {e}", csv_path.display()))?;
+        let series = series(&csv_path, &csv, args)?;
         let name = dir.file_name().map_or_else(|| dir.display().to_string(), |f| f.to_string_lossy().into_owned());
         found.push((name, series));
     }
@@ -60,16 +60,19 @@ fn all_series(args: &PlotArgs) -> Result<Series> {
     Ok(out)
 }
 
-/// Reads one sweep's rows into series.
-fn series(csv: &str, args: &PlotArgs) -> Result<Series> {
+/// Reads one sweep's rows (`csv`, the text of `path`) into series. Every cell drawn, the `--x`
+/// and `--y` of a finished point, must be a finite number (an empty one is a metric the point
+/// has not got): an infinite one would make an infinite axis, which plotters cannot draw.
+fn series(path: &Path, csv: &str, args: &PlotArgs) -> Result<Series> {
+    let file = path.display();
     let mut lines = csv.lines();
-    let header = cells(lines.next().ok_or_else(|| anyhow!("results.csv is empty"))?);
+    let header = cells(lines.next().ok_or_else(|| anyhow!("{file}: results.csv is empty"))?);
     let column = |name: &str| {
         header.iter().position(|h| h == name).ok_or_else(|| {
             let swept: Vec<&str> = header.iter().skip(1).take_while(|h| *h != "robot").map(String::as_str).collect();
             let metrics: Vec<&str> = METRICS.iter().map(|m| m.0).collect();
             anyhow!(
-                "results.csv has no column `{name}`: the swept paths are {} and the metrics {}",
+                "{file}: results.csv has no column `{name}`: the swept paths are {} and the metrics {}",
                 swept.join(", "),
                 metrics.join(", ")
             )
@@ -77,7 +80,7 @@ fn series(csv: &str, args: &PlotArgs) -> Result<Series> {
     };
     let (x, y, robot, status) = (column(&args.x)?, column(&args.y)?, column("robot")?, column("status")?);
     if !METRICS.iter().any(|m| m.0 == args.y) {
-        bail!("--y {} is not a metric: expected one of {}", args.y, METRICS.map(|m| m.0).join(", "));
+        bail!("{file}: --y {} is not a metric: expected one of {}", args.y, METRICS.map(|m| m.0).join(", "));
     }
     let by = args.by.as_deref().map(column).transpose()?;
     let mut out = Series::new();
@@ -86,12 +89,15 @@ fn series(csv: &str, args: &PlotArgs) -> Result<Series> {
         if row.get(status).map(String::as_str) != Some("ok") {
             continue;
         }
-        let number = |i: usize, what: &str| -> Result<Option<f64>> {
+        let number = |i: usize, name: &str| -> Result<Option<f64>> {
             let text = row.get(i).map_or("", String::as_str);
             if text.is_empty() {
                 return Ok(None);
             }
-            text.parse().map(Some).map_err(|_| anyhow!("row {}: {what} `{text}` is not a number", n + 2))
+            match text.parse::<f64>() {
+                Ok(value) if value.is_finite() => Ok(Some(value)),
+                _ => bail!("{file}:{}: {name}: expected a finite number, got `{text}`", n + 2),
+            }
         };
         let (Some(xv), Some(yv)) = (number(x, &args.x)?, number(y, &args.y)?) else { continue };
         let mut name = row[robot].clone();
@@ -104,7 +110,7 @@ fn series(csv: &str, args: &PlotArgs) -> Result<Series> {
         points.sort_by(|a, b| a.0.total_cmp(&b.0));
     }
     if out.is_empty() {
-        bail!("no finished point has both `{}` and `{}` to plot", args.x, args.y);
+        bail!("{file}: no finished point has both `{}` and `{}` to plot", args.x, args.y);
     }
     Ok(out)
 }

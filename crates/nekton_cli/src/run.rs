@@ -4,10 +4,11 @@ use crate::args::RunArgs;
 use crate::{DEMO_SCENE, DEMO_SCENE_NAME, EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_RUN_FAILED, report};
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
-use nekton_core::RobotSummary;
-use nekton_run::{CsvRecorder, Outputs, Recorder, RunControl, RunOutcome, record_every, run_scene};
+use nekton_core::{Engine, RobotSummary};
+use nekton_run::{CsvRecorder, OutputError, Outputs, Recorder, RunControl, RunOutcome, record_every, run_scene};
 use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene_with};
 use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -136,19 +137,25 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
             .map_err(|problem| bad(anyhow::anyhow!("recording {duration} s: {problem}")))?;
     }
     let mut engine = scene.build_engine().map_err(|e| bad(e.into()))?;
-    let mut warnings = scene.warnings.clone();
-    if args.csv.is_none() && args.sink().is_none() {
-        warnings.extend(scene.unused_recording_rate());
+    let sink = args.sink();
+    let mut warnings: Vec<String> = scene.warnings.iter().map(ToString::to_string).collect();
+    if args.csv.is_none() && sink.is_none() {
+        warnings.extend(scene.unused_recording_rate().map(|w| w.to_string()));
+        if let Some(hz) = args.record_hz {
+            warnings.push(format!("--record-hz {hz}: {}", nekton_scene::NOTHING_RECORDED));
+        }
     }
     crate::warn(&warnings, args.deny_warnings).map_err(bad)?;
+    check_outputs_are_not_inputs(args, &engine).map_err(|e| bad(e.into()))?;
     // Every output is made before any is written; until `keep`, a refusal removes what was made.
-    let sink = args.sink();
+    // The viewer is opened before the CSV files are started, so that a viewer that cannot be
+    // opened leaves every existing file as it was.
     let mut outputs = Outputs::new();
     if let Some(sink) = &sink {
         sink.reserve(&mut outputs).map_err(|e| bad(e.into()))?;
     }
-    let mut csv = match &args.csv {
-        Some(dir) => Some(CsvRecorder::create_in(&mut outputs, dir, &engine, args.forces).map_err(|e| bad(e.into()))?),
+    let csv = match &args.csv {
+        Some(dir) => Some(CsvRecorder::reserve(&mut outputs, dir, &engine, args.forces).map_err(|e| bad(e.into()))?),
         None => None,
     };
     let mut rerun = match sink {
@@ -166,6 +173,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         }
         None => None,
     };
+    let mut csv = csv.map(|reserved| reserved.open(&engine)).transpose().map_err(|e| bad(e.into()))?;
     outputs.keep();
     let steps = (duration / dt).round() as u64;
     let bar = (!args.quiet && std::io::stderr().is_terminal() && steps > 2000).then(|| {
@@ -202,6 +210,18 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         rerun.close().map_err(failed)?;
     }
     Ok((outcome, engine.time()))
+}
+
+/// Refuses a run whose recording (`--rrd`) or CSV files (`--csv`, the cycles tables included) would
+/// replace the scene it reads.
+fn check_outputs_are_not_inputs(args: &RunArgs, engine: &Engine) -> Result<(), OutputError> {
+    let inputs: Vec<&Path> = args.scene.iter().map(PathBuf::as_path).collect();
+    let mut written: Vec<PathBuf> = args.rrd.iter().cloned().collect();
+    if let Some(dir) = &args.csv {
+        let robots = engine.robot_reports();
+        written.extend(CsvRecorder::files(dir, robots.iter().map(|r| r.name.as_str()), args.forces));
+    }
+    written.iter().try_for_each(|output| Outputs::check_not_input(output, &inputs))
 }
 
 /// `nekton run`: exit 0 when done, 1 when the run diverged, 2 on bad input, 130 when interrupted.

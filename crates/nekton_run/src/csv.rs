@@ -63,41 +63,31 @@ pub struct CsvRecorder {
     forces: Vec<ForcesFile>,
 }
 
-impl CsvRecorder {
-    /// Creates `<dir>/<robot>.csv` and `<dir>/<robot>_joints.csv` for every robot, with headers,
-    /// and with `forces`, `<dir>/<robot>_forces.csv`; checks that `<dir>/<robot>_cycles.csv`, written
-    /// at the end, can be. When one of them cannot be made, none is left (nor the folder, if it was
-    /// made).
-    ///
-    /// # Errors
-    /// The folder or a file cannot be created.
-    pub fn create(dir: &Path, engine: &Engine, forces: bool) -> Result<Self, RecordError> {
-        let mut outputs = Outputs::new();
-        let recorder = Self::create_in(&mut outputs, dir, engine, forces)?;
-        outputs.keep();
-        Ok(recorder)
-    }
+/// A CSV recording's folder and files, made (a file that exists is only checked) but not yet
+/// written: [`CsvRecorder::reserve`] returns it, [`ReservedCsv::open`] starts the recording. A
+/// command reserves every output first and opens them once all are known to open, so that a
+/// refused command changes no existing file.
+#[derive(Debug)]
+#[must_use = "the recording starts when it is opened"]
+pub struct ReservedCsv {
+    dir: PathBuf,
+    forces: bool,
+}
 
-    /// As [`CsvRecorder::create`], the folder and files made through `outputs`, a command's plan of
-    /// all its outputs: what they made is removed if the command is refused before it keeps them.
+impl ReservedCsv {
+    /// Starts the recording: creates `<dir>/<robot>.csv` and `<dir>/<robot>_joints.csv` (and the
+    /// forces files) for every robot of `engine`, replacing any there, and writes their headers.
     ///
     /// # Errors
-    /// The folder or a file cannot be created.
-    pub fn create_in(outputs: &mut Outputs, dir: &Path, engine: &Engine, forces: bool) -> Result<Self, RecordError> {
-        let reports = engine.robot_reports();
-        outputs.folder(dir)?;
-        for report in &reports {
-            for path in started_files(dir, &report.name, forces) {
-                outputs.file(&path)?;
-            }
-            Outputs::check_file(&cycles_file(dir, &report.name))?;
-        }
+    /// A file cannot be created or written.
+    pub fn open(self, engine: &Engine) -> Result<CsvRecorder, RecordError> {
+        let Self { dir, forces } = self;
         let mut robots = Vec::new();
         let mut joints = Vec::new();
-        for report in &reports {
-            let mut robot = CsvFile::create(robot_file(dir, &report.name))?;
+        for report in &engine.robot_reports() {
+            let mut robot = CsvFile::create(robot_file(&dir, &report.name))?;
             robot.write(|w| writeln!(w, "{ROBOT_COLUMNS}"))?;
-            let mut joint = CsvFile::create(joints_file(dir, &report.name))?;
+            let mut joint = CsvFile::create(joints_file(&dir, &report.name))?;
             let mut header = String::from("step,time");
             for j in &report.joints {
                 header.push_str(&format!(",{0}_angle,{0}_target,{0}_torque,{0}_power", j.name));
@@ -110,12 +100,51 @@ impl CsvRecorder {
             engine
                 .robot_entities()
                 .into_iter()
-                .map(|robot| forces_file(dir, engine, robot))
+                .map(|robot| forces_file(&dir, engine, robot))
                 .collect::<Result<_, _>>()?
         } else {
             Vec::new()
         };
-        Ok(Self { dir: dir.to_owned(), robots, joints, forces })
+        Ok(CsvRecorder { dir, robots, joints, forces })
+    }
+}
+
+impl CsvRecorder {
+    /// Creates `<dir>/<robot>.csv` and `<dir>/<robot>_joints.csv` for every robot, with headers,
+    /// and with `forces`, `<dir>/<robot>_forces.csv`; checks that `<dir>/<robot>_cycles.csv`, written
+    /// at the end, can be. When one of them cannot be made, none is left (nor the folder, if it was
+    /// made).
+    ///
+    /// # Errors
+    /// The folder or a file cannot be created.
+    pub fn create(dir: &Path, engine: &Engine, forces: bool) -> Result<Self, RecordError> {
+        let mut outputs = Outputs::new();
+        let recorder = Self::reserve(&mut outputs, dir, engine, forces)?.open(engine)?;
+        outputs.keep();
+        Ok(recorder)
+    }
+
+    /// Makes the folder and the files of [`CsvRecorder::create`] through `outputs`, a command's
+    /// plan of all its outputs, writing nothing: a missing file is created empty (and removed if
+    /// the command is refused before it keeps `outputs`), an existing one is only checked, and
+    /// the cycles files are checked. [`ReservedCsv::open`] then starts the recording.
+    ///
+    /// # Errors
+    /// The folder or a file cannot be made.
+    pub fn reserve(
+        outputs: &mut Outputs,
+        dir: &Path,
+        engine: &Engine,
+        forces: bool,
+    ) -> Result<ReservedCsv, RecordError> {
+        outputs.folder(dir)?;
+        for report in &engine.robot_reports() {
+            for path in started_files(dir, &report.name, forces) {
+                outputs.file(&path)?;
+            }
+            Outputs::check_file(&cycles_file(dir, &report.name))?;
+        }
+        Ok(ReservedCsv { dir: dir.to_owned(), forces })
     }
 
     /// Every file a recorder writes in `dir` for robots of these names, with `forces` their forces

@@ -20,7 +20,7 @@ mod recorder;
 mod run;
 mod sweep;
 
-pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS};
+pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS, ReservedCsv};
 pub use memory::{MemoryRecorder, Sample};
 pub use outputs::{OutputError, Outputs};
 pub use recorder::{RecordError, Recorder, RunEvent};

@@ -6,6 +6,9 @@
 //! [`Outputs::check_folder`] and [`Outputs::check_file`] make nothing: they check an output that is
 //! written later (at the end of a long run), or before a long computation whose results are
 //! written at its end.
+//!
+//! [`Outputs::check_not_input`] checks that an output is none of the files the command reads, so
+//! that writing it cannot destroy an input.
 
 use std::fs::OpenOptions;
 use std::io::ErrorKind;
@@ -29,6 +32,14 @@ pub enum OutputError {
     NotAFile {
         /// The file asked for.
         path: PathBuf,
+    },
+    /// An output is one of the command's inputs: writing it would replace what is read.
+    #[error("cannot write {}: it is the input {}; give another path", .output.display(), .input.display())]
+    IsAnInput {
+        /// The output, as given.
+        output: PathBuf,
+        /// The input it is, as given.
+        input: PathBuf,
     },
     /// The system refused (no permission, a read-only disk...).
     #[error("{what} {}: {source}", .path.display())]
@@ -126,6 +137,24 @@ impl Outputs {
         }
     }
 
+    /// Checks, making nothing, that `output` is none of `inputs`: the same file under another name
+    /// (a relative path, `..`, a symbolic link, and on unix a hard link) counts as the same. A
+    /// missing output or input is none of the others. Call it for every file a command writes,
+    /// with every file it reads, before any is made: [`Outputs::file`] leaves an existing file as
+    /// it is, but its writer replaces it.
+    ///
+    /// # Errors
+    /// [`OutputError::IsAnInput`], naming the output and the input it is.
+    pub fn check_not_input(output: &Path, inputs: &[impl AsRef<Path>]) -> Result<(), OutputError> {
+        for input in inputs {
+            let input: &Path = input.as_ref();
+            if same_file(output, input) {
+                return Err(OutputError::IsAnInput { output: output.to_path_buf(), input: input.to_path_buf() });
+            }
+        }
+        Ok(())
+    }
+
     /// Makes `dir` and every missing ancestor of it, remembering each.
     ///
     /// # Errors
@@ -177,6 +206,23 @@ impl Outputs {
     }
 }
 
+/// Whether `a` and `b` are one file: on unix the same device and inode, elsewhere the same
+/// canonical path; `false` when either is missing.
+#[cfg(unix)]
+fn same_file(a: &Path, b: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (std::fs::metadata(a), std::fs::metadata(b)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+/// Whether `a` and `b` are one file: the same canonical path; `false` when either is missing.
+#[cfg(not(unix))]
+fn same_file(a: &Path, b: &Path) -> bool {
+    matches!((std::fs::canonicalize(a), std::fs::canonicalize(b)), (Ok(a), Ok(b)) if a == b)
+}
+
 impl Drop for Outputs {
     /// Removes what was made, the last first (a folder only when empty).
     fn drop(&mut self) {
@@ -223,6 +269,35 @@ mod tests {
         outputs.file(&dir.join("a/new.csv")).expect("made");
         outputs.keep();
         assert!(dir.join("a/new.csv").is_file(), "kept");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn an_output_that_is_an_input_is_named_under_any_of_its_names() {
+        let dir = temp("inputs");
+        let scene = dir.join("scene.ron");
+        std::fs::write(&scene, "(version: 1)").expect("written");
+        let other = dir.join("other.ron");
+        std::fs::write(&other, "(version: 1)").expect("written");
+        let inputs = [other.clone(), scene.clone()];
+        let again = dir.join(".").join("scene.ron");
+        let e = Outputs::check_not_input(&again, &inputs).expect_err("the same file");
+        assert!(matches!(&e, OutputError::IsAnInput { output, input } if *output == again && *input == scene), "{e}");
+        assert_eq!(
+            e.to_string(),
+            format!("cannot write {}: it is the input {}; give another path", again.display(), scene.display())
+        );
+        #[cfg(unix)]
+        {
+            let linked = dir.join("linked.ron");
+            std::fs::hard_link(&scene, &linked).expect("linked");
+            assert!(Outputs::check_not_input(&linked, &inputs).is_err(), "a hard link is the same file");
+        }
+        Outputs::check_not_input(&dir.join("new.rrd"), &inputs).expect("a missing output is no input");
+        std::fs::write(dir.join("copy.ron"), "(version: 1)").expect("written");
+        Outputs::check_not_input(&dir.join("copy.ron"), &inputs).expect("the same text is another file");
+        Outputs::check_not_input(&scene, &[] as &[&Path]).expect("no inputs");
+        assert_eq!(std::fs::read_to_string(&scene).expect("read"), "(version: 1)", "nothing changed");
         let _ = std::fs::remove_dir_all(&dir);
     }
 

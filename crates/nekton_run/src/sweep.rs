@@ -182,7 +182,8 @@ impl FromStr for SweepAxis {
 /// values side by side. Each point is its assignments, in the axes' order.
 ///
 /// # Errors
-/// Zipped axes of different lengths, or more than [`MAX_SWEEP_POINTS`] points.
+/// Zipped axes of different lengths, or more than [`MAX_SWEEP_POINTS`] points (zipped or not: a
+/// list of values, unlike a range, has no bound of its own).
 pub fn points(axes: &[SweepAxis], zip: bool) -> Result<Vec<Vec<Assignment>>, SweepError> {
     let set = |axis: &SweepAxis, k: usize| Assignment { path: axis.path.clone(), value: axis.values[k].clone() };
     if zip {
@@ -191,6 +192,9 @@ pub fn points(axes: &[SweepAxis], zip: bool) -> Result<Vec<Vec<Assignment>>, Swe
             return Err(SweepError::ZipLengths { counts });
         }
         let n = counts.first().copied().unwrap_or(0);
+        if n > MAX_SWEEP_POINTS {
+            return Err(SweepError::TooManyPoints { points: n, max: MAX_SWEEP_POINTS });
+        }
         return Ok((0..n).map(|k| axes.iter().map(|a| set(a, k)).collect()).collect());
     }
     let total = axes.iter().try_fold(1usize, |n, a| n.checked_mul(a.values.len())).unwrap_or(usize::MAX);
@@ -342,6 +346,18 @@ mod tests {
         let c: SweepAxis = "c=3,4".parse().expect("axis");
         let zipped: Vec<String> = points(&[a, c], true).expect("zip").iter().map(|p| describe(p)).collect();
         assert_eq!(zipped, ["a=1 c=3", "a=2 c=4"]);
+    }
+
+    #[test]
+    fn a_zip_is_held_to_the_grids_bound() {
+        // A list has no bound of its own: a zip of one list of 100 001 values is refused by
+        // the count of its points, as a grid is.
+        let values = std::iter::repeat_n("1", MAX_SWEEP_POINTS + 1).collect::<Vec<_>>().join(",");
+        let axis: SweepAxis = format!("a={values}").parse().expect("a list");
+        let refused = points(&[axis.clone(), axis.clone()], true).expect_err("too many points");
+        assert_eq!(refused.to_string(), "the sweep has 100001 points, more than 100000: split it");
+        let under = SweepAxis { values: axis.values[..MAX_SWEEP_POINTS].to_vec(), ..axis };
+        assert_eq!(points(&[under], true).expect("at the bound").len(), MAX_SWEEP_POINTS);
     }
 
     #[test]

@@ -35,7 +35,9 @@ pub use gait::{BUILTIN_GAITS, CpgChange, GaitContext, GaitFactory, GaitSpec, Tra
 pub use located::SceneSource;
 pub use morphology::{EntrySource, Morphology, RobotBody};
 pub use registry::{Plugin, Registry, RegistryError};
-pub use schema::{LoadedScene, SCHEMA_VERSION, load_scene, load_scene_str, load_scene_with, load_source_with};
+pub use schema::{
+    LoadedScene, NOTHING_RECORDED, SCHEMA_VERSION, load_scene, load_scene_str, load_scene_with, load_source_with,
+};
 pub use specs::{
     AddedMassBasis, AddedMassSpec, DragSpec, FinSpec, LawSpec, LoadEntry, MountSpec, PlanformSpec, PoseSpec, ServoSpec,
     ShapeSpec, StripSpec, WaveSpec, build_fin, drag_laws,

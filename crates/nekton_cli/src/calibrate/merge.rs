@@ -68,6 +68,20 @@ fn read(dir: &Path) -> Result<Restart> {
 /// Reads and checks the restarts, copies the best, writes the list; returns what to tell the user.
 fn merge(args: &MergeArgs) -> Result<String> {
     let restarts = args.dirs.iter().map(|d| read(d)).collect::<Result<Vec<Restart>>>()?;
+    // Each folder once, under whatever name it is given (`r1`, `./r1`, a link to it).
+    let resolved = restarts
+        .iter()
+        .map(|r| r.dir.canonicalize().with_context(|| format!("cannot resolve {}", r.dir.display())))
+        .collect::<Result<Vec<PathBuf>>>()?;
+    for (k, path) in resolved.iter().enumerate() {
+        if let Some(before) = resolved[..k].iter().position(|p| p == path) {
+            bail!(
+                "{} and {} are the same restart folder: give each restart once",
+                restarts[before].dir.display(),
+                restarts[k].dir.display()
+            );
+        }
+    }
     let first = restarts.first().ok_or_else(|| anyhow!("no restart folders given"))?;
     for r in &restarts[1..] {
         if r.key != first.key || r.header != first.header {
@@ -85,6 +99,22 @@ fn merge(args: &MergeArgs) -> Result<String> {
     let out = &args.out;
     if out.join(RESTARTS).exists() {
         bail!("{} already holds merged restarts ({RESTARTS}): give another --out", out.display());
+    }
+    // The copies would replace a calibration's own files: one of the restarts', or another's.
+    if let Ok(resolved_out) = out.canonicalize()
+        && let Some(k) = resolved.iter().position(|p| *p == resolved_out)
+    {
+        bail!(
+            "--out {} is the restart folder {}: the merge would replace its files; give another --out",
+            out.display(),
+            restarts[k].dir.display()
+        );
+    }
+    if let Some(name) = [JOURNAL, RESULT].into_iter().find(|name| out.join(name).exists()) {
+        bail!(
+            "--out {} holds a calibration ({name}): the merge would replace its files; give another --out",
+            out.display()
+        );
     }
     // The folder, the list and every copy are made before any is written: a merge refused for
     // one of them leaves nothing behind.

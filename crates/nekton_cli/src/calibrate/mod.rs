@@ -107,20 +107,49 @@ fn terms(given: &[String], target: &Target) -> Result<Vec<(Term, f64)>> {
     })
 }
 
+/// `--window` and `--max-offset`, for every objective (their values enter the journal's key and
+/// a Slurm job's command): each within its range, and given only where it has an effect, the band
+/// of `--objective dtw` and the offset of `--align time` or `both`. Given elsewhere, each is
+/// refused rather than warned of, as `--align` is with a table of cycles: a flag that changes
+/// nothing is a mistake in the command (another objective or alignment meant), and calibrate has
+/// no --deny-warnings to make a warning count.
+fn window_and_offset(args: &CalibrateArgs) -> Result<()> {
+    let objective = match args.objective {
+        ObjectiveArg::Rmse => "rmse",
+        ObjectiveArg::Dtw => "dtw",
+        ObjectiveArg::Cycles => "cycles",
+    };
+    if let Some(window) = args.window {
+        if !(window > 0.0 && window <= 1.0) {
+            bail!("--window {window}: expected a fraction of the rows in (0, 1]");
+        }
+        if args.objective != ObjectiveArg::Dtw {
+            bail!("--window {window} has no effect with --objective {objective}: it is the band of --objective dtw");
+        }
+    }
+    if let Some(offset) = args.max_offset {
+        if !(offset.is_finite() && (0.0..=MAX_OFFSET).contains(&offset)) {
+            bail!("--max-offset {offset}: expected a time from 0 to {MAX_OFFSET} s");
+        }
+        if !matches!(args.align, AlignArg::Time | AlignArg::Both) {
+            bail!(
+                "--max-offset {offset} has no effect without --align time or both (it bounds the start offset they \
+                 fit)"
+            );
+        }
+    }
+    Ok(())
+}
+
 /// The objective the arguments ask for, checked against the target.
 fn objective(args: &CalibrateArgs, target: &Target) -> Result<Objective> {
-    if !(args.window > 0.0 && args.window <= 1.0) {
-        bail!("--window {}: expected a fraction of the rows in (0, 1]", args.window);
-    }
-    if !(args.max_offset.is_finite() && (0.0..=MAX_OFFSET).contains(&args.max_offset)) {
-        bail!("--max-offset {}: expected a time from 0 to {MAX_OFFSET} s", args.max_offset);
-    }
+    window_and_offset(args)?;
     let measure = match args.objective {
         ObjectiveArg::Rmse | ObjectiveArg::Cycles => Measure::Rmse,
-        ObjectiveArg::Dtw => Measure::Dtw { window: args.window },
+        ObjectiveArg::Dtw => Measure::Dtw { window: args.window() },
     };
     let alignment = Alignment {
-        time: matches!(args.align, AlignArg::Time | AlignArg::Both).then_some(args.max_offset),
+        time: matches!(args.align, AlignArg::Time | AlignArg::Both).then_some(args.max_offset()),
         frame: matches!(args.align, AlignArg::Frame | AlignArg::Both),
     };
     let objective = Objective { measure, terms: terms(&args.weights, target)?, alignment };
@@ -133,6 +162,7 @@ fn cycle_terms(args: &CalibrateArgs, table: &CycleTarget) -> Result<Vec<(String,
     if args.align != AlignArg::None {
         bail!("--align aligns a trajectory; a table of cycles has nothing to align");
     }
+    window_and_offset(args)?;
     if args.weights.is_empty() {
         return Ok(table.metrics.iter().map(|(m, _)| ((*m).to_owned(), 1.0)).collect());
     }
@@ -263,8 +293,8 @@ fn journal_key(args: &CalibrateArgs, prepared: &Prepared<'_>) -> String {
         args.objective,
         args.align,
         prepared.problem.goal.terms(),
-        args.max_offset,
-        args.window,
+        args.max_offset(),
+        args.window(),
         args.robot
     ));
     format!("{:016x}", crate::sweep::fnv1a(what.as_bytes()))

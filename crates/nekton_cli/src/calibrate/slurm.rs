@@ -37,14 +37,15 @@ fn restart_command(args: &CalibrateArgs, binary: &str, scene: &Path, target: &Pa
     for weight in &args.weights {
         command.push_str(&format!(" --weights {}", quoted(weight)));
     }
-    command.push_str(&format!(
-        " --align {} --max-offset {:?} --window {:?} --optimiser {} --seed {}",
-        name_of(&args.align),
-        args.max_offset,
-        args.window,
-        name_of(&args.optimiser),
-        args.seed
-    ));
+    command.push_str(&format!(" --align {}", name_of(&args.align)));
+    // Each only as given: they are refused where they have no effect.
+    if let Some(offset) = args.max_offset {
+        command.push_str(&format!(" --max-offset {offset:?}"));
+    }
+    if let Some(window) = args.window {
+        command.push_str(&format!(" --window {window:?}"));
+    }
+    command.push_str(&format!(" --optimiser {} --seed {}", name_of(&args.optimiser), args.seed));
     if let Some(budget) = args.budget {
         command.push_str(&format!(" --budget {budget}"));
     }

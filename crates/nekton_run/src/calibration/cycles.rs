@@ -10,8 +10,9 @@
 //! the table's cycles of `(run - table) / s`, with `s` the RMS of the table's own values of that
 //! metric, so that metrics of different units weigh alike.
 
-use super::target::{TargetError, cell_positions};
+use super::target::{MAX_TARGET_ROWS, TargetError, cell_positions};
 use nekton_core::CycleRecord;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// The cycle metrics a table may give, by their CSV names.
 pub const CYCLE_METRICS: [&str; 11] = [
@@ -73,7 +74,8 @@ impl CycleTarget {
     ///
     /// # Errors
     /// No `cycle` column or no metric, a cycle that is not a whole number or comes twice, a value
-    /// that is not a finite number: located at its line and cell.
+    /// that is not a finite number, more than [`MAX_TARGET_ROWS`] rows (a trajectory's bound):
+    /// located at its line and cell.
     pub fn parse(path: &str, text: &str) -> Result<Self, TargetError> {
         let fail =
             |line: usize, column: usize, message: String| TargetError { path: path.to_owned(), line, column, message };
@@ -103,18 +105,20 @@ impl CycleTarget {
             ));
         }
         let mut metrics: Vec<(&'static str, Vec<(usize, f64)>)> = given.iter().map(|&(m, _)| (m, Vec::new())).collect();
-        let mut seen = Vec::new();
+        let mut seen = BTreeSet::new();
         for (index, line) in lines {
+            if seen.len() == MAX_TARGET_ROWS {
+                return Err(fail(index + 1, 1, format!("more than {MAX_TARGET_ROWS} rows")));
+            }
             let cells = cell_positions(line);
             let column_of = |i: usize| cells.get(i).map_or(line.chars().count() + 1, |c| c.0);
             let text_of = |i: usize| cells.get(i).map_or("", |c| c.1.trim());
             let k = text_of(cycle).parse::<usize>().map_err(|_| {
                 fail(index + 1, column_of(cycle), format!("cycle: expected a whole number, got `{}`", text_of(cycle)))
             })?;
-            if seen.contains(&k) {
+            if !seen.insert(k) {
                 return Err(fail(index + 1, column_of(cycle), format!("cycle {k} comes twice")));
             }
-            seen.push(k);
             for ((name, i), (_, values)) in given.iter().zip(&mut metrics) {
                 let cell = text_of(*i);
                 if cell.is_empty() {
@@ -144,6 +148,12 @@ impl CycleTarget {
     /// # Errors
     /// The run lacks a cycle the table names.
     pub fn errors(&self, terms: &[String], cycles: &[CycleRecord]) -> Result<Vec<f64>, String> {
+        // By number, so that a table of many cycles against a run of many costs no more than
+        // their sorting (the first of a number the run gives twice, as a search in order finds).
+        let mut by_number: BTreeMap<usize, &CycleRecord> = BTreeMap::new();
+        for record in cycles {
+            by_number.entry(record.index).or_insert(record);
+        }
         terms
             .iter()
             .map(|name| {
@@ -152,7 +162,7 @@ impl CycleTarget {
                 let scale = if scale > 0.0 { scale } else { 1.0 };
                 let mut sum = 0.0;
                 for &(k, want) in values {
-                    let record = cycles.iter().find(|c| c.index == k).ok_or_else(|| {
+                    let record = by_number.get(&k).ok_or_else(|| {
                         format!(
                             "the run has {} whole cycles (0 to {}); the table names cycle {k}",
                             cycles.len(),
@@ -219,5 +229,21 @@ mod tests {
             let error = CycleTarget::parse("t.csv", text).expect_err(text).to_string();
             assert!(error.starts_with(expected), "{text:?}: {error}");
         }
+    }
+
+    #[test]
+    fn a_cycle_table_has_a_trajectorys_bound_on_its_rows() {
+        let rows = |count: usize| -> String {
+            let mut text = String::from("# cycles\ncycle,mean_speed\n");
+            for k in 0..count {
+                text.push_str(&format!("{k},0.1\n"));
+            }
+            text
+        };
+        let table = CycleTarget::parse("t.csv", &rows(MAX_TARGET_ROWS)).expect("at the bound");
+        assert_eq!(table.last_cycle(), MAX_TARGET_ROWS - 1);
+        // The row after the millionth, on line 2 + 1 000 000 + 1 (the comment and the header first).
+        let error = CycleTarget::parse("t.csv", &rows(MAX_TARGET_ROWS + 1)).expect_err("over it").to_string();
+        assert_eq!(error, "t.csv:1000003:1: more than 1000000 rows");
     }
 }

@@ -5,7 +5,7 @@
 
 use super::target::{Column, Target};
 use super::track::Track;
-use nekton_calibrate::{dtw, rmse};
+use nekton_calibrate::{MAX_DTW_CELLS, dtw, dtw_cells, rmse};
 use std::fmt;
 
 /// How two series are compared.
@@ -14,7 +14,10 @@ pub enum Measure {
     /// Root-mean-square difference at the target's times.
     Rmse,
     /// Dynamic time warping, divided by the number of rows (a mean distance along the warp),
-    /// within a Sakoe-Chiba band of `window` times the number of rows.
+    /// within a Sakoe-Chiba band of `window` times the number of rows (at least one row). Only
+    /// the band is computed, `rows x (2 band + 1)` cells at most, and [`Objective::check`]
+    /// refuses more than [`MAX_DTW_CELLS`] of them: a band that is a fraction of the rows grows
+    /// as the rows squared.
     Dtw {
         /// The band, a fraction of the rows, in (0, 1].
         window: f64,
@@ -121,6 +124,19 @@ pub enum ObjectiveError {
         /// The columns it has.
         has: String,
     },
+    /// A DTW whose band over the target's rows has more cells than one comparison may cost.
+    #[error(
+        "--objective dtw: the target's {rows} rows within a band of {band} rows fill {cells} cells a comparison, \
+         more than {MAX_DTW_CELLS}: give a smaller --window or a coarser target (fewer rows)"
+    )]
+    DtwCost {
+        /// The target's rows.
+        rows: usize,
+        /// The band's half width, rows.
+        band: usize,
+        /// The cells of one comparison.
+        cells: u64,
+    },
     /// Frame alignment without both horizontal positions.
     #[error("frame alignment turns the target's x and y, and the target {path} lacks one of them")]
     FrameNeedsXy {
@@ -149,7 +165,8 @@ impl Objective {
     /// Checks the objective against the target.
     ///
     /// # Errors
-    /// A term without its columns, or frame alignment without x and y.
+    /// A term without its columns, frame alignment without x and y, or a DTW of more than
+    /// [`MAX_DTW_CELLS`] cells a comparison.
     pub fn check(&self, target: &Target) -> Result<(), ObjectiveError> {
         for &(term, _) in &self.terms {
             if term.columns(target).is_empty() {
@@ -159,6 +176,14 @@ impl Objective {
         }
         if self.alignment.frame && (target.column(Column::X).is_none() || target.column(Column::Y).is_none()) {
             return Err(ObjectiveError::FrameNeedsXy { path: target.path.clone() });
+        }
+        if let Measure::Dtw { window } = self.measure {
+            let rows = target.times.len();
+            let band = band(window, rows);
+            let cells = dtw_cells(rows, rows, Some(band));
+            if cells > MAX_DTW_CELLS {
+                return Err(ObjectiveError::DtwCost { rows, band, cells });
+            }
         }
         Ok(())
     }
@@ -252,10 +277,7 @@ impl Objective {
                 let dims = columns.len();
                 let error = match self.measure {
                     Measure::Rmse => rmse(&a, &b, dims),
-                    Measure::Dtw { window } => {
-                        let band = ((window * n as f64).round() as usize).max(1);
-                        dtw(&a, &b, dims, Some(band)).map(|d| d / n as f64)
-                    }
+                    Measure::Dtw { window } => dtw(&a, &b, dims, Some(band(window, n))).map(|d| d / n as f64),
                 };
                 error.unwrap_or(f64::INFINITY)
             })
@@ -263,6 +285,11 @@ impl Objective {
         let total = self.terms.iter().zip(&terms).map(|((_, w), e)| w * e).sum();
         Evaluation { total, terms, offset, frame }
     }
+}
+
+/// The Sakoe-Chiba band of `window` (a fraction) over `rows` rows: at least one row.
+fn band(window: f64, rows: usize) -> usize {
+    ((window * rows as f64).round() as usize).max(1)
 }
 
 /// One column's values in a set of columns.
@@ -362,5 +389,22 @@ mod tests {
         }
         let objective = Objective { terms: vec![(Term::Position, 1.0)], ..objective };
         assert!(matches!(objective.evaluate(&target, &track), Err(ObjectiveError::NoOverlap { .. })));
+    }
+
+    #[test]
+    fn a_dtw_of_more_cells_than_its_bound_is_refused() {
+        // 10 001 rows: a band of all of them is 100 020 001 cells, over the bound; a tenth of
+        // them, 1000, is 10 001 x 2001 less the corners' 1000 x 1001.
+        let times: Vec<f64> = (0..=10_000).map(|k| k as f64 * 1e-4).collect();
+        let target = Target { path: "t.csv".into(), columns: vec![(Column::Z, times.clone())], times };
+        let banded = |window: f64| Objective {
+            measure: Measure::Dtw { window },
+            terms: vec![(Term::Position, 1.0)],
+            alignment: Alignment::default(),
+        };
+        let refused = banded(1.0).check(&target).expect_err("over the bound");
+        assert_eq!(refused, ObjectiveError::DtwCost { rows: 10_001, band: 10_001, cells: 100_020_001 });
+        assert!(refused.to_string().contains("give a smaller --window or a coarser target"), "{refused}");
+        banded(0.1).check(&target).expect("19 011 001 cells");
     }
 }

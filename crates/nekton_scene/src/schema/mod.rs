@@ -63,6 +63,10 @@ pub struct LoadedScene {
     pub warnings: Vec<SceneWarning>,
 }
 
+/// Why a recording rate has no effect on a run that records nothing: the scene's `record_hz`
+/// ([`LoadedScene::unused_recording_rate`]) or `nekton run --record-hz`.
+pub const NOTHING_RECORDED: &str = "has no effect: this run records nothing (give --csv, --rrd, --spawn or --connect)";
+
 impl LoadedScene {
     /// The warning that the scene's `record_hz` has no effect, for a run that records nothing (no
     /// CSV, no viewer); `None` when the scene sets no rate.
@@ -70,8 +74,9 @@ impl LoadedScene {
     pub fn unused_recording_rate(&self) -> Option<SceneWarning> {
         self.record_hz?;
         let whole = RawValue::from_ron(&self.source.text).ok()?;
-        let message = "has no effect: this run records nothing (give --csv, --rrd, --spawn or --connect)";
-        SceneWarning::from_located(Checker::new(&self.source, whole, "").error("record_hz", message).unprefixed())
+        SceneWarning::from_located(
+            Checker::new(&self.source, whole, "").error("record_hz", NOTHING_RECORDED).unprefixed(),
+        )
     }
 
     /// A fresh engine with every robot spawned.
