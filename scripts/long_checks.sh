@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The long checks that CI does not run, run by hand before a release or after a change to the step:
-# the million-step soaks (tests/engine/soak.rs: a passive body's energy, the demo swimmer's memory)
-# and the timed Ctrl-C latency at the link limit (tests/engine/limits.rs; a timed check is not
-# CI's pass/fail). Writes their printed numbers and verdicts to docs/long_checks.md (or the file
-# given), with the commit and the date.
+# The long checks, run by hand before a release or after a change to the step, with their numbers
+# kept: the million-step soaks (tests/engine/soak.rs: a passive body's energy, the demo swimmer's
+# memory; the suite runs them too) and the timed Ctrl-C latency at the link limit
+# (tests/engine/limits.rs, ignored: a timed check is not CI's pass/fail). Writes their printed
+# numbers and verdicts to docs/long_checks.md (or the file given), with the commit and the date.
 #
 #   scripts/long_checks.sh [OUT.md]
 set -euo pipefail
@@ -15,14 +15,14 @@ trap 'rm -f "$log"' EXIT
 status=0
 start=$(date +%s)
 for filter in soak_ ctrl_c_stops_a_run_at_the_link_limit; do
-    cargo test --workspace --test engine "$filter" -- --ignored --nocapture --test-threads 1 >>"$log" 2>&1 || status=$?
+    cargo test --workspace --test engine "$filter" -- --include-ignored --nocapture --test-threads 1 >>"$log" 2>&1 || status=$?
 done
 elapsed=$(( $(date +%s) - start ))
 {
     echo "# Long checks"
     echo
-    echo "The last output of \`scripts/long_checks.sh\` (the ignored tests of \`tests/engine/soak.rs\` and"
-    echo "\`tests/engine/limits.rs\`, which CI does not run): commit $(git rev-parse --short HEAD), $(date -u +%Y-%m-%d),"
+    echo "The last output of \`scripts/long_checks.sh\` (the soaks of \`tests/engine/soak.rs\`, which the suite"
+    echo "runs too, and the timed Ctrl-C check of \`tests/engine/limits.rs\`, which it does not): commit $(git rev-parse --short HEAD), $(date -u +%Y-%m-%d),"
     echo "$(nproc) cores, ${elapsed} s in all, exit status ${status}."
     echo
     echo '```text'

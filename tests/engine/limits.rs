@@ -216,13 +216,18 @@ fn many_small_robots_are_bounded_by_their_links_not_by_their_count() {
 #[test]
 #[ignore = "a timed check (not CI's pass/fail): scripts/long_checks.sh runs it and writes docs/long_checks.md"]
 fn ctrl_c_stops_a_run_at_the_link_limit_within_a_second() {
-    // A robot at MAX_LINKS, its added mass implicit: a step takes about 0.2 s here. Once the run
-    // is under way (its CSV exists), SIGINT must end it, summary printed, exit 130, within a
-    // second: the longest a step may take at the limits.
+    // A robot at MAX_LINKS, its added mass implicit. Once the run is under way (its CSV exists),
+    // SIGINT must end it, summary printed, exit 130, within a second: the longest a step may take
+    // at the limits. The chain is held still (no gait): a step costs the same still or moving,
+    // and driven, a chain of 100 or more of these links diverges within its first 20 steps
+    // (docs/physics.md 2.9), which would end the run before the signal.
     let dir = std::env::temp_dir().join(format!("nekton-latency-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let scene = dir.join("long.ron");
-    std::fs::write(&scene, long_chain(200)).expect("written");
+    let gait = "gait: PhaseLag(amplitude_deg: 10.0, frequency: 1.0, phase_lag_deg: 10.0),";
+    let still = long_chain(200);
+    assert!(still.contains(gait), "the chain's gait");
+    std::fs::write(&scene, still.replacen(gait, "", 1)).expect("written");
     let csv = dir.join("csv");
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_nekton"))
         .args(["run", &scene.to_string_lossy(), "--quiet", "--csv"])

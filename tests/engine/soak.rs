@@ -1,5 +1,6 @@
-//! The soak: a million steps each, run by hand (scripts/long_checks.sh writes docs/long_checks.md):
-//! `cargo test --test engine soak -- --ignored --nocapture`.
+//! The soak: a million steps each (about 17 s for both on 2 cores, so the suite runs them;
+//! `cargo test --workspace --test engine soak -- --nocapture` prints their numbers, and
+//! scripts/long_checks.sh keeps its last output in docs/long_checks.md).
 
 use crate::support::{engine, steps};
 use glam::DVec3;
@@ -22,7 +23,6 @@ fn energy(e: &Engine) -> f64 {
 }
 
 #[test]
-#[ignore = "a million steps: scripts/long_checks.sh runs it and writes docs/long_checks.md"]
 fn soak_a_passive_body_keeps_its_energy_for_a_million_steps() {
     // From the end of the push (0.2 s), 1e6 steps of 1 ms; the energy is measured above its
     // least, the body upright at rest, -rho V g |b| = -2.465522 * 0.005 = -0.01232761 J. Measured:
@@ -60,7 +60,6 @@ fn resident_kb() -> u64 {
 }
 
 #[test]
-#[ignore = "a million steps: scripts/long_checks.sh runs it and writes docs/long_checks.md"]
 fn soak_a_swimmer_for_a_million_steps_in_flat_memory() {
     // The demo swimmer, 1e6 steps of 1 ms (1000 s, 2000 gait cycles): its memory after the first
     // 1e4 steps and at the end. Each cycle keeps one record (a hundred bytes): 0.2 MB in all.
