@@ -24,6 +24,7 @@ mod registry;
 mod schema;
 mod spec_errors;
 mod specs;
+pub mod testing;
 
 pub use assign::{Assignment, assign, written_value};
 pub use attach::ForceAttachment;

@@ -1,4 +1,4 @@
-//! Issue 29: the `fish` morphology's own parameters, through the path the scene loader takes
+//! The `fish` morphology's own parameters, through the path the scene loader takes
 //! (`Morphology::build` on the raw `params: (...)` block): what a block builds, the defaults of
 //! what it leaves out, and every refusal at its field. The expected numbers are worked by hand
 //! from the block's values (the derivations beside them); the block is the whole text here, so a
@@ -7,12 +7,11 @@
 use super::Fish;
 use glam::DVec3;
 use nekton_core::gait::PdGains;
-use nekton_core::{DragLaw, JointKind, LinkSpec, Water};
+use nekton_core::{DragLaw, JointKind, LinkSpec};
 use nekton_hydro::Shape;
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::CoefficientLaw;
-use nekton_scene::{Morphology, PluginContext, RobotBody, SceneError, SceneSource};
-use ron::value::RawValue;
+use nekton_scene::testing::{ParamsBlock, edit};
 use std::f64::consts::PI;
 
 /// Paper 000's three-link fish (`scenes/p000_three_link_fish.ron`) with its required fields
@@ -39,58 +38,12 @@ const SEGMENTS: &str = "[
 /// without `cn_max`.
 const PECTORALS: &str = "pectoral_fins: (span: 0.06, chord: 0.04, mass: 0.01, mount: (0.03, 0.02, 0.0))";
 
-/// Builds the fish whose `params` block is `params`, as the scene loader does: the block as raw
-/// RON that knows where it is in its text, at the field path `robots[fish].params`, in fresh water
-/// (rho = 1000 kg/m^3).
-fn build(params: &str) -> Result<RobotBody, SceneError> {
-    let source = SceneSource::new("fish.ron", params);
-    let raw = RawValue::from_ron(&source.text).expect("the block is RON");
-    let water = Water { density: 1000.0, ..Water::default() };
-    let ctx = PluginContext { source: &source, robot: "fish", path: "robots[fish].params".to_owned(), water };
-    Fish.build(raw, &ctx)
-}
-
-fn built(params: &str) -> RobotBody {
-    build(params).unwrap_or_else(|error| panic!("the fish builds: {error}"))
-}
-
-/// `text` with its first `from` replaced by `to`.
-fn edit(text: &str, from: &str, to: &str) -> String {
-    assert!(text.contains(from), "the block contains {from}");
-    text.replacen(from, to, 1)
-}
+/// The fish's blocks, built as the scene loader builds them.
+const BLOCK: ParamsBlock<'static> = ParamsBlock::new(&Fish, "fish");
 
 /// [`FISH`] with one more field, `field`, on line 10.
 fn with(field: &str) -> String {
     edit(FISH, "\n)", &format!("\n    {field},\n)"))
-}
-
-/// Every refusal of the block: (line, column, field path, message), in the order reported.
-fn refusals(params: &str) -> Vec<(usize, usize, String, String)> {
-    let error = build(params).map(|_| ()).expect_err("the block is refused");
-    error
-        .into_all()
-        .into_iter()
-        .map(|error| match error {
-            SceneError::Invalid { location, field, message } => (location.line, location.col, field, message),
-            other => panic!("expected a value refused at its field, got {other}"),
-        })
-        .collect()
-}
-
-/// The block's one refusal.
-fn refusal(params: &str) -> (usize, usize, String, String) {
-    let mut all = refusals(params);
-    assert_eq!(all.len(), 1, "one refusal: {all:?}");
-    all.remove(0)
-}
-
-/// What ron could not read in the block: (line, column, message).
-fn unreadable(params: &str) -> (usize, usize, String) {
-    match build(params).map(|_| ()).expect_err("the block is refused") {
-        SceneError::Syntax { location, message } => (location.line, location.col, message),
-        other => panic!("expected ron's located error, got {other}"),
-    }
 }
 
 fn assert_close(got: f64, want: f64, what: &str) {
@@ -124,7 +77,7 @@ const SERVO: PdGains = PdGains {
 
 #[test]
 fn paper_000s_block_builds_the_head_two_segments_and_the_caudal_fin() {
-    let body = built(FISH);
+    let body = BLOCK.built(FISH);
     let names: Vec<&str> = body.links.iter().map(|l| l.name.as_str()).collect();
     assert_eq!(names, ["head", "segment1", "segment2", "caudal_fin"]);
     let masses: Vec<f64> = body.links.iter().map(|l| l.mass).collect();
@@ -193,7 +146,7 @@ fn paper_000s_block_builds_the_head_two_segments_and_the_caudal_fin() {
 
 #[test]
 fn what_the_block_leaves_out_takes_its_documented_default() {
-    let body = built(FISH);
+    let body = BLOCK.built(FISH);
     // `thickness`: 2 mm.
     assert_eq!(body.links[3].shape, Shape::Plate { chord: 0.03, span: 0.08, thickness: 0.002 });
     // `fin_in_plane`: 0.02, on the fin's edge-on areas: 500 0.02 (0.08 0.002, 0.03 0.002) kg/m.
@@ -207,7 +160,7 @@ fn what_the_block_leaves_out_takes_its_documented_default() {
     // The servo's optional fields (`SERVO` holds them at their defaults).
     assert!(body.joints.iter().all(|j| j.servo == Some(SERVO)));
     // `cn_max` of the pectoral fins: 1.2, and their in-plane drag the fish's `fin_in_plane`, 0.02.
-    let body = built(&with(PECTORALS));
+    let body = BLOCK.built(&with(PECTORALS));
     for link in &body.links[4..] {
         let fin = link.fin.as_ref().expect("a pectoral fin has blade elements");
         assert_eq!(fin.law, CoefficientLaw::FlatPlate { cn_max: 1.2, cd0: 0.02 }, "{}", link.name);
@@ -222,7 +175,7 @@ fn the_optional_parameters_written_out_replace_their_defaults() {
         "span: 0.08, thickness: 0.003, mass: 0.02",
     );
     let text = edit(&text, "fin_normal: 1.2", "fin_normal: 1.2, fin_in_plane: 0.05");
-    let body = built(&edit(&text, "\n)", "\n    buoyancy_offset: 0.01,\n)"));
+    let body = BLOCK.built(&edit(&text, "\n)", "\n    buoyancy_offset: 0.01,\n)"));
     assert_eq!(body.links[3].shape, Shape::Plate { chord: 0.03, span: 0.08, thickness: 0.003 });
     // 500 0.05 (0.08 0.003, 0.03 0.003) kg/m along the chord and the span; across, 500 1.2 2.4e-3.
     assert_vec_close(quadratic(&body.links[3]).linear, DVec3::new(6.0e-3, 1.44, 2.25e-3), "caudal fin drag");
@@ -242,7 +195,7 @@ fn the_optional_parameters_written_out_replace_their_defaults() {
 
 #[test]
 fn pectoral_fins_are_two_plates_on_pitch_joints_after_the_body_joints() {
-    let body = built(&with(PECTORALS));
+    let body = BLOCK.built(&with(PECTORALS));
     let names: Vec<&str> = body.links.iter().map(|l| l.name.as_str()).collect();
     assert_eq!(names, ["head", "segment1", "segment2", "caudal_fin", "pectoral_left", "pectoral_right"]);
     let joints: Vec<(&str, usize, usize)> = body.joints.iter().map(|j| (j.name.as_str(), j.parent, j.child)).collect();
@@ -271,7 +224,7 @@ fn pectoral_fins_are_two_plates_on_pitch_joints_after_the_body_joints() {
 
 #[test]
 fn a_fish_without_segments_is_its_head_and_caudal_fin_on_one_joint() {
-    let body = built(&edit(FISH, SEGMENTS, "[]"));
+    let body = BLOCK.built(&edit(FISH, SEGMENTS, "[]"));
     let names: Vec<&str> = body.links.iter().map(|l| l.name.as_str()).collect();
     assert_eq!(names, ["head", "caudal_fin"]);
     assert_eq!(body.joints.len(), 1);
@@ -298,7 +251,7 @@ fn every_size_mass_and_drag_coefficient_must_be_positive_at_its_field() {
         ("fin_normal: 1.2", "fin_normal: -1.2", "drag.fin_normal", 8, "got -1.2"),
         ("fin_normal: 1.2", "fin_normal: 1.2, fin_in_plane: 0.0", "drag.fin_in_plane", 8, "got 0"),
     ] {
-        let (at_line, col, got, message) = refusal(&edit(FISH, from, to));
+        let (at_line, col, got, message) = BLOCK.refusal(&edit(FISH, from, to));
         assert_eq!(got, format!("robots[fish].params.{field}"));
         assert_eq!((at_line, col), (line, 5), "{field}: at the block's field");
         assert!(message.contains("expected a positive finite number") && message.contains(expected), "{message}");
@@ -308,11 +261,11 @@ fn every_size_mass_and_drag_coefficient_must_be_positive_at_its_field() {
 #[test]
 fn a_section_the_engine_cannot_hold_is_refused_at_the_section() {
     // A head 1000 m long and 4 cm wide: half-extents 500 m and 0.02 m, 25 000 times.
-    let (line, _, field, message) = refusal(&edit(FISH, "length: 0.20", "length: 1000.0"));
+    let (line, _, field, message) = BLOCK.refusal(&edit(FISH, "length: 0.20", "length: 1000.0"));
     assert_eq!((line, field.as_str()), (2, "robots[fish].params.head"));
     assert!(message.contains("longest half-extent is at most 10000 times its shortest"), "{message}");
     // A segment 30 km long: a half-length of 15 km, beyond the 10 km rapier's f32 resolves.
-    let (line, _, field, message) = refusal(&edit(FISH, "length: 0.10", "length: 3.0e4"));
+    let (line, _, field, message) = BLOCK.refusal(&edit(FISH, "length: 0.10", "length: 3.0e4"));
     assert_eq!((line, field.as_str()), (3, "robots[fish].params.segments[0]"));
     assert!(message.contains("expected at most 10000 m in size") && message.contains("got 15000"), "{message}");
 }
@@ -320,7 +273,7 @@ fn a_section_the_engine_cannot_hold_is_refused_at_the_section() {
 #[test]
 fn a_size_already_refused_is_not_checked_again_as_a_shape() {
     // Only the length's error: the ellipsoid it would make is not checked as well.
-    let (_, _, field, _) = refusal(&edit(FISH, "length: 0.20", "length: NaN"));
+    let (_, _, field, _) = BLOCK.refusal(&edit(FISH, "length: 0.20", "length: NaN"));
     assert_eq!(field, "robots[fish].params.head.length");
 }
 
@@ -345,7 +298,7 @@ fn the_servo_and_the_pectoral_fins_are_checked_at_their_fields() {
             "expected a positive finite number, got NaN",
         ),
     ] {
-        let (line, col, got, message) = refusal(&edit(FISH, servo, to));
+        let (line, col, got, message) = BLOCK.refusal(&edit(FISH, servo, to));
         assert_eq!((line, col, got), (9, 5, format!("robots[fish].params.servo.{field}")));
         assert!(message.contains(expected), "{field}: {message}");
     }
@@ -357,7 +310,7 @@ fn the_servo_and_the_pectoral_fins_are_checked_at_their_fields() {
         ("mount: (0.03", "cn_max: 0.0, mount: (0.03", "cn_max", "expected a positive finite number, got 0"),
         ("mount: (0.03", "mount: (2.0e4", "mount", "expected a point within 10000 m of the origin on every axis"),
     ] {
-        let (line, col, got, message) = refusal(&edit(&pectorals, from, to));
+        let (line, col, got, message) = BLOCK.refusal(&edit(&pectorals, from, to));
         assert_eq!((line, col, got), (10, 5, format!("robots[fish].params.pectoral_fins.{field}")));
         assert!(message.contains(expected), "{field}: {message}");
     }
@@ -368,7 +321,8 @@ fn every_refused_parameter_is_reported_at_once() {
     let text = edit(FISH, "mass: 0.18", "mass: 0.0");
     let text = edit(&text, "normal: 1.0", "normal: NaN");
     let text = edit(&text, "max_torque: 1.0", "max_torque: 0.0");
-    let fields: Vec<(usize, String)> = refusals(&text).into_iter().map(|(line, _, field, _)| (line, field)).collect();
+    let fields: Vec<(usize, String)> =
+        BLOCK.refusals(&text).into_iter().map(|(line, _, field, _)| (line, field)).collect();
     assert_eq!(
         fields,
         [
@@ -382,17 +336,19 @@ fn every_refused_parameter_is_reported_at_once() {
 #[test]
 fn what_ron_cannot_read_is_located_in_the_block() {
     // A field the fish does not have: at its name, the known ones listed.
-    let (line, col, message) = unreadable(&edit(FISH, "depth: 0.08)", "depth: 0.08, colour: 1.0)"));
+    let (line, col, message) = BLOCK.unreadable(&edit(FISH, "depth: 0.08)", "depth: 0.08, colour: 1.0)"));
     assert_eq!((line, col), (2, 64));
     assert!(message.contains("Unexpected field named `colour`") && message.contains("`depth`"), "{message}");
     // A number written as a string: at the value.
-    let (line, col, message) = unreadable(&edit(FISH, "mass: 0.07", "mass: \"heavy\""));
+    let (line, col, message) = BLOCK.unreadable(&edit(FISH, "mass: 0.07", "mass: \"heavy\""));
     assert_eq!((line, col), (4, 30));
     assert!(message.contains("Expected float"), "{message}");
     // A required field left out.
-    let (_, _, message) = unreadable(&edit(FISH, "    servo: (stiffness: 5.0, damping: 0.05, max_torque: 1.0),\n", ""));
+    let (_, _, message) =
+        BLOCK.unreadable(&edit(FISH, "    servo: (stiffness: 5.0, damping: 0.05, max_torque: 1.0),\n", ""));
     assert!(message.contains("Unexpected missing field named `servo`"), "{message}");
     // One segment written without its list.
-    let (_, _, message) = unreadable(&edit(FISH, SEGMENTS, "(length: 0.10, mass: 0.07, width: 0.03, depth: 0.06)"));
+    let (_, _, message) =
+        BLOCK.unreadable(&edit(FISH, SEGMENTS, "(length: 0.10, mass: 0.07, width: 0.03, depth: 0.06)"));
     assert!(message.contains("Expected opening `[`"), "{message}");
 }

@@ -1,4 +1,4 @@
-//! Issue 29: the `labriform` morphology's own parameters, through the path the scene loader takes
+//! The `labriform` morphology's own parameters, through the path the scene loader takes
 //! (`Morphology::build` on the raw `params: (...)` block): what a block builds, the defaults of
 //! what it leaves out, and every refusal at its field. The expected numbers are worked by hand
 //! from the block's values (the derivations beside them); the block is the whole text here, so a
@@ -7,12 +7,11 @@
 use super::Labriform;
 use glam::DVec3;
 use nekton_core::gait::PdGains;
-use nekton_core::{DragLaw, JointKind, LinkSpec, Water};
+use nekton_core::{DragLaw, JointKind, LinkSpec};
 use nekton_hydro::Shape;
 use nekton_hydro::drag::QuadraticDrag;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw};
-use nekton_scene::{Morphology, PluginContext, RobotBody, SceneError, SceneSource};
-use ron::value::RawValue;
+use nekton_scene::testing::{ParamsBlock, edit};
 use std::f64::consts::PI;
 
 /// Paper 002's rower (`scenes/p002_labriform_rower.ron`) with its required fields only: no
@@ -26,54 +25,8 @@ const ROWER: &str = "(
     servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.353),
 )";
 
-/// Builds the rower whose `params` block is `params`, as the scene loader does: the block as raw
-/// RON that knows where it is in its text, at the field path `robots[rower].params`, in fresh
-/// water (rho = 1000 kg/m^3).
-fn build(params: &str) -> Result<RobotBody, SceneError> {
-    let source = SceneSource::new("rower.ron", params);
-    let raw = RawValue::from_ron(&source.text).expect("the block is RON");
-    let water = Water { density: 1000.0, ..Water::default() };
-    let ctx = PluginContext { source: &source, robot: "rower", path: "robots[rower].params".to_owned(), water };
-    Labriform.build(raw, &ctx)
-}
-
-fn built(params: &str) -> RobotBody {
-    build(params).unwrap_or_else(|error| panic!("the rower builds: {error}"))
-}
-
-/// `text` with its first `from` replaced by `to`.
-fn edit(text: &str, from: &str, to: &str) -> String {
-    assert!(text.contains(from), "the block contains {from}");
-    text.replacen(from, to, 1)
-}
-
-/// Every refusal of the block: (line, column, field path, message), in the order reported.
-fn refusals(params: &str) -> Vec<(usize, usize, String, String)> {
-    let error = build(params).map(|_| ()).expect_err("the block is refused");
-    error
-        .into_all()
-        .into_iter()
-        .map(|error| match error {
-            SceneError::Invalid { location, field, message } => (location.line, location.col, field, message),
-            other => panic!("expected a value refused at its field, got {other}"),
-        })
-        .collect()
-}
-
-/// The block's one refusal.
-fn refusal(params: &str) -> (usize, usize, String, String) {
-    let mut all = refusals(params);
-    assert_eq!(all.len(), 1, "one refusal: {all:?}");
-    all.remove(0)
-}
-
-/// What ron could not read in the block: (line, column, message).
-fn unreadable(params: &str) -> (usize, usize, String) {
-    match build(params).map(|_| ()).expect_err("the block is refused") {
-        SceneError::Syntax { location, message } => (location.line, location.col, message),
-        other => panic!("expected ron's located error, got {other}"),
-    }
-}
+/// The rower's blocks, built as the scene loader builds them.
+const BLOCK: ParamsBlock<'static> = ParamsBlock::new(&Labriform, "rower");
 
 /// `got` within `relative` of `want`.
 fn assert_close(got: f64, want: f64, relative: f64, what: &str) {
@@ -100,7 +53,7 @@ fn fin(link: &LinkSpec) -> &BladeFin {
 
 #[test]
 fn paper_002s_block_builds_the_body_and_two_fins_on_shoulder_servos() {
-    let body = built(ROWER);
+    let body = BLOCK.built(ROWER);
     let names: Vec<&str> = body.links.iter().map(|l| l.name.as_str()).collect();
     assert_eq!(names, ["body", "fin_left", "fin_right"]);
     let masses: Vec<f64> = body.links.iter().map(|l| l.mass).collect();
@@ -169,7 +122,7 @@ fn paper_002s_block_builds_the_body_and_two_fins_on_shoulder_servos() {
 
 #[test]
 fn what_the_block_leaves_out_takes_its_documented_default() {
-    let body = built(ROWER);
+    let body = BLOCK.built(ROWER);
     let hull = &body.links[0];
     // `yaw_damping`: 0, no yaw moment.
     assert_eq!(quadratic(hull).angular, DVec3::ZERO);
@@ -200,7 +153,7 @@ fn the_optional_parameters_written_out_replace_their_defaults() {
         "law: Labriform, thickness: 0.004, cupped: (power: 1.214, recovery: 0.325), strips: 20)",
     );
     let text = edit(&text, "max_torque: 0.353)", "max_torque: 0.353, integral: 2.0, no_load_speed: 6.98)");
-    let body = built(&text);
+    let body = BLOCK.built(&text);
     // Paper 002's yaw moment M_D = -C_M r |r| about the body's z, C_M = 1.52e-3 kg m^2.
     assert_eq!(quadratic(&body.links[0]).angular, DVec3::new(0.0, 0.0, 1.52e-3));
     // The centre of buoyancy 5 mm above the body's centre of mass; the fins' at theirs.
@@ -230,7 +183,7 @@ fn each_law_is_the_fins_coefficient_law() {
         // A flat plate of C_N,max 2 (a 2D plate) and C_D0 0.02.
         ("FlatPlate", CoefficientLaw::FlatPlate { cn_max: 2.0, cd0: 0.02 }),
     ] {
-        let body = built(&edit(ROWER, "law: Labriform", &format!("law: {law}")));
+        let body = BLOCK.built(&edit(ROWER, "law: Labriform", &format!("law: {law}")));
         assert!(body.links[1..].iter().all(|plate| fin(plate).law == expected), "{law}");
     }
 }
@@ -293,7 +246,7 @@ fn every_body_and_fin_parameter_is_checked_at_its_field() {
         ),
         ("max_torque: 0.353", "max_torque: 0.353, deadband: 2.0", "servo.deadband", 4, "rad in size"),
     ] {
-        let (at_line, col, got, message) = refusal(&edit(ROWER, from, to));
+        let (at_line, col, got, message) = BLOCK.refusal(&edit(ROWER, from, to));
         assert_eq!(got, format!("robots[rower].params.{field}"));
         assert_eq!((at_line, col), (line, 5), "{field}: at the block's field");
         assert!(message.contains(expected), "{field}: {message}");
@@ -307,7 +260,8 @@ fn every_refused_parameter_is_reported_at_once_the_servos_too() {
     let text = edit(ROWER, "mass: 0.65", "mass: 0.0");
     let text = edit(&text, "area: 1.0e-3", "area: NaN");
     let text = edit(&text, "max_torque: 0.353", "max_torque: 0.0");
-    let fields: Vec<(usize, String)> = refusals(&text).into_iter().map(|(line, _, field, _)| (line, field)).collect();
+    let fields: Vec<(usize, String)> =
+        BLOCK.refusals(&text).into_iter().map(|(line, _, field, _)| (line, field)).collect();
     assert_eq!(
         fields,
         [
@@ -321,18 +275,18 @@ fn every_refused_parameter_is_reported_at_once_the_servos_too() {
 #[test]
 fn what_ron_cannot_read_is_located_in_the_block() {
     // A law the fin does not know: at its name, the known ones listed.
-    let (line, col, message) = unreadable(&edit(ROWER, "law: Labriform", "law: Paddle"));
+    let (line, col, message) = BLOCK.unreadable(&edit(ROWER, "law: Labriform", "law: Paddle"));
     assert_eq!((line, col), (3, 83));
     assert!(message.contains("`Paddle`") && message.contains("`LabriformAsPrinted`"), "{message}");
     // A field the body does not have.
-    let (line, col, message) = unreadable(&edit(ROWER, "normal_cd: 1.0)", "normal_cd: 1.0, colour: 1.0)"));
+    let (line, col, message) = BLOCK.unreadable(&edit(ROWER, "normal_cd: 1.0)", "normal_cd: 1.0, colour: 1.0)"));
     assert_eq!((line, col), (2, 83));
     assert!(message.contains("Unexpected field named `colour`") && message.contains("`yaw_damping`"), "{message}");
     // A count written as a string: at the value.
-    let (line, col, message) = unreadable(&edit(ROWER, "law: Labriform)", "law: Labriform, strips: \"ten\")"));
+    let (line, col, message) = BLOCK.unreadable(&edit(ROWER, "law: Labriform)", "law: Labriform, strips: \"ten\")"));
     assert_eq!((line, col), (3, 102));
     assert!(message.contains("Expected integer"), "{message}");
     // A required field left out.
-    let (_, _, message) = unreadable(&edit(ROWER, ", law: Labriform", ""));
+    let (_, _, message) = BLOCK.unreadable(&edit(ROWER, ", law: Labriform", ""));
     assert!(message.contains("Unexpected missing field named `law`"), "{message}");
 }

@@ -1,4 +1,4 @@
-//! Issue 29: the `sealion` morphology's own parameters, through the path the scene loader takes
+//! The `sealion` morphology's own parameters, through the path the scene loader takes
 //! (`Morphology::build` on the raw `params: (...)` block): what a block builds, the defaults of
 //! what it leaves out, and every refusal at its field. The expected numbers are worked by hand
 //! from the block's values (the derivations beside them); the block is the whole text here, so a
@@ -7,12 +7,12 @@
 use super::Sealion;
 use glam::DVec3;
 use nekton_core::gait::PdGains;
-use nekton_core::{DragLaw, JointKind, LinkSpec, Water};
+use nekton_core::{DragLaw, JointKind, LinkSpec};
 use nekton_hydro::Shape;
 use nekton_hydro::drag::DragStrip;
 use nekton_hydro::fin::{BladeFin, CoefficientLaw};
-use nekton_scene::{Morphology, PluginContext, RobotBody, SceneError, SceneSource};
-use ron::value::RawValue;
+use nekton_scene::RobotBody;
+use nekton_scene::testing::{ParamsBlock, edit};
 use std::f64::consts::PI;
 
 /// Paper 004's SEAMOUR (`scenes/p004_sealion.ron`) with its required fields only: no
@@ -56,58 +56,12 @@ const NECK_SERVO: PdGains = PdGains {
     deadband: 0.0,
 };
 
-/// Builds the sea lion whose `params` block is `params`, as the scene loader does: the block as
-/// raw RON that knows where it is in its text, at the field path `robots[seamour].params`, in
-/// fresh water (rho = 1000 kg/m^3).
-fn build(params: &str) -> Result<RobotBody, SceneError> {
-    let source = SceneSource::new("seamour.ron", params);
-    let raw = RawValue::from_ron(&source.text).expect("the block is RON");
-    let water = Water { density: 1000.0, ..Water::default() };
-    let ctx = PluginContext { source: &source, robot: "seamour", path: "robots[seamour].params".to_owned(), water };
-    Sealion.build(raw, &ctx)
-}
-
-fn built(params: &str) -> RobotBody {
-    build(params).unwrap_or_else(|error| panic!("the sea lion builds: {error}"))
-}
-
-/// `text` with its first `from` replaced by `to`.
-fn edit(text: &str, from: &str, to: &str) -> String {
-    assert!(text.contains(from), "the block contains {from}");
-    text.replacen(from, to, 1)
-}
+/// The seamour's blocks, built as the scene loader builds them.
+const BLOCK: ParamsBlock<'static> = ParamsBlock::new(&Sealion, "seamour");
 
 /// [`SEAL`] with its foreflippers in two segments ([`SEGMENTED`], on line 6).
 fn segmented() -> String {
     edit(SEAL, "mount: (0.1, 0.115, -0.03)", &format!("mount: (0.1, 0.115, -0.03), {SEGMENTED}"))
-}
-
-/// Every refusal of the block: (line, column, field path, message), in the order reported.
-fn refusals(params: &str) -> Vec<(usize, usize, String, String)> {
-    let error = build(params).map(|_| ()).expect_err("the block is refused");
-    error
-        .into_all()
-        .into_iter()
-        .map(|error| match error {
-            SceneError::Invalid { location, field, message } => (location.line, location.col, field, message),
-            other => panic!("expected a value refused at its field, got {other}"),
-        })
-        .collect()
-}
-
-/// The block's one refusal.
-fn refusal(params: &str) -> (usize, usize, String, String) {
-    let mut all = refusals(params);
-    assert_eq!(all.len(), 1, "one refusal: {all:?}");
-    all.remove(0)
-}
-
-/// What ron could not read in the block: (line, column, message).
-fn unreadable(params: &str) -> (usize, usize, String) {
-    match build(params).map(|_| ()).expect_err("the block is refused") {
-        SceneError::Syntax { location, message } => (location.line, location.col, message),
-        other => panic!("expected ron's located error, got {other}"),
-    }
 }
 
 fn assert_close(got: f64, want: f64, what: &str) {
@@ -138,7 +92,7 @@ fn strips(link: &LinkSpec) -> &[DragStrip] {
 
 #[test]
 fn paper_004s_block_builds_the_body_head_pelvis_and_four_flippers_on_their_joints() {
-    let body = built(SEAL);
+    let body = BLOCK.built(SEAL);
     // Each multi-axis joint's revolutes chained through a stage link named after the first.
     assert_eq!(
         names(&body),
@@ -248,7 +202,7 @@ fn what_the_block_leaves_out_takes_its_documented_default() {
     // One strip on the head, without `heave_drag_scale`.
     let strip = "strips: [(x: 0.0, cd_y: 0.5645, area_y: 0.0031581, cd_z: 0.5645, area_z: 0.0031588)]";
     let text = edit(&text, "mass: 2.33, cd: (0.0, 0.0, 0.0)", &format!("mass: 2.33, cd: (0.0, 0.0, 0.0), {strip}"));
-    let body = built(&text);
+    let body = BLOCK.built(&text);
     // `buoyancy_offset`: 0, the main body's centre of buoyancy at its centre of mass.
     assert_eq!(body.links[0].buoyancy_offset, DVec3::ZERO);
     // `added_mass`: by the ellipsoid integrals.
@@ -279,7 +233,7 @@ fn the_optional_parameters_written_out_replace_their_defaults() {
     let main = "cd: (0.2, 0.0, 0.0), added_mass: (1.17, 21.26, 25.51), heave_drag_scale: 2.0,
                 strips: [(x: 0.185, cd_y: 0.5232, area_y: 0.024875, cd_z: 0.52, area_z: 0.028932)]";
     let text = edit(SEAL, "cd: (0.2, 0.0, 0.0)", main);
-    let body = built(&edit(&text, "\n)", "\n    buoyancy_offset: 0.002,\n)"));
+    let body = BLOCK.built(&edit(&text, "\n)", "\n    buoyancy_offset: 0.002,\n)"));
     let hull = &body.links[0];
     assert_eq!(hull.added_mass.translational, DVec3::new(1.17, 21.26, 25.51));
     assert_eq!(hull.added_mass_basis, "given (paper 004, Table 1); rotational by the ellipsoid integrals");
@@ -295,7 +249,7 @@ fn the_optional_parameters_written_out_replace_their_defaults() {
 
 #[test]
 fn a_segmented_foreflipper_is_two_plates_on_a_passive_hinge() {
-    let body = built(&segmented());
+    let body = BLOCK.built(&segmented());
     assert_eq!(
         names(&body),
         [
@@ -454,7 +408,7 @@ fn every_segment_and_flipper_parameter_is_checked_at_its_field() {
         ),
         ("damping: 5.0", "damping: 1.0e7", "neck_servo.damping", 10, "expected at most 1000000 N m s/rad"),
     ] {
-        let (at_line, col, got, message) = refusal(&edit(SEAL, from, to));
+        let (at_line, col, got, message) = BLOCK.refusal(&edit(SEAL, from, to));
         assert_eq!(got, format!("robots[seamour].params.{field}"));
         assert_eq!((at_line, col), (line, 5), "{field}: at the block's field");
         assert!(message.contains(expected), "{field}: {message}");
@@ -465,15 +419,16 @@ fn every_segment_and_flipper_parameter_is_checked_at_its_field() {
 fn a_segments_strips_are_checked_one_by_one_and_counted() {
     let strip = |x: &str, area_z: &str| format!("(x: {x}, cd_y: 0.5, area_y: 0.02, cd_z: 0.5, area_z: {area_z})");
     let main = |listed: &str| edit(SEAL, "cd: (0.2, 0.0, 0.0)", &format!("cd: (0.2, 0.0, 0.0), strips: [{listed}]"));
-    let (line, _, field, message) = refusal(&main(&strip("2.0e4", "0.03")));
+    let (line, _, field, message) = BLOCK.refusal(&main(&strip("2.0e4", "0.03")));
     assert_eq!((line, field.as_str()), (2, "robots[seamour].params.main_body.strips[0].x"));
     assert!(message.contains("expected a point within 10000 m of the origin"), "{message}");
-    let (line, _, field, message) = refusal(&main(&format!("{}, {}", strip("0.1", "0.03"), strip("-0.1", "NaN"))));
+    let (line, _, field, message) =
+        BLOCK.refusal(&main(&format!("{}, {}", strip("0.1", "0.03"), strip("-0.1", "NaN"))));
     assert_eq!((line, field.as_str()), (2, "robots[seamour].params.main_body.strips[1].area_z"));
     assert!(message.contains("expected a finite number >= 0, got NaN"), "{message}");
     // One more strip than a drag law may have (MAX_TABLE_ROWS, 10 000).
     let (line, _, field, message) =
-        refusal(&main(&std::iter::repeat_n(strip("0.0", "0.03"), 10_001).collect::<Vec<_>>().join(", ")));
+        BLOCK.refusal(&main(&std::iter::repeat_n(strip("0.0", "0.03"), 10_001).collect::<Vec<_>>().join(", ")));
     assert_eq!((line, field.as_str()), (2, "robots[seamour].params.main_body.strips"));
     assert!(message.contains("expected 0 to 10000 strips, got 10001"), "{message}");
 }
@@ -497,12 +452,12 @@ fn a_segmented_flipper_is_checked_against_the_whole_flipper() {
         ("upper_mass: 0.072", "upper_mass: 0.0", "upper_mass", "got 0 kg"),
         ("hinge_damping: 1.719", "hinge_damping: -1.719", "hinge_damping", "expected a finite number >= 0, got -1.719"),
     ] {
-        let (line, col, got, message) = refusal(&edit(&segmented(), from, to));
+        let (line, col, got, message) = BLOCK.refusal(&edit(&segmented(), from, to));
         assert_eq!((line, col, got), (5, 5, format!("robots[seamour].params.foreflipper.segmented.{field}")));
         assert!(message.contains(expected), "{field}: {message}");
     }
     // A flipper length already refused is not compared again.
-    let (_, _, field, _) = refusal(&edit(&segmented(), "length: 0.27", "length: NaN"));
+    let (_, _, field, _) = BLOCK.refusal(&edit(&segmented(), "length: 0.27", "length: NaN"));
     assert_eq!(field, "robots[seamour].params.foreflipper.length");
 }
 
@@ -511,7 +466,7 @@ fn a_hind_flipper_in_segments_is_refused_rather_than_left_out() {
     // Only the foreflippers are built in two segments; a hind flipper's `segmented` was read,
     // checked, and built into nothing.
     let text = edit(SEAL, "mount: (-0.11, 0.05, 0.0)", &format!("mount: (-0.11, 0.05, 0.0), {SEGMENTED}"));
-    let (line, col, field, message) = refusal(&text);
+    let (line, col, field, message) = BLOCK.refusal(&text);
     assert_eq!((line, col, field.as_str()), (7, 5, "robots[seamour].params.hind_flipper.segmented"));
     assert!(message.contains("expected no `segmented` on a hind flipper"), "{message}");
 }
@@ -521,7 +476,8 @@ fn every_refused_parameter_is_reported_at_once() {
     let text = edit(SEAL, "mass: 2.33", "mass: 0.0");
     let text = edit(&text, "cd_plane: 0.08, mount: (-0.11", "cd_plane: NaN, mount: (-0.11");
     let text = edit(&text, "max_torque: 20.0", "max_torque: 0.0");
-    let fields: Vec<(usize, String)> = refusals(&text).into_iter().map(|(line, _, field, _)| (line, field)).collect();
+    let fields: Vec<(usize, String)> =
+        BLOCK.refusals(&text).into_iter().map(|(line, _, field, _)| (line, field)).collect();
     assert_eq!(
         fields,
         [
@@ -536,19 +492,19 @@ fn every_refused_parameter_is_reported_at_once() {
 fn what_ron_cannot_read_is_located_in_the_block() {
     // A field a flipper does not have: at its name, the known ones listed.
     let (line, col, message) =
-        unreadable(&edit(SEAL, "cd_plane: 0.08, mount: (0.1", "cd_plane: 0.08, colour: 1.0, mount: (0.1"));
+        BLOCK.unreadable(&edit(SEAL, "cd_plane: 0.08, mount: (0.1", "cd_plane: 0.08, colour: 1.0, mount: (0.1"));
     assert_eq!((line, col), (6, 52));
     assert!(message.contains("Unexpected field named `colour`") && message.contains("`segmented`"), "{message}");
     // Semi-axes written as one number: at the value.
-    let (line, col, message) = unreadable(&edit(SEAL, "semi_axes: (0.11, 0.09, 0.08)", "semi_axes: 0.11"));
+    let (line, col, message) = BLOCK.unreadable(&edit(SEAL, "semi_axes: (0.11, 0.09, 0.08)", "semi_axes: 0.11"));
     assert_eq!((line, col), (3, 23));
     assert!(message.contains("Expected opening `(`"), "{message}");
     // Too few drag coefficients.
-    let (line, _, message) = unreadable(&edit(SEAL, "cd: (0.2, 0.0, 0.0)", "cd: (0.2, 0.0)"));
+    let (line, _, message) = BLOCK.unreadable(&edit(SEAL, "cd: (0.2, 0.0, 0.0)", "cd: (0.2, 0.0)"));
     assert_eq!(line, 2, "{message}");
     assert!(message.contains("found 2 elements"), "{message}");
     // A required field left out.
     let (_, _, message) =
-        unreadable(&edit(SEAL, "    neck_servo: (stiffness: 100.0, damping: 5.0, max_torque: 20.0),\n", ""));
+        BLOCK.unreadable(&edit(SEAL, "    neck_servo: (stiffness: 100.0, damping: 5.0, max_torque: 20.0),\n", ""));
     assert!(message.contains("Unexpected missing field named `neck_servo`"), "{message}");
 }
