@@ -1,10 +1,10 @@
-//! Issue 29, budgets and fits: `nekton calibrate --budget N` runs the scene exactly N times, the
+//! Budgets and fits: `nekton calibrate --budget N` runs the scene exactly N times, the
 //! first at its written values (the start), with every optimiser, and reports the least error of
 //! those runs, so never a fit worse than the start; a budget below 1, above the most, or not a
 //! count is refused. Through the binary, on `scenes/capsule_drop.ron` as `calibration.rs` fits it.
 
 use crate::bad_input::nekton;
-use crate::support::{root, text};
+use crate::support::root;
 use std::path::{Path, PathBuf};
 
 const SCENE: &str = "scenes/capsule_drop.ron";
@@ -33,13 +33,7 @@ fn setup(dir: &Path) -> (PathBuf, PathBuf) {
     let (code, _, err) =
         nekton(&["run", &root().join(SCENE).to_string_lossy(), "--csv", &run.to_string_lossy(), "--quiet"]);
     assert_eq!(code, Some(0), "{err}");
-    let scene = text(SCENE)
-        .replacen("cd: (0.3, 1.0, 1.0)", "cd: (0.3, 1.0, 1.4)", 1)
-        .replacen("translational: (0.02, 0.18, 0.18)", "translational: (0.02, 0.18, 0.117)", 1)
-        .replacen("buoyancy_offset: (0.0, 0.0, 0.004)", "buoyancy_offset: (0.0, 0.0, 0.0058)", 1);
-    let perturbed = dir.join("perturbed.ron");
-    std::fs::write(&perturbed, scene).expect("written");
-    (run.join("drop.csv"), perturbed)
+    (run.join("drop.csv"), crate::calibration::perturbed(dir))
 }
 
 /// `nekton calibrate SCENE --target TARGET --fit ... --out OUT --quiet EXTRA...`.
@@ -129,8 +123,7 @@ fn budget_n_runs_exactly_n_evaluations_and_reports_the_least_of_them() {
 #[test]
 fn from_the_truth_no_budget_moves_the_fit_off_the_start() {
     // The scene as shipped is the target's own: every point a small budget reaches is further
-    // off, so the fit must stay at the start (before issue 29 it reported the best of what the
-    // minimiser tried, worse than the start).
+    // off, so the fit must stay at the start, not report the best of what the minimiser tried.
     let dir = temp("truth");
     let (target, _) = setup(&dir);
     let scene = root().join(SCENE);

@@ -30,7 +30,7 @@ fn target(dir: &Path) -> PathBuf {
 /// The scene with the three coefficients perturbed: the cross-flow drag coefficient 1.0 -> 1.4
 /// (+40 %), the cross-flow added mass 0.18 -> 0.117 kg (-35 %), the centre of buoyancy's height
 /// above the centre of mass 4 -> 5.8 mm (+45 %).
-fn perturbed(dir: &Path) -> PathBuf {
+pub(crate) fn perturbed(dir: &Path) -> PathBuf {
     let scene = text(SCENE)
         .replacen("cd: (0.3, 1.0, 1.0)", "cd: (0.3, 1.0, 1.4)", 1)
         .replacen("translational: (0.02, 0.18, 0.18)", "translational: (0.02, 0.18, 0.117)", 1)

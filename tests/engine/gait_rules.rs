@@ -1,4 +1,4 @@
-//! Issue 29, gait fields that silence a joint: every combination of a gait's fields that would
+//! Gait fields that silence a joint: every combination of a gait's fields that would
 //! leave a driven joint without motion, or cancel two motions, is refused or warned at its field
 //! (`docs/physics.md` section 7.14, `crates/nekton_scene/src/gait/silence.rs`), through the real
 //! path: scene text, loaded. The line:col literals were counted by hand on [`BASE`]: its gait is
@@ -143,7 +143,7 @@ fn a_link_deployed_and_retracted_at_once_is_refused() {
     assert!(message.contains("`tail` is deploy[0] too"), "{message}");
 }
 
-// Refused before issue 29, listed here because they too would leave a joint still.
+// Refused by the older rules, listed here because they too would leave a joint still.
 
 #[test]
 fn a_phase_lag_without_frequency_is_refused() {

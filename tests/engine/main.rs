@@ -28,6 +28,7 @@ mod metrics;
 mod mixed_pool;
 mod mujoco_fluid;
 mod names;
+mod outputs_not_inputs;
 mod paper000;
 mod paper001;
 mod paper002;

@@ -1,5 +1,5 @@
-//! Issue 29, output before all inputs are checked: a command one of whose outputs cannot be made
-//! (a folder where a file goes, a file where a folder goes) exits 2 naming it and leaves nothing
+//! No output before every output is known to be possible: a command one of whose outputs cannot
+//! be made (a folder where a file goes, a file where a folder goes) exits 2 naming it and leaves nothing
 //! behind, because every output is made before any is written and what was made is removed when
 //! one cannot be.
 
@@ -52,10 +52,10 @@ fn swimmer() -> String {
 }
 
 /// Two points of the swimmer, half a second each.
-const SETS: [&str; 4] = ["--set", "duration=0.5", "--set", "robots[swimmer].gait.frequency=1.5,2.0"];
+pub(crate) const SETS: [&str; 4] = ["--set", "duration=0.5", "--set", "robots[swimmer].gait.frequency=1.5,2.0"];
 
 /// `nekton sweep` of the swimmer's two points into `out`, with `extra`.
-fn sweep_args<'a>(scene: &'a str, out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+pub(crate) fn sweep_args<'a>(scene: &'a str, out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     let mut args = vec!["sweep", scene];
     args.extend(SETS);
     args.extend(["--out", out, "--quiet"]);

@@ -1,4 +1,4 @@
-//! Issue 29, `--set` errors point at the wrong place: an override the scene cannot take is named
+//! `--set` errors in their place: an override the scene cannot take is named
 //! by its own text (`--set PATH=VALUE: column N of the value: ...`), never by a line of the scene
 //! file, which is as it was written; a value the scene's rules refuse keeps its field path. The
 //! column literals below were counted by hand in the override's path or value.

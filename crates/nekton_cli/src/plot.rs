@@ -6,7 +6,7 @@ use crate::args::PlotArgs;
 use crate::sweep::cells;
 use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
-use nekton_run::Outputs;
+use nekton_run::{Outputs, Written};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -221,6 +221,10 @@ fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
     register_font()?;
     let dir = args.out.as_ref().unwrap_or(&args.dirs[0]);
     let (png, svg) = (dir.join(format!("{}.png", stem(args))), dir.join(format!("{}.svg", stem(args))));
+    // What the plot reads (every sweep's results, the reference points) and writes.
+    let mut inputs: Vec<PathBuf> = args.dirs.iter().map(|d| d.join("results.csv")).collect();
+    inputs.extend(args.reference.iter().cloned());
+    Outputs::check_apart(&[Written { flag: "--out", files: vec![png.clone(), svg.clone()] }], &inputs)?;
     // Both figures are made before either is drawn; until `keep`, a refusal removes what was made.
     let mut outputs = Outputs::new();
     outputs.file(&png)?;

@@ -5,7 +5,9 @@ use crate::{DEMO_SCENE, DEMO_SCENE_NAME, EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::{Engine, RobotSummary};
-use nekton_run::{CsvRecorder, OutputError, Outputs, Recorder, RunControl, RunOutcome, record_every, run_scene};
+use nekton_run::{
+    CsvRecorder, OutputError, Outputs, Recorder, RunControl, RunOutcome, Written, record_every, run_scene,
+};
 use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene_with};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -146,7 +148,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
         }
     }
     crate::warn(&warnings, args.deny_warnings).map_err(bad)?;
-    check_outputs_are_not_inputs(args, &engine).map_err(|e| bad(e.into()))?;
+    check_files(args, &engine).map_err(|e| bad(e.into()))?;
     // Every output is made before any is written; until `keep`, a refusal removes what was made.
     // The viewer is opened before the CSV files are started, so that a viewer that cannot be
     // opened leaves every existing file as it was.
@@ -212,16 +214,18 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
     Ok((outcome, engine.time()))
 }
 
-/// Refuses a run whose recording (`--rrd`) or CSV files (`--csv`, the cycles tables included) would
-/// replace the scene it reads.
-fn check_outputs_are_not_inputs(args: &RunArgs, engine: &Engine) -> Result<(), OutputError> {
+/// What a run reads (its scene) and writes (its recording, `--rrd`, and its CSV files, `--csv`, the
+/// cycles tables included), checked before any output is made: none of them the scene, and the
+/// recording none of the CSV files.
+fn check_files(args: &RunArgs, engine: &Engine) -> Result<(), OutputError> {
     let inputs: Vec<&Path> = args.scene.iter().map(PathBuf::as_path).collect();
-    let mut written: Vec<PathBuf> = args.rrd.iter().cloned().collect();
+    let mut written = vec![Written { flag: "--rrd", files: args.rrd.iter().cloned().collect() }];
     if let Some(dir) = &args.csv {
         let robots = engine.robot_reports();
-        written.extend(CsvRecorder::files(dir, robots.iter().map(|r| r.name.as_str()), args.forces));
+        let files = CsvRecorder::files(dir, robots.iter().map(|r| r.name.as_str()), args.forces);
+        written.push(Written { flag: "--csv", files });
     }
-    written.iter().try_for_each(|output| Outputs::check_not_input(output, &inputs))
+    Outputs::check_apart(&written, &inputs)
 }
 
 /// `nekton run`: exit 0 when done, 1 when the run diverged, 2 on bad input, 130 when interrupted.

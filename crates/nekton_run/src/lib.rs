@@ -8,7 +8,9 @@
 //! `Send`, so that runs go one per worker thread.
 //!
 //! [`Outputs`] makes a command's folders and files before any is written, and removes what it
-//! made if one of them cannot be made, so that a refused command leaves nothing behind.
+//! made if one of them cannot be made, so that a refused command leaves nothing behind;
+//! [`Outputs::check_apart`] checks first that none of them is one of the command's inputs or
+//! another of its outputs.
 //!
 //! [`calibration`] runs a scene as the objective of a fit to a measured trajectory.
 
@@ -22,7 +24,7 @@ mod sweep;
 
 pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS, ReservedCsv};
 pub use memory::{MemoryRecorder, Sample};
-pub use outputs::{OutputError, Outputs};
+pub use outputs::{OutputError, Outputs, Written};
 pub use recorder::{RecordError, Recorder, RunEvent};
 pub use run::{RunControl, RunError, RunOutcome, record_every, run_scene};
 pub use sweep::{

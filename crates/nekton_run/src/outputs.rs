@@ -7,9 +7,14 @@
 //! written later (at the end of a long run), or before a long computation whose results are
 //! written at its end.
 //!
-//! [`Outputs::check_not_input`] checks that an output is none of the files the command reads, so
-//! that writing it cannot destroy an input.
+//! [`Outputs::check_apart`] checks, before anything is made, every file a command writes against
+//! every file it reads and against each other, so that writing one cannot destroy an input and no
+//! file has two writers: each command states there, in one place, what it reads and what it
+//! writes. [`Outputs::check_not_input`] is its check of one output.
 
+use std::collections::HashMap;
+use std::collections::hash_map::Entry;
+use std::ffi::OsString;
 use std::fs::OpenOptions;
 use std::io::ErrorKind;
 use std::path::{Path, PathBuf};
@@ -41,6 +46,18 @@ pub enum OutputError {
         /// The input it is, as given.
         input: PathBuf,
     },
+    /// Two outputs of the command are one file: two writers would interleave.
+    #[error("{}", written_twice(.first_flag, .first, .second_flag, .second))]
+    WrittenTwice {
+        /// The flag of the output listed first (`--rrd`).
+        first_flag: String,
+        /// That output, as given.
+        first: PathBuf,
+        /// The flag of the other (`--csv`).
+        second_flag: String,
+        /// The other, as given.
+        second: PathBuf,
+    },
     /// The system refused (no permission, a read-only disk...).
     #[error("{what} {}: {source}", .path.display())]
     Io {
@@ -59,6 +76,25 @@ fn not_a_folder(folder: &Path, blocker: &Path) -> String {
     } else {
         format!("cannot make the folder {}: {} is a file, expected a folder", folder.display(), blocker.display())
     }
+}
+
+fn written_twice(first_flag: &str, first: &Path, second_flag: &str, second: &Path) -> String {
+    // As written: `Path`'s `==` takes `a/./b` for `a/b`.
+    let file = if first.as_os_str() == second.as_os_str() {
+        first.display().to_string()
+    } else {
+        format!("one file, {} and {}", first.display(), second.display())
+    };
+    format!("{first_flag} and {second_flag} both write {file}; give one of them another path")
+}
+
+/// Files a command writes, with the flag that names them (for [`OutputError::WrittenTwice`]).
+#[derive(Debug, Clone)]
+pub struct Written<'a> {
+    /// The flag, as the command line spells it (`--rrd`, `--csv`, `--out`).
+    pub flag: &'a str,
+    /// The files.
+    pub files: Vec<PathBuf>,
 }
 
 /// What [`Outputs`] made.
@@ -139,17 +175,69 @@ impl Outputs {
 
     /// Checks, making nothing, that `output` is none of `inputs`: the same file under another name
     /// (a relative path, `..`, a symbolic link, and on unix a hard link) counts as the same. A
-    /// missing output or input is none of the others. Call it for every file a command writes,
-    /// with every file it reads, before any is made: [`Outputs::file`] leaves an existing file as
-    /// it is, but its writer replaces it.
+    /// missing output or input is none of the others. [`Outputs::check_apart`] checks every output
+    /// of a command at once: [`Outputs::file`] leaves an existing file as it is, but its writer
+    /// replaces it.
     ///
     /// # Errors
     /// [`OutputError::IsAnInput`], naming the output and the input it is.
     pub fn check_not_input(output: &Path, inputs: &[impl AsRef<Path>]) -> Result<(), OutputError> {
+        let Some(id) = file_id(output) else { return Ok(()) };
         for input in inputs {
             let input: &Path = input.as_ref();
-            if same_file(output, input) {
+            if file_id(input).as_ref() == Some(&id) {
                 return Err(OutputError::IsAnInput { output: output.to_path_buf(), input: input.to_path_buf() });
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks, making nothing, every file a command writes (`written`, in the order given) against
+    /// every file it reads (`inputs`) and against each other: none is an input (as
+    /// [`Outputs::check_not_input`]), and no two are one file. Two outputs are one file when both
+    /// exist and are one (the same device and inode on unix, the same canonical path elsewhere),
+    /// or when neither exists and their paths are one once the existing part is resolved
+    /// (`DIR/a.csv` and `./DIR/a.csv`, or a link to `DIR`). Call it once with all of a command's
+    /// files, after its inputs are read and before any output is made.
+    ///
+    /// # Errors
+    /// [`OutputError::IsAnInput`] for the first output that is an input, naming both;
+    /// [`OutputError::WrittenTwice`] for the first output that is an earlier one, naming both with
+    /// their flags.
+    pub fn check_apart(written: &[Written<'_>], inputs: &[impl AsRef<Path>]) -> Result<(), OutputError> {
+        let mut read: HashMap<FileId, &Path> = HashMap::new();
+        for input in inputs {
+            let input: &Path = input.as_ref();
+            if let Some(id) = file_id(input) {
+                read.entry(id).or_insert(input);
+            }
+        }
+        let mut seen: HashMap<Place, (&str, &Path)> = HashMap::new();
+        for group in written {
+            for output in &group.files {
+                let place = match file_id(output) {
+                    Some(id) => {
+                        if let Some(input) = read.get(&id) {
+                            return Err(OutputError::IsAnInput { output: output.clone(), input: input.to_path_buf() });
+                        }
+                        Place::Existing(id)
+                    }
+                    None => Place::Missing(resolved(output)),
+                };
+                match seen.entry(place) {
+                    Entry::Occupied(before) => {
+                        let (first_flag, first) = *before.get();
+                        return Err(OutputError::WrittenTwice {
+                            first_flag: first_flag.to_owned(),
+                            first: first.to_path_buf(),
+                            second_flag: group.flag.to_owned(),
+                            second: output.clone(),
+                        });
+                    }
+                    Entry::Vacant(slot) => {
+                        slot.insert((group.flag, output.as_path()));
+                    }
+                }
             }
         }
         Ok(())
@@ -206,21 +294,54 @@ impl Outputs {
     }
 }
 
-/// Whether `a` and `b` are one file: on unix the same device and inode, elsewhere the same
-/// canonical path; `false` when either is missing.
-#[cfg(unix)]
-fn same_file(a: &Path, b: &Path) -> bool {
-    use std::os::unix::fs::MetadataExt;
-    match (std::fs::metadata(a), std::fs::metadata(b)) {
-        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
-        _ => false,
-    }
+/// What a file is, whatever its name: on unix its device and inode, elsewhere its canonical path.
+#[derive(Debug, PartialEq, Eq, Hash)]
+enum FileId {
+    /// Device and inode.
+    #[cfg(unix)]
+    Inode(u64, u64),
+    /// The canonical path.
+    #[cfg(not(unix))]
+    Canonical(PathBuf),
 }
 
-/// Whether `a` and `b` are one file: the same canonical path; `false` when either is missing.
+/// The file at `path`, `None` when it is missing.
+#[cfg(unix)]
+fn file_id(path: &Path) -> Option<FileId> {
+    use std::os::unix::fs::MetadataExt;
+    std::fs::metadata(path).ok().map(|m| FileId::Inode(m.dev(), m.ino()))
+}
+
+/// The file at `path`, `None` when it is missing.
 #[cfg(not(unix))]
-fn same_file(a: &Path, b: &Path) -> bool {
-    matches!((std::fs::canonicalize(a), std::fs::canonicalize(b)), (Ok(a), Ok(b)) if a == b)
+fn file_id(path: &Path) -> Option<FileId> {
+    std::fs::canonicalize(path).ok().map(FileId::Canonical)
+}
+
+/// Where an output goes: an existing file, or the resolved path of a missing one.
+#[derive(Debug, PartialEq, Eq, Hash)]
+enum Place {
+    Existing(FileId),
+    Missing(PathBuf),
+}
+
+/// A missing file's path made absolute, its nearest existing ancestor canonical (links resolved)
+/// and the missing rest as written; as far as it resolves when a `..` follows a missing folder.
+fn resolved(path: &Path) -> PathBuf {
+    let mut base = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut rest: Vec<OsString> = Vec::new();
+    while std::fs::metadata(&base).is_err() {
+        let Some(name) = base.file_name() else { break };
+        rest.push(name.to_owned());
+        if !base.pop() {
+            break;
+        }
+    }
+    let mut place = std::fs::canonicalize(&base).unwrap_or(base);
+    for name in rest.iter().rev() {
+        place.push(name);
+    }
+    place
 }
 
 impl Drop for Outputs {
@@ -298,6 +419,41 @@ mod tests {
         Outputs::check_not_input(&dir.join("copy.ron"), &inputs).expect("the same text is another file");
         Outputs::check_not_input(&scene, &[] as &[&Path]).expect("no inputs");
         assert_eq!(std::fs::read_to_string(&scene).expect("read"), "(version: 1)", "nothing changed");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn two_outputs_that_are_one_file_are_named_with_their_flags() {
+        let dir = temp("apart");
+        let scene = dir.join("scene.ron");
+        std::fs::write(&scene, "(version: 1)").expect("written");
+        let csv = dir.join("csv");
+        let files = vec![csv.join("fish.csv"), csv.join("fish_joints.csv")];
+        let written = |rrd: PathBuf| {
+            [Written { flag: "--rrd", files: vec![rrd] }, Written { flag: "--csv", files: files.clone() }]
+        };
+        // Missing, under one name and under two.
+        let e = Outputs::check_apart(&written(csv.join("fish.csv")), &[&scene]).expect_err("one file");
+        assert_eq!(
+            e.to_string(),
+            format!("--rrd and --csv both write {}; give one of them another path", csv.join("fish.csv").display())
+        );
+        let again = dir.join(".").join("csv").join("fish_joints.csv");
+        let e = Outputs::check_apart(&written(again.clone()), &[&scene]).expect_err("one file");
+        assert!(
+            matches!(&e, OutputError::WrittenTwice { first_flag, first, second_flag, second }
+                if first_flag == "--rrd" && *first == again && second_flag == "--csv" && *second == files[1]),
+            "{e}"
+        );
+        assert!(e.to_string().starts_with("--rrd and --csv both write one file, "), "{e}");
+        // Existing, under another name.
+        std::fs::create_dir(&csv).expect("made");
+        std::fs::write(&files[1], "").expect("written");
+        assert!(Outputs::check_apart(&written(again), &[&scene]).is_err(), "an existing file written twice");
+        Outputs::check_apart(&written(dir.join("run.rrd")), &[&scene]).expect("three files");
+        let e = Outputs::check_apart(&written(dir.join("./scene.ron")), &[&scene]).expect_err("the scene");
+        assert!(matches!(e, OutputError::IsAnInput { .. }), "{e}");
+        assert_eq!(listing(&csv), [files[1].clone()], "nothing made");
         let _ = std::fs::remove_dir_all(&dir);
     }
 

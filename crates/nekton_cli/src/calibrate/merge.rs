@@ -12,7 +12,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// The merged list of restarts.
-const RESTARTS: &str = "restarts.csv";
+pub(super) const RESTARTS: &str = "restarts.csv";
 /// The files a calibration writes at its end, which merge copies from the best restart (those it
 /// has).
 pub(super) const WRITTEN: [&str; 5] = ["fitted.ron", "report.md", "fit.png", RESULT, "pareto.csv"];
@@ -63,6 +63,15 @@ fn read(dir: &Path) -> Result<Restart> {
         .ok_or_else(|| anyhow!("{}: cannot read its journal {}", dir.display(), journal.display()))?;
     let fields = [cells[0].to_owned(), cells[1].to_owned(), cells[2].to_owned()];
     Ok(Restart { dir: dir.to_path_buf(), key, header: header.to_owned(), fields, error, values })
+}
+
+/// What a merge reads (every restart's journal and the files its end wrote) and writes (the list
+/// of restarts and the copies of the best's files), checked before anything is made.
+fn check_files(restarts: &[Restart], copied: &[&str], out: &Path) -> Result<(), nekton_run::OutputError> {
+    let read = || std::iter::once(JOURNAL).chain(WRITTEN);
+    let inputs: Vec<PathBuf> = restarts.iter().flat_map(|r| read().map(move |name| r.dir.join(name))).collect();
+    let files = std::iter::once(&RESTARTS).chain(copied).map(|name| out.join(name)).collect();
+    nekton_run::Outputs::check_apart(&[nekton_run::Written { flag: "--out", files }], &inputs)
 }
 
 /// Reads and checks the restarts, copies the best, writes the list; returns what to tell the user.
@@ -119,6 +128,7 @@ fn merge(args: &MergeArgs) -> Result<String> {
     // The folder, the list and every copy are made before any is written: a merge refused for
     // one of them leaves nothing behind.
     let copied: Vec<&str> = WRITTEN.into_iter().filter(|name| best.dir.join(name).exists()).collect();
+    check_files(&restarts, &copied, out)?;
     let mut outputs = nekton_run::Outputs::new();
     outputs.folder(out)?;
     outputs.file(&out.join(RESTARTS))?;

@@ -420,13 +420,28 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
     Ok(Outcome { x, error, evaluations, seconds: started.elapsed().as_secs_f64(), front })
 }
 
+/// What a calibration reads (its scene and target) and writes in its folder (its journal and the
+/// files its end writes; with `--slurm` the job's scripts, and the list and copies its merge
+/// writes), checked before anything is made.
+fn check_files(args: &CalibrateArgs) -> Result<(), nekton_run::OutputError> {
+    let names: Vec<&str> = match args.slurm {
+        Some(_) => slurm::SCRIPTS.into_iter().chain([merge::RESTARTS]).chain(merge::WRITTEN).collect(),
+        None => std::iter::once(journal::JOURNAL).chain(merge::WRITTEN).collect(),
+    };
+    let files = names.into_iter().map(|name| args.out().join(name)).collect();
+    nekton_run::Outputs::check_apart(&[nekton_run::Written { flag: "--out", files }], &[args.scene(), args.target()])
+}
+
 /// `nekton calibrate`: a calibration, its Slurm job (`--slurm`), or the merge of its restarts.
 pub(crate) fn command(command: &CalibrateCommand, registry: &Registry) -> ExitCode {
     match (&command.action, command.calibrate.slurm) {
         (Some(CalibrateAction::Merge(args)), _) => merge::command(args),
         (None, Some(restarts)) => {
             // Everything is read and checked here first: a job that would fail fails now.
-            match prepare(&command.calibrate, registry).and_then(|_| slurm::slurm(&command.calibrate, restarts)) {
+            let checked = prepare(&command.calibrate, registry)
+                .and_then(|_| check_files(&command.calibrate).map_err(anyhow::Error::from))
+                .and_then(|()| slurm::slurm(&command.calibrate, restarts));
+            match checked {
                 Ok(said) => {
                     out!("{said}");
                     ExitCode::SUCCESS
@@ -444,6 +459,7 @@ pub(crate) fn command(command: &CalibrateCommand, registry: &Registry) -> ExitCo
 /// A calibration (or one restart of one).
 fn calibrate(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
     let prepared = match prepare(args, registry).and_then(|p| {
+        check_files(args)?;
         // The folder is made and every file the end of the fit writes is checked before the
         // journal, the first file written, is opened: a fit whose scene, report, figure or result
         // could not be written is refused before it runs, leaving nothing behind.

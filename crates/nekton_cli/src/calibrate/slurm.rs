@@ -14,6 +14,8 @@ use std::path::Path;
 const CALIBRATE_SCRIPT: &str = "calibrate.sbatch";
 /// The merge script's file name.
 const MERGE_SCRIPT: &str = "merge.sbatch";
+/// Both scripts' file names.
+pub(super) const SCRIPTS: [&str; 2] = [CALIBRATE_SCRIPT, MERGE_SCRIPT];
 
 /// A value enum's name on the command line.
 fn name_of(value: &impl ValueEnum) -> String {

@@ -6,7 +6,7 @@ use super::folder::{self, Record, Results};
 use crate::args::MergeArgs;
 use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Result, anyhow, bail};
-use nekton_run::Outputs;
+use nekton_run::{OutputError, Outputs, Written};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -126,6 +126,17 @@ fn series(dir: &Path, out: &Path) -> Result<Vec<(PathBuf, PathBuf)>> {
     Ok(copies)
 }
 
+/// What a merge reads (every shard's record, results and time series) and writes (the merged
+/// record and results, and the copies of the time series), checked before anything is made.
+fn check_files(dirs: &[&Path], copies: &[(PathBuf, PathBuf)], out: &Path) -> Result<(), OutputError> {
+    let names = [folder::RECORD, folder::CSV, folder::JSONL];
+    let mut inputs: Vec<PathBuf> = dirs.iter().flat_map(|d| names.map(|n| d.join(n))).collect();
+    inputs.extend(copies.iter().map(|(from, _)| from.clone()));
+    let mut files: Vec<PathBuf> = names.iter().map(|n| out.join(n)).collect();
+    files.extend(copies.iter().map(|(_, to)| to.clone()));
+    Outputs::check_apart(&[Written { flag: "--out", files }], &inputs)
+}
+
 /// Joins the shards' folders into `args.out`.
 fn merge(args: &MergeArgs) -> Result<(usize, usize)> {
     let dirs: Vec<&Path> = args.dirs.iter().map(std::path::PathBuf::as_path).collect();
@@ -147,6 +158,7 @@ fn merge(args: &MergeArgs) -> Result<(usize, usize)> {
     record.merged_from = dirs.iter().map(|d| d.to_string_lossy().into_owned()).collect();
     // Every output is made before any is written; until `keep`, a refusal removes what was made.
     let copies = dirs.iter().map(|d| series(d, &args.out)).collect::<Result<Vec<_>>>()?.concat();
+    check_files(&dirs, &copies, &args.out)?;
     let mut outputs = Outputs::new();
     Results::reserve(&args.out, &mut outputs)?;
     for (_, to) in &copies {

@@ -14,7 +14,8 @@ use folder::{Record, Results};
 pub(crate) use folder::{cells, fnv1a};
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_run::{
-    CsvRecorder, Outputs, PointResult, PointSeries, SweepAxis, describe, load_points, points, run_points,
+    CsvRecorder, OutputError, Outputs, PointResult, PointSeries, SweepAxis, Written, describe, load_points, points,
+    run_points,
 };
 use nekton_scene::{Assignment, Registry, SceneSource};
 use std::collections::BTreeSet;
@@ -27,6 +28,7 @@ use std::time::Instant;
 /// Reads and checks everything before a point runs: the axes, the points and every point's
 /// scene. `Err` is bad input.
 fn prepare(args: &SweepArgs, registry: &Registry) -> Result<Prepared> {
+    let from = args.from.clone();
     let (args, places) = file::with_file(args)?;
     let args = &args;
     let (Some(scene), Some(out)) = (args.scene.clone(), args.out.clone()) else {
@@ -63,7 +65,7 @@ fn prepare(args: &SweepArgs, registry: &Registry) -> Result<Prepared> {
         check_series(series, &points, &scenes)?;
     }
     let record = Record::new(args, &scene, &text, points.len());
-    Ok(Prepared { args: args.clone(), scene, out, points, scenes, record, series })
+    Ok(Prepared { args: args.clone(), from, scene, out, points, scenes, record, series })
 }
 
 /// Every point's recording: a rate no faster than its step, and not more samples than a run may
@@ -85,6 +87,8 @@ fn check_series(series: &PointSeries, points: &[Vec<Assignment>], scenes: &[nekt
 struct Prepared {
     /// The arguments with a sweep file's values in.
     args: SweepArgs,
+    /// The sweep file, if the sweep is read from one.
+    from: Option<PathBuf>,
     /// The scene file.
     scene: PathBuf,
     /// The results' folder.
@@ -97,6 +101,28 @@ struct Prepared {
     record: Record,
     /// Each point's time series, if asked for.
     series: Option<PointSeries>,
+}
+
+/// What a sweep reads (its scene, its sweep file) and writes in its folder (its record and
+/// results; with `--csv` the time series of every point it holds; with `--slurm` the job's
+/// scripts, and the record and results its merge writes), checked before anything is made.
+fn check_files(prepared: &Prepared) -> Result<(), OutputError> {
+    let inputs: Vec<&Path> = std::iter::once(prepared.scene.as_path()).chain(prepared.from.as_deref()).collect();
+    let out = &prepared.out;
+    let mut files: Vec<PathBuf> = [folder::RECORD, folder::CSV, folder::JSONL].iter().map(|n| out.join(n)).collect();
+    match (&prepared.series, prepared.args.slurm) {
+        (_, Some(_)) => files.extend(slurm::SCRIPTS.iter().map(|n| out.join(n))),
+        (Some(series), None) => {
+            let held =
+                prepared.scenes.iter().enumerate().filter(|(i, _)| prepared.args.shard.is_none_or(|s| s.holds(*i)));
+            for (index, scene) in held {
+                let robots = scene.robots.iter().map(|r| r.name.as_str());
+                files.extend(CsvRecorder::files(&series.dir.join(index.to_string()), robots, series.forces));
+            }
+        }
+        (None, None) => {}
+    }
+    Outputs::check_apart(&[Written { flag: "--out", files }], &inputs)
 }
 
 /// The swept paths, in the axes' order.
@@ -119,9 +145,6 @@ pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> ExitCode {
         Err(e) => return bad(&e),
     };
     let args = &prepared.args;
-    if let Some(shards) = args.slurm {
-        return slurm::command(args, shards, &prepared.scene, &prepared.out, prepared.points.len());
-    }
     if args.dry_run {
         let held = (0..prepared.points.len()).filter(|&i| args.shard.is_none_or(|s| s.holds(i))).count();
         out!(
@@ -130,6 +153,12 @@ pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> ExitCode {
             prepared.points.len()
         );
         return ExitCode::SUCCESS;
+    }
+    if let Err(e) = check_files(&prepared) {
+        return bad(&anyhow::Error::from(e));
+    }
+    if let Some(shards) = args.slurm {
+        return slurm::command(args, shards, &prepared.scene, &prepared.out, prepared.points.len());
     }
     let args = args.clone();
     run(&args, prepared)

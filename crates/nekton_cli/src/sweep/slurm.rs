@@ -17,6 +17,8 @@ use std::process::ExitCode;
 const SWEEP_SCRIPT: &str = "sweep.sbatch";
 /// The merge script's file name.
 const MERGE_SCRIPT: &str = "merge.sbatch";
+/// Both scripts' file names.
+pub(super) const SCRIPTS: [&str; 2] = [SWEEP_SCRIPT, MERGE_SCRIPT];
 
 /// Checks the job's settings before anything is written.
 fn check(args: &SweepArgs, shards: usize, points: usize) -> Result<()> {

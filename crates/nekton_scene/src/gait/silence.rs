@@ -1,4 +1,4 @@
-//! Issue 29: the gait fields that would leave a driven joint without motion, or cancel two
+//! The gait fields that would leave a driven joint without motion, or cancel two
 //! motions, each refused or warned at its field, as the scene's other fields are
 //! (`docs/physics.md` section 7.14). They run on values the gait's own checks
 //! (`check.rs`) have already passed: finite, in range, tables strictly increasing in time.
