@@ -255,8 +255,8 @@ fn every_body_and_fin_parameter_is_checked_at_its_field() {
 
 #[test]
 fn every_refused_parameter_is_reported_at_once_the_servos_too() {
-    // The servo's gains used to be checked only once the rest had passed: a block with a bad body
-    // mass and a bad servo showed the mass alone.
+    // The servo's gains are checked with the rest: a block with a bad body mass and a bad servo
+    // shows both.
     let text = edit(ROWER, "mass: 0.65", "mass: 0.0");
     let text = edit(&text, "area: 1.0e-3", "area: NaN");
     let text = edit(&text, "max_torque: 0.353", "max_torque: 0.0");
