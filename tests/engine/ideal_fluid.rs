@@ -87,6 +87,44 @@ fn a_free_body_in_ideal_fluid_keeps_its_impulse_and_energy() {
     assert!(dp < 1e-4 && de < 5e-3, "impulse drift {dp}, energy drift {de}");
 }
 
+/// A single link's kinetic energy with its added mass, its impulse and its angular impulse about
+/// the origin (body and fluid; the link has no coupling).
+fn free_link_invariants(e: &Engine, robot: &str, link: &str) -> (f64, DVec3, DVec3, DVec3) {
+    let r = e.link_reports().into_iter().find(|r| r.robot == robot && r.link == link).expect("the link");
+    let s = e.link_state(robot, link).expect("the link's state");
+    let rotation = s.rotation_f64();
+    let (v, w) =
+        (rotation.conjugate() * s.linear_velocity.as_dvec3(), rotation.conjugate() * s.angular_velocity.as_dvec3());
+    let mass = DVec3::splat(r.mass) + r.added_mass.translational;
+    let inertia = r.inertia + r.added_mass.rotational;
+    let impulse = rotation * (mass * v);
+    let position = s.position.as_dvec3();
+    let energy = 0.5 * (v.dot(mass * v) + w.dot(inertia * w));
+    (energy, impulse, position.cross(impulse) + rotation * (inertia * w), position)
+}
+
+#[test]
+fn a_free_ellipsoid_in_ideal_fluid_keeps_its_energy_and_impulses_to_rounding() {
+    // tests/scenes/free_ellipsoid_ideal.ron, from the end of the push over 200 s at dt = 1 ms.
+    // The midpoint step keeps all three exactly in exact arithmetic; what is left is the
+    // rounding of rapier's f32 state, 2e5 roundings of about 6e-8, sqrt(2e5) 6e-8 = 2.7e-5 as a
+    // random walk; 1e-4 bounds it (the explicit Munk moment gained 1.4e-4 of the impulse in 20 s).
+    // The angular impulse is measured against the size of its terms, |x| |p| + |R L|.
+    let mut e = engine("tests/scenes/free_ellipsoid_ideal.ron");
+    steps(&mut e, 200);
+    let (e0, p0, h0, _) = free_link_invariants(&e, "body", "hull");
+    let (mut de, mut dp, mut dh) = (0.0_f64, 0.0_f64, 0.0_f64);
+    for _ in 0..200 {
+        steps(&mut e, 1000);
+        let (energy, p, h, x) = free_link_invariants(&e, "body", "hull");
+        de = de.max((energy - e0).abs() / e0);
+        dp = dp.max((p - p0).length() / p0.length());
+        dh = dh.max((h - h0).length() / (x.length() * p0.length() + h0.length()));
+    }
+    println!("free ellipsoid over 200 s: energy {de:.3e}, impulse {dp:.3e}, angular impulse {dh:.3e} (of {e0:.6e} J)");
+    assert!(de < 1e-4 && dp < 1e-4 && dh < 1e-4, "energy {de:e}, impulse {dp:e}, angular impulse {dh:e}");
+}
+
 #[test]
 fn a_wave_driven_chain_never_outruns_its_body_wave() {
     // tests/scenes/eel_ideal_fluid.ron: the wave travels at c = f lambda = 1 Hz * 0.54 m =

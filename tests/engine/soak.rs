@@ -1,4 +1,4 @@
-//! The soak: a million steps each (about 17 s for both on 2 cores, so the suite runs them;
+//! The soak: a million steps each (about 10 s for both on 2 cores, so the suite runs them;
 //! `cargo test --workspace --test engine soak -- --nocapture` prints their numbers, and
 //! scripts/long_checks.sh keeps its last output in docs/long_checks.md).
 
@@ -25,18 +25,19 @@ fn energy(e: &Engine) -> f64 {
 #[test]
 fn soak_a_passive_body_keeps_its_energy_for_a_million_steps() {
     // From the end of the push (0.2 s), 1e6 steps of 1 ms; the energy is measured above its
-    // least, the body upright at rest, -rho V g |b| = -2.465522 * 0.005 = -0.01232761 J. Measured:
-    // it rises steadily, 3.2 % of the motion's energy over the million steps (3e-8 a step: the
-    // first-order step's, not round-off, which would wander as the square root); 5 % holds it.
+    // least, the body upright at rest, -rho V g |b| = -2.465522 * 0.005 = -0.01232761 J. The
+    // midpoint step (docs/physics.md section 2.10) keeps the energy of the body and its fluid;
+    // the buoyancy's restoring moment, explicit, makes it wander by about 3e-4 without drifting
+    // (the explicit Munk moment gained 3.25 % over the million steps). Held to 0.1 % either way.
     let mut e = engine("tests/scenes/soak_free_body.ron");
     steps(&mut e, 200);
     let least = -0.01232761;
     let e0 = energy(&e) - least;
-    let mut highest = e0;
+    let mut farthest: f64 = 0.0;
     for block in 1..=100 {
         steps(&mut e, 10_000);
         let en = energy(&e) - least;
-        highest = highest.max(en);
+        farthest = farthest.max((en - e0).abs() / e0);
         if block % 10 == 0 {
             println!(
                 "soak: {} steps, energy {en:.6e} J above the least ({:+.3e} of the start)",
@@ -45,8 +46,8 @@ fn soak_a_passive_body_keeps_its_energy_for_a_million_steps() {
             );
         }
     }
-    println!("soak: energy above the least {e0:.6e} J at the start, highest {:+.3e} of it", (highest - e0) / e0);
-    assert!((highest - e0) / e0 < 0.05, "the energy rose by {} of the start", (highest - e0) / e0);
+    println!("soak: energy above the least {e0:.6e} J at the start, farthest from it {farthest:.3e} of it");
+    assert!(farthest < 1e-3, "the energy moved by {farthest} of the start");
 }
 
 /// The process's resident memory, kB (Linux).

@@ -7,11 +7,12 @@
 use crate::components::{Link, LinkState};
 use crate::control::Deployable;
 use crate::forces::{
-    AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, Fin, ForceModelId, LinkWrench, TrailingEdge,
+    AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, Fin, ForceModelId, KirchhoffStepped,
+    LinkWrench, TrailingEdge,
 };
 use crate::prescribed::PrescribedLink;
 use crate::water::{SimClock, Water};
-use bevy_ecs::prelude::{Query, Res};
+use bevy_ecs::prelude::{Has, Query, Res};
 use glam::DVec3;
 use nekton_hydro::added_mass::kirchhoff_wrench;
 use nekton_hydro::buoyancy::{buoyancy_wrench, weight_wrench};
@@ -92,18 +93,26 @@ fn implicit_factors(k: DVec3, v: DVec3, dt: f64, mass: DVec3) -> DVec3 {
     )
 }
 
+/// What the added-mass system reads of a link: its matrices and state, its wrench, whether its
+/// motion is prescribed and whether the bridge steps its whole Kirchhoff force.
+type AddedMassLink = (
+    &'static AddedMass,
+    &'static LinkState,
+    &'static mut LinkWrench,
+    Option<&'static PrescribedLink>,
+    Has<KirchhoffStepped>,
+);
+
 /// Added mass (`docs/physics.md` section 2.8). On a link whose motion is prescribed, the whole
 /// Kirchhoff force from the known motion. Otherwise the isotropic part and the rotational added
 /// inertia are in rapier's mass properties, and the rest (the anisotropic `dM = M11 - m_iso I` and
 /// the coupling `M12`) carries the fluid impulse `P = dM v_b + M12 w_b` (body frame), whose force
 /// and moment `-dP/dt`, `-dL/dt` the bridge applies implicitly in impulse form; what is left is
 /// Kirchhoff's moment `-v_b x P` (the Munk moment, which turns a slender body broadside),
-/// explicit, at the start-of-step state.
-pub fn compute_added_mass(
-    water: Res<Water>,
-    mut links: Query<(&AddedMass, &LinkState, &mut LinkWrench, Option<&PrescribedLink>)>,
-) {
-    for (added, state, mut wrench, prescribed) in &mut links {
+/// explicit, at the start-of-step state, except on a free body, which the bridge steps whole
+/// ([`KirchhoffStepped`]).
+pub fn compute_added_mass(water: Res<Water>, mut links: Query<AddedMassLink>) {
+    for (added, state, mut wrench, prescribed, stepped) in &mut links {
         let v = body_velocity(state, &water);
         let rotation = state.rotation_f64();
         if prescribed.is_some() {
@@ -116,7 +125,7 @@ pub fn compute_added_mass(
             continue;
         }
         let rest = added.matrices.rest();
-        if rest == AddedMassMatrices::ZERO {
+        if stepped || rest == AddedMassMatrices::ZERO {
             continue;
         }
         let (impulse, _) = rest.impulse(v.linear, v.angular);

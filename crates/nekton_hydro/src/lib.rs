@@ -13,6 +13,8 @@
 //!   implicit factor for stiff drag on light links.
 //! - [`added_mass`]: sphere, prolate spheroid (Lamb), general ellipsoid (quadrature), flat plate
 //!   and long cylinder by strip theory, and the Kirchhoff velocity terms with the Munk moment.
+//! - [`kirchhoff`]: a free body's step in ideal fluid by the implicit midpoint rule, which keeps
+//!   its energy and its impulses.
 //! - [`reactive`]: Lighthill's lateral added mass and trailing-edge force.
 //! - [`fin`]: blade-element fins with their coefficient laws and planforms.
 //! - [`mujoco_fluid`]: MuJoCo's ellipsoid fluid model, for users bringing `fluidcoef` values.
@@ -24,6 +26,7 @@ pub mod buoyancy;
 pub mod drag;
 pub mod fin;
 pub mod kinematics;
+pub mod kirchhoff;
 pub mod mujoco_fluid;
 pub mod reactive;
 pub mod shape;

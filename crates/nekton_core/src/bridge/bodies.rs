@@ -204,15 +204,19 @@ impl PhysicsBridge {
     /// Completes a robot: clears the default angular damping rapier gives every multibody joint
     /// (0.1 N m s/rad, far more than a small swimmer's joints have), and registers the links
     /// whose added mass has a part rapier's mass properties cannot carry (its anisotropic rest and
-    /// coupling, `AddedMassMatrices::rest`) for the implicit treatment.
+    /// coupling, `AddedMassMatrices::rest`) for the implicit treatment. Returns the link of a
+    /// registered free body (a single rigid body, no multibody): the bridge steps its whole
+    /// Kirchhoff force, Munk moment and gyroscopic torque included, so rapier's gyroscopic forces
+    /// are off on it and the Hydro set must not add the Munk moment.
     pub fn finish_robot(
         &mut self,
         root: RigidBodyHandle,
         links: Vec<(RigidBodyHandle, Entity, AddedMassMatrices, AddedMassMatrices)>,
-    ) {
+    ) -> Option<Entity> {
         let Partition { world, implicit_added_mass, .. } = &mut self.partitions[self.current];
         let PhysicsWorld { bodies, multibody_joints, .. } = world;
-        if let Some(link) = multibody_joints.rigid_body_link(root).copied()
+        let multibody = multibody_joints.rigid_body_link(root).copied();
+        if let Some(link) = multibody
             && let Some(multibody) = multibody_joints.get_multibody_mut(link.multibody)
         {
             // Settle the root's type now (a fixed anchor root has no free joint), so that the
@@ -221,7 +225,14 @@ impl PhysicsBridge {
             multibody.damping_mut().fill(0.0);
             multibody.set_self_contacts_enabled(false);
         }
-        implicit_added_mass.register(root, links);
+        let registered = implicit_added_mass.register(root, links);
+        match (multibody, registered.as_slice()) {
+            (None, &[(handle, entity)]) if bodies.get(handle).is_some_and(|rb| rb.is_dynamic()) => {
+                bodies.get_mut(handle)?.enable_gyroscopic_forces(false);
+                Some(entity)
+            }
+            _ => None,
+        }
     }
 
     /// Marks a link body's colliders with its entity, so that contacts name their robot.

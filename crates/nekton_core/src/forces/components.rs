@@ -50,6 +50,12 @@ pub struct AddedMass {
     pub basis: String,
 }
 
+/// Marks the link of a free body (a single-link robot) whose whole added-mass force, Munk moment
+/// included, the bridge steps by the implicit midpoint rule (`docs/physics.md` section 2.10): the
+/// Hydro set adds no Munk moment to it.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct KirchhoffStepped;
+
 /// Lighthill's trailing-edge force on the link that ends the body (`docs/physics.md` section 4):
 /// `F_TE = -m w u n + 1/2 m w^2 t` at the tip, `t` the link's x axis (head-ward), `n` its y axis.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]

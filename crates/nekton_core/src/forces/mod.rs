@@ -9,7 +9,9 @@ mod table;
 mod wrench;
 
 pub(crate) use builtin::builtin_models;
-pub use components::{AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, Fin, TrailingEdge};
+pub use components::{
+    AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, Fin, KirchhoffStepped, TrailingEdge,
+};
 pub use extra::ExtraForce;
 pub use table::{
     ForceModelId, ForceModelInfo, ForceModels, MAX_FORCE_MODELS, ModelParameters, Parameter, ParameterReader,

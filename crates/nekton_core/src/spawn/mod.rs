@@ -368,7 +368,9 @@ fn register_bodies(world: &mut World, spec: &RobotSpec, links: &[Entity], prescr
             })
             .collect()
     };
-    world.resource_mut::<PhysicsBridge>().finish_robot(root, rests);
+    if let Some(free) = world.resource_mut::<PhysicsBridge>().finish_robot(root, rests) {
+        world.entity_mut(free).insert(crate::forces::KirchhoffStepped);
+    }
 }
 
 /// A towed robot starts on its rig's motion at t = 0: the carriage at its target coordinates and

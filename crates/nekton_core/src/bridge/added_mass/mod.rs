@@ -30,15 +30,16 @@
 //! (their normal speeds unchanged, [`project_out_of_contacts`]). Every other force (servos, drag, contacts) is in
 //! `qd0`; the prediction cancels out of `qd+` and only keeps rapier's own position update close
 //! (for a multibody the positions are not shifted: with the prediction the change is a residual).
-//! A free body (a single-link robot) is the case `J = I`, and its position is shifted by
-//! `dt (v+ - v0)`.
+//! A free body (a single-link robot) is stepped whole instead, Munk moment included, by the
+//! implicit midpoint rule on Kirchhoff's equations, which keeps its energy and impulses
+//! ([`free_body`], section 2.10).
 //!
 //! A link whose added mass has a force-moment coupling `M12` (a tapered link's strips,
 //! `nekton_hydro::reactive::lateral_strip_added_mass`) carries the whole impulse of its rest,
 //! `(P, L) = A6 (v, omega)` with `A6 = [[R dM R^T, R M12 R^T], [R M12^T R^T, 0]]`, through the
 //! six rows of its Jacobian: the force `-dP/dt` and the torque `-dL/dt` are both implicit, and
-//! Kirchhoff's `-v x P` stays explicit with the Munk moment. A free body with a coupling has its
-//! angular velocity and orientation corrected too. Velocities are relative to the water's current.
+//! Kirchhoff's `-v x P` stays explicit with the Munk moment. Velocities are relative to the
+//! water's current.
 //!
 //! Why the impulse form: the force then needs no acceleration, so there is no velocity-product
 //! term `Jdot qd` to get wrong on a child link; the robot's linear impulse plus the fluid's is
@@ -49,14 +50,16 @@
 //! matrix also carries a dt-scaled Coriolis term and its Jacobians are the start-of-step ones.
 
 mod contacts;
+mod free_body;
 mod lu;
 mod mass_matrix;
 
 use super::rapier_part;
 use bevy_ecs::prelude::Entity;
 use contacts::{ContactPoint, contact_points, project_out_of_contacts};
+use free_body::FreeStart;
 use glam::{DMat3, DQuat, DVec3};
-use mass_matrix::{JacobianColumn, assemble_mass, reach, world_inertia};
+use mass_matrix::{JacobianColumn, assemble_mass, reach};
 use nekton_hydro::AddedMassMatrices;
 use rapier3d::na::{DMatrix, DVector, Matrix6, Matrix6xX, Vector6};
 use rapier3d::prelude::{MultibodyIndex, PhysicsWorld, RigidBodyHandle};
@@ -85,13 +88,15 @@ struct RestedLink {
     /// Its Jacobian at the start of the step, one column per degree of freedom, rows past `rows`
     /// zero (a multibody's link).
     start_columns: Vec<[f64; 6]>,
+    /// A free body's state at the start of the step.
+    start: FreeStart,
 }
 
 impl RestedLink {
     /// `[[R dM R^T, R M12 R^T], [R M12^T R^T, R dM22 R^T]]`, world frame, at this orientation
     /// and deployment factor `f`: the rest plus `f` times the deploying fin's change.
     fn matrix(&self, rotation: DQuat, f: f64) -> Matrix6<f64> {
-        let blend = if f == 0.0 { self.rest } else { self.rest.plus(&self.change.scaled(f)) };
+        let blend = self.blend(f);
         let r = DMat3::from_quat(rotation);
         let a = r * DMat3::from_diagonal(blend.translational) * r.transpose();
         let c = r * blend.coupling * r.transpose();
@@ -106,6 +111,11 @@ impl RestedLink {
             }
         }
         m
+    }
+
+    /// The rest plus `f` times the deploying fin's change.
+    fn blend(&self, f: f64) -> AddedMassMatrices {
+        if f == 0.0 { self.rest } else { self.rest.plus(&self.change.scaled(f)) }
     }
 
     /// The wrench `-(A+ (xi+ - u) - p) / dt` of the impulse's change over the step.
@@ -192,12 +202,12 @@ fn joined(linear: DVec3, angular: DVec3) -> Vector6<f64> {
 impl ImplicitAddedMass {
     /// Registers a robot: its root body and each link's added mass (only the part rapier's mass
     /// properties cannot carry, [`AddedMassMatrices::rest`], is kept) with what a deploying fin
-    /// changes in it at full deployment.
+    /// changes in it at full deployment. Returns the registered links' bodies and entities.
     pub(crate) fn register(
         &mut self,
         root: RigidBodyHandle,
         links: impl IntoIterator<Item = (RigidBodyHandle, Entity, AddedMassMatrices, AddedMassMatrices)>,
-    ) {
+    ) -> Vec<(RigidBodyHandle, Entity)> {
         let links: Vec<RestedLink> = links
             .into_iter()
             .map(|(handle, entity, matrices, change)| (handle, entity, matrices.rest(), change))
@@ -213,11 +223,14 @@ impl ImplicitAddedMass {
                 impulse: Vector6::zeros(),
                 predicted: Vector6::zeros(),
                 start_columns: Vec::new(),
+                start: FreeStart::default(),
             })
             .collect();
+        let registered = links.iter().map(|l| (l.handle, l.entity)).collect();
         if !links.is_empty() {
             self.groups.push(Group { root, links, predicted: DVector::zeros(0), mass: DMatrix::zeros(0, 0) });
         }
+        registered
     }
 
     /// The deployment factors of this step, at its start and end, for every link with a deploying
@@ -271,11 +284,7 @@ impl ImplicitAddedMass {
                 }
                 None => {
                     for link in &mut group.links {
-                        let rb = rapier_part(|| &mut bodies[link.handle]);
-                        let velocity = joined(rb.linvel().as_dvec3(), rb.angvel().as_dvec3());
-                        link.impulse = link.matrix(rb.rotation().as_dquat().normalize(), link.factors.0)
-                            * (velocity - self.current);
-                        apply(rb, &link.predicted);
+                        link.start = FreeStart::of(&bodies[link.handle]);
                     }
                 }
             }
@@ -294,71 +303,21 @@ impl ImplicitAddedMass {
         }
     }
 
-    /// `(M_r + A+) xi+ = M_r xi0 + p + A+ u - dt F~` with `M_r = diag(m I, I_w)` rapier's mass and
-    /// inertia (the first `rows` rows: a body without a coupling keeps rapier's angular velocity),
-    /// the change kept out of the body's contacts ([`project_out_of_contacts`]); its pose is
-    /// shifted by the change times `dt`.
+    /// A free body's step ([`free_body`]): Kirchhoff's equations stepped whole by the implicit
+    /// midpoint rule from rapier's result, its pose and velocity set, the change kept out of its
+    /// contacts.
     fn correct_free_body(&mut self, world: &mut PhysicsWorld, g: usize, dt: f64) {
         let contacts = &mut self.contacts;
         for link in &mut self.groups[g].links {
             contact_points(world, &[link.handle], contacts);
             let rb = rapier_part(|| &mut world.bodies[link.handle]);
-            let rows = link.rows;
-            let rotation = rb.rotation().as_dquat().normalize();
-            let a = link.matrix(rotation, link.factors.1);
-            let v0 = joined(rb.linvel().as_dvec3(), rb.angvel().as_dvec3());
-            let inertia = world_inertia(rb);
-            let mass = f64::from(rb.mass());
-            // On the stack: the `rows` x `rows` system, padded to 6 x 6 with the identity (whose
-            // rows the pivoting never picks for the first `rows` columns, and whose solution is
-            // the zero of the padded right-hand side).
-            let k = Matrix6::from_fn(|r, c| {
-                if r >= rows || c >= rows {
-                    return if r == c { 1.0 } else { 0.0 };
-                }
-                let own = if r < 3 && c < 3 {
-                    if r == c { mass } else { 0.0 }
-                } else if r >= 3 && c >= 3 {
-                    inertia.col(c - 3)[r - 3]
-                } else {
-                    0.0
-                };
-                own + a[(r, c)]
-            });
-            let rhs = link.impulse + a * (self.current - v0) - dt * link.predicted;
-            let lu = k.lu();
-            let Some(mut change) = lu.solve(&Vector6::from_fn(|r, _| if r < rows { rhs[r] } else { 0.0 })) else {
+            if !rb.is_dynamic() {
+                continue;
+            }
+            let Some(wrench) = free_body::step_free_body(link, rb, &self.current, contacts, dt) else {
                 self.singular.get_or_insert(link.entity);
                 continue;
             };
-            if !contacts.is_empty() {
-                let padded = |x: &DVector<f64>| Vector6::from_fn(|r, _| if r < rows { x[r] } else { 0.0 });
-                let normals: Vec<DVector<f64>> = contacts
-                    .iter()
-                    .map(|c| {
-                        let turn = (c.point - rb.translation().as_dvec3()).cross(c.normal);
-                        DVector::from_fn(rows, |r, _| if r < 3 { c.normal[r] } else { turn[r - 3] })
-                    })
-                    .collect();
-                let mut held = DVector::from_fn(rows, |r, _| change[r]);
-                project_out_of_contacts(&mut held, &normals, |x| {
-                    let y = lu.solve(&padded(x)).unwrap_or_else(|| padded(x));
-                    DVector::from_fn(rows, |r, _| y[r])
-                });
-                change = padded(&held);
-            }
-            let velocity = v0 + change;
-            let (linear, angular) = split(&velocity);
-            let (shift, turn) = split(&(change * dt));
-            rb.set_linvel(linear.as_vec3(), false);
-            rb.set_translation((rb.translation().as_dvec3() + shift).as_vec3(), false);
-            if rows == 6 {
-                rb.set_angvel(angular.as_vec3(), false);
-                rb.set_rotation((DQuat::from_scaled_axis(turn) * rotation).normalize().as_quat(), false);
-            }
-            let wrench = link.wrench(&a, &velocity, &self.current, dt);
-            // A contact may have taken part of the impulse in one blow: no prediction from it.
-            link.predicted = if contacts.is_empty() { wrench } else { Vector6::zeros() };
             let (force, torque) = split(&wrench);
             self.applied.push((link.entity, force, torque));
         }
