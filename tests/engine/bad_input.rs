@@ -196,7 +196,7 @@ fn a_diverging_run_exits_1_names_the_place_and_keeps_its_csv() {
 fn the_demo_runs_with_no_scene() {
     let (code, out, _) = nekton(&["run", "--duration", "0.5"]);
     assert_eq!(code, Some(0));
-    assert!(out.contains("swimmer") && out.contains("BL/s"), "{out}");
+    assert!(out.contains("fish000") && out.contains("BL/s") && out.contains("published 0.2500 m/s"), "{out}");
 }
 
 #[test]

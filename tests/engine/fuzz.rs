@@ -1,5 +1,5 @@
 //! The fuzzer: the shipped scenes, mutated (numbers to NaN, infinities, zero, negatives and
-//! 1e+-300, counts to huge, names to paths, empty and duplicates), and the README's command lines,
+//! 1e+-300, counts to huge, names to paths, empty and duplicates), and the documented command lines,
 //! mutated (flag values to bad numbers, paths and empty text, flags dropped or doubled), each run by
 //! the binary under a wall-clock and memory limit. Whatever the input, the binary answers with exit
 //! 0, 1 (a real divergence, named) or 2 (refused, located): never a panic, an abort, a hang or a
@@ -241,7 +241,7 @@ fn mutated_scenes_exit_0_1_or_2_and_never_panic_hang_or_abort() {
     tally.assert_sound("scenes", cases, seed);
 }
 
-/// The README's commands, made short (0.05 s of simulated time, a two-point sweep, a dry run): each
+/// The documented commands (docs/reference.md, docs/tutorial.md), made short (0.05 s of simulated time, a two-point sweep, a dry run): each
 /// word is a flag, a value or `{dir}` (the case's own folder) and `{root}` (the repository).
 const COMMAND_LINES: [&[&str]; 8] = [
     &["run", "{root}/scenes/swimmer.ron", "--duration", "0.05", "--quiet"],

@@ -26,14 +26,14 @@ fn a_sweep_is_drawn_and_a_column_that_is_not_there_is_refused() {
     assert_eq!(code, Some(0), "{err}");
     assert!(said.contains("BL_per_s_vs_robots_swimmer__gait_frequency.png"), "{said}");
     let png = std::fs::read(dir.join("BL_per_s_vs_robots_swimmer__gait_frequency.png")).expect("the PNG");
-    // A PNG's header, then its IHDR: 900 x 600 pixels.
+    // A PNG's header, then its IHDR: 900 x 628 pixels (the chart's 600 and the caption line).
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
     assert_eq!(
         (
             u32::from_be_bytes(png[16..20].try_into().expect("4 bytes")),
             u32::from_be_bytes(png[20..24].try_into().expect("4 bytes"))
         ),
-        (900, 600)
+        (900, 628)
     );
     let svg = std::fs::read_to_string(dir.join("BL_per_s_vs_robots_swimmer__gait_frequency.svg")).expect("the SVG");
     assert!(
@@ -52,6 +52,39 @@ fn a_sweep_is_drawn_and_a_column_that_is_not_there_is_refused() {
     let (code, _, err) = nekton(&["plot", &out, "--x", x, "--reference", &table.to_string_lossy()]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("expected the header `x,y,label`"), "{err}");
+    // A path named with its unit; the y axis from zero (a speed's change drawn at its size) unless
+    // asked otherwise; the caption names the scene, the engine and the day.
+    let label = format!("{x}=tail-beat frequency f, Hz");
+    let (code, _, err) = nekton(&["plot", &out, "--x", x, "--label", &label]);
+    assert_eq!(code, Some(0), "{err}");
+    let svg = std::fs::read_to_string(dir.join("U_vs_robots_swimmer__gait_frequency.svg")).expect("the SVG");
+    assert!(svg.contains("forward speed U against tail-beat frequency f"), "the title, without units");
+    assert!(svg.contains("tail-beat frequency f, Hz"), "the x axis, named with its unit");
+    assert!(svg.contains("\n0.0\n"), "the y axis starts at zero");
+    let caption = svg.lines().find(|l| l.contains("drawn by nekton")).unwrap_or_else(|| panic!("a caption: {svg}"));
+    assert!(caption.contains("swimmer.ron run by nekton 0.1.0"), "{caption}");
+    let day = caption.rsplit(" on ").next().expect("a day");
+    assert!(day.len() == 10 && day.as_bytes()[4] == b'-' && day.as_bytes()[7] == b'-', "{caption}");
+    let (code, _, err) = nekton(&["plot", &out, "--x", x, "--y-from-data"]);
+    assert_eq!(code, Some(0), "{err}");
+    let svg = std::fs::read_to_string(dir.join("U_vs_robots_swimmer__gait_frequency.svg")).expect("the SVG");
+    assert!(!svg.contains("\n0.0\n"), "--y-from-data: the axis spans the data only");
+    for (flag, says) in [
+        ("tail-beat frequency".to_owned(), "expected PATH=NAME"),
+        (
+            "robots[swimmer].gait.amplitude_deg=amplitude".to_owned(),
+            "has no effect: `robots[swimmer].gait.amplitude_deg` is none of --x, --y and --by",
+        ),
+        (format!("{x}="), "expected a name of 1 to 80 characters on one line"),
+        (format!("{x}={}", "f".repeat(81)), "expected a name of 1 to 80 characters"),
+    ] {
+        let (code, _, err) = nekton(&["plot", &out, "--x", x, "--label", &flag]);
+        assert_eq!(code, Some(2), "{flag}: {err}");
+        assert!(err.contains(says), "{flag}: {err}");
+    }
+    let (code, _, err) = nekton(&["plot", &out, "--x", x, "--label", &label, "--label", &label]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("is labelled twice"), "{err}");
     // A metric or a path the sweep does not have: exit 2, naming what it has.
     let (code, _, err) = nekton(&["plot", &out, "--x", x, "--y", "speed"]);
     assert_eq!(code, Some(2), "{err}");

@@ -1,11 +1,12 @@
-//! The README documents what the engine has: its table of force models is the engine's.
+//! The README and the reference document what the engine has: the reference's table of force
+//! models is the engine's, and the README's quick start prints what it shows.
 
 use nekton::core::Extensions;
 
-/// The rows of the README's force-model table: (name, colour, drawn at first, description).
-fn readme_force_models() -> Vec<(String, [u8; 3], bool, String)> {
-    let readme = std::fs::read_to_string(crate::support::root().join("README.md")).expect("README.md");
-    let start = readme.find("<!-- force-models").expect("the README marks its force-model table");
+/// The rows of the reference's force-model table: (name, colour, drawn at first, description).
+fn reference_force_models() -> Vec<(String, [u8; 3], bool, String)> {
+    let readme = std::fs::read_to_string(crate::support::root().join("docs/reference.md")).expect("docs/reference.md");
+    let start = readme.find("<!-- force-models").expect("the reference marks its force-model table");
     let end = readme.find("<!-- end force-models -->").expect("and its end");
     readme[start..end]
         .lines()
@@ -31,24 +32,23 @@ fn readme_force_models() -> Vec<(String, [u8; 3], bool, String)> {
 }
 
 #[test]
-fn readme_lists_the_force_model_table() {
+fn the_reference_lists_the_force_model_table() {
     let engine: Vec<(String, [u8; 3], bool, String)> = Extensions::new()
         .models()
         .iter()
         .map(|(_, m)| (m.name.clone(), m.color, m.shown, m.description.clone()))
         .collect();
-    assert_eq!(readme_force_models(), engine, "the README's force-model table and the engine's differ");
+    assert_eq!(reference_force_models(), engine, "the reference's force-model table and the engine's differ");
 }
 
 #[test]
 fn the_quick_start_output_in_the_readme_is_what_the_run_prints() {
-    // The README's first example: `cargo run -- run scenes/swimmer.ron`, its output verbatim.
+    // The README's first command, `cargo run` (the demo), its output verbatim.
     let readme = std::fs::read_to_string(crate::support::root().join("README.md")).expect("README.md");
-    let command = "$ cargo run -- run scenes/swimmer.ron\n";
+    let command = "$ cargo run\n";
     let start = readme.find(command).expect("the README shows the quick start's run") + command.len();
     let shown = &readme[start..start + readme[start..].find("```").expect("the block ends")];
-    let scene = crate::support::root().join("scenes/swimmer.ron");
-    let (code, out, err) = crate::bad_input::nekton(&["run", &scene.to_string_lossy(), "--quiet"]);
+    let (code, out, err) = crate::bad_input::nekton(&["run", "--quiet"]);
     assert_eq!(code, Some(0), "{err}");
     assert_eq!(shown, out, "the README's quick-start output is stale");
 }

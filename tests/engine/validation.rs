@@ -138,8 +138,10 @@ fn the_shipped_report_is_what_validate_writes_and_bad_case_ids_are_refused() {
     let shipped_figure = std::fs::read(crate::support::root().join("docs/validation_errors.png")).expect("shipped");
     assert!(figure == shipped_figure, "docs/validation_errors.png is stale: run `nekton validate --out docs`");
     let summary = shipped.lines().nth(2).expect("the report's summary line");
-    let readme = std::fs::read_to_string(crate::support::root().join("README.md")).expect("README.md");
-    assert!(readme.contains(summary), "the README shows the report's summary: {summary}");
+    for page in ["README.md", "docs/reference.md"] {
+        let text = std::fs::read_to_string(crate::support::root().join(page)).expect("the page");
+        assert!(text.contains(summary), "{page} shows the report's summary: {summary}");
+    }
     let (code, _, err) = nekton(&["validate", "--cases", "A1,Z9"]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("no case [\"Z9\"]; the cases are A1, A2"), "{err}");

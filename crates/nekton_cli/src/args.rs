@@ -322,6 +322,15 @@ pub struct PlotArgs {
     /// The folder for the figure (default: the first sweep's folder).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// The name an axis or a legend gives a swept path or a metric, with its unit:
+    /// `--label "robots[rower].gait.ratio=stroke ratio R_F"` (repeatable; default: the path, and
+    /// each metric's own name and unit).
+    #[arg(long, value_name = "PATH=NAME")]
+    pub label: Vec<String>,
+    /// The y axis spans the data only (default: it starts from zero, so that a change is drawn
+    /// at its size).
+    #[arg(long)]
+    pub y_from_data: bool,
 }
 
 /// Arguments of `nekton sweep`: a sweep, or with `merge`, the joining of its shards.
@@ -421,7 +430,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
     /// Write CSV time series into this folder: <robot>.csv (time, pose, velocity of the root link)
-    /// and <robot>_joints.csv (angle, target, torque per joint). See the README for the columns.
+    /// and <robot>_joints.csv (angle, target, torque per joint). See docs/reference.md for the columns.
     #[arg(long, value_name = "DIR")]
     pub csv: Option<PathBuf>,
     /// With --csv, also write <robot>_forces.csv: every force model's wrench on every link it is

@@ -27,17 +27,17 @@ mod validate;
 mod validate_figure;
 
 pub use args::{Cli, Command};
-pub use run::{VIEWING_HZ, summary_table};
+pub use run::{VIEWING_HZ, published_speeds, summary_table};
 
 use clap::Parser;
 use nekton_scene::Registry;
 use std::process::ExitCode;
 
 /// The demo scene shipped in the binary: `nekton run` with no scene runs it.
-pub const DEMO_SCENE: &str = include_str!("../../../scenes/swimmer.ron");
+pub const DEMO_SCENE: &str = include_str!("../../../scenes/p000_three_link_fish.ron");
 
 /// The name the demo scene goes by in messages.
-pub const DEMO_SCENE_NAME: &str = "<demo: scenes/swimmer.ron>";
+pub const DEMO_SCENE_NAME: &str = "<demo: scenes/p000_three_link_fish.ron>";
 
 /// Exit code: bad input or usage.
 pub const EXIT_BAD_INPUT: u8 = 2;

@@ -18,14 +18,14 @@ const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 /// The metric columns of a sweep's results, with how the axis is labelled.
 const METRICS: [(&str, &str); 10] = [
-    ("U", "U, m/s"),
-    ("BL_per_s", "body lengths per second"),
-    ("St", "Strouhal number"),
-    ("A_over_L", "A/L"),
-    ("Re", "Reynolds number"),
+    ("U", "forward speed U, m/s"),
+    ("BL_per_s", "forward speed, body lengths per second"),
+    ("St", "Strouhal number St"),
+    ("A_over_L", "tail amplitude A/L"),
+    ("Re", "Reynolds number Re"),
     ("stride_length", "stride length, body lengths per cycle"),
-    ("P_plus", "P+, W"),
-    ("E_plus_per_m", "E+, J/m"),
+    ("P_plus", "mean positive servo power P+, W"),
+    ("E_plus_per_m", "positive servo work per metre E+, J/m"),
     ("COT", "cost of transport P+/(m g U)"),
     ("tow_force", "tow force, N"),
 ];
@@ -33,19 +33,121 @@ const METRICS: [(&str, &str); 10] = [
 /// The lines to draw: for each series name, its (x, y) points in x order.
 type Series = BTreeMap<String, Vec<(f64, f64)>>;
 
-/// The axis label of a metric or a swept path.
-fn label(name: &str) -> &str {
-    METRICS.iter().find(|m| m.0 == name).map_or(name, |m| m.1)
+/// A label without its unit (what follows its last comma), for the title.
+fn unitless(label: &str) -> &str {
+    label.rsplit_once(", ").map_or(label, |(name, _)| name)
+}
+
+/// The names `--label` gives paths and metrics.
+type Labels = BTreeMap<String, String>;
+
+/// Longest `--label` name, characters.
+const MAX_LABEL_CHARS: usize = 80;
+
+/// The axis label of a metric or a swept path: its `--label`, a metric's own name and unit, or
+/// the path as written.
+fn label<'a>(name: &'a str, labels: &'a Labels) -> &'a str {
+    labels.get(name).map_or_else(|| METRICS.iter().find(|m| m.0 == name).map_or(name, |m| m.1), String::as_str)
+}
+
+/// The `--label PATH=NAME` flags, each naming a path or metric the figure draws (`--x`, `--y`,
+/// `--by`) once, with a name of 1 to 80 characters on one line.
+fn labels(args: &PlotArgs) -> Result<Labels> {
+    let drawn: Vec<&str> =
+        [Some(args.x.as_str()), Some(args.y.as_str()), args.by.as_deref()].into_iter().flatten().collect();
+    let mut out = Labels::new();
+    for flag in &args.label {
+        let Some((path, name)) = flag.split_once('=') else {
+            bail!("--label {flag}: expected PATH=NAME (the name an axis gives a path, with its unit)");
+        };
+        let (path, name) = (path.trim(), name.trim());
+        if !drawn.contains(&path) {
+            bail!("--label {flag}: has no effect: `{path}` is none of --x, --y and --by ({})", drawn.join(", "));
+        }
+        if name.is_empty() || name.chars().count() > MAX_LABEL_CHARS || name.chars().any(char::is_control) {
+            bail!("--label {flag}: expected a name of 1 to {MAX_LABEL_CHARS} characters on one line");
+        }
+        if out.insert(path.to_owned(), name.to_owned()).is_some() {
+            bail!("--label {flag}: `{path}` is labelled twice");
+        }
+    }
+    Ok(out)
+}
+
+/// What the sweep folder's `sweep.ron` says of where its numbers come from.
+#[derive(serde::Deserialize)]
+struct SweepRecord {
+    scene: String,
+    engine: String,
+}
+
+/// The figure's caption line: the sweeps' scenes and engine (their `sweep.ron`), the commit of
+/// the binary that draws it and the day.
+fn caption(dirs: &[PathBuf]) -> String {
+    let (mut scenes, mut engines): (Vec<String>, Vec<String>) = (Vec::new(), Vec::new());
+    for dir in dirs {
+        let record =
+            std::fs::read_to_string(dir.join("sweep.ron")).ok().and_then(|t| ron::from_str::<SweepRecord>(&t).ok());
+        let (scene, engine) =
+            record.map_or_else(|| (dir.display().to_string(), None), |r| (tidy(&r.scene), Some(r.engine)));
+        if !scenes.contains(&scene) {
+            scenes.push(scene);
+        }
+        if let Some(engine) = engine.filter(|e| !engines.contains(e)) {
+            engines.push(engine);
+        }
+    }
+    let run = if engines.is_empty() { String::new() } else { format!(" by {}", engines.join(" and ")) };
+    let commit = env!("NEKTON_COMMIT");
+    let drawn = if commit.is_empty() { String::new() } else { format!(" (commit {commit})") };
+    format!("{} run{run}; drawn by nekton {}{drawn} on {}", scenes.join(", "), env!("CARGO_PKG_VERSION"), today())
+}
+
+/// A path with its `name/..` pairs taken out, as written (`sweeps/../scenes/a.ron` is
+/// `scenes/a.ron`).
+fn tidy(path: &str) -> String {
+    let mut parts: Vec<&str> = Vec::new();
+    for part in path.split('/') {
+        match part {
+            "." => {}
+            ".." if parts.last().is_some_and(|p| *p != ".." && !p.is_empty()) => {
+                parts.pop();
+            }
+            _ => parts.push(part),
+        }
+    }
+    parts.join("/")
+}
+
+/// Today's date (UTC), `YYYY-MM-DD`.
+fn today() -> String {
+    let seconds = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    civil_date(i64::try_from(seconds / 86_400).unwrap_or(0))
+}
+
+/// The civil date `YYYY-MM-DD` of `days` since 1970-01-01 (Hinnant's `civil_from_days`,
+/// http://howardhinnant.github.io/date_algorithms.html).
+fn civil_date(days: i64) -> String {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02}")
 }
 
 /// Reads every sweep's rows into series; when a robot's name is in more than one folder, every
 /// series is told apart by its folder's name.
-fn all_series(args: &PlotArgs) -> Result<Series> {
+fn all_series(args: &PlotArgs, labels: &Labels) -> Result<Series> {
     let mut found = Vec::new();
     for dir in &args.dirs {
         let csv_path = dir.join("results.csv");
         let csv = std::fs::read_to_string(&csv_path).with_context(|| format!("cannot read {}", csv_path.display()))?;
-        let series = series(&csv_path, &csv, args)?;
+        let series = series(&csv_path, &csv, args, labels)?;
         let name = dir.file_name().map_or_else(|| dir.display().to_string(), |f| f.to_string_lossy().into_owned());
         found.push((name, series));
     }
@@ -63,7 +165,7 @@ fn all_series(args: &PlotArgs) -> Result<Series> {
 /// Reads one sweep's rows (`csv`, the text of `path`) into series. Every cell drawn, the `--x`
 /// and `--y` of a finished point, must be a finite number (an empty one is a metric the point
 /// has not got): an infinite one would make an infinite axis, which plotters cannot draw.
-fn series(path: &Path, csv: &str, args: &PlotArgs) -> Result<Series> {
+fn series(path: &Path, csv: &str, args: &PlotArgs, labels: &Labels) -> Result<Series> {
     let file = path.display();
     let mut lines = csv.lines();
     let header = cells(lines.next().ok_or_else(|| anyhow!("{file}: results.csv is empty"))?);
@@ -102,7 +204,7 @@ fn series(path: &Path, csv: &str, args: &PlotArgs) -> Result<Series> {
         let (Some(xv), Some(yv)) = (number(x, &args.x)?, number(y, &args.y)?) else { continue };
         let mut name = row[robot].clone();
         if let Some(b) = by {
-            name = format!("{name}, {} = {}", header[b], row[b]);
+            name = format!("{name}, {} = {}", label(&header[b], labels), row[b]);
         }
         out.entry(name).or_default().push((xv, yv));
     }
@@ -127,8 +229,20 @@ pub(crate) fn register_font() -> Result<()> {
 /// The range of `values`, widened by 5 % (and around a single value).
 pub(crate) fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    padded(lo, hi)
+}
+
+/// `lo..hi` widened by 5 % (and around a single value).
+fn padded(lo: f64, hi: f64) -> std::ops::Range<f64> {
     let pad = if hi > lo { 0.05 * (hi - lo) } else { 0.05 * lo.abs().max(1e-9) };
     (lo - pad)..(hi + pad)
+}
+
+/// The range of `values` with zero in it, widened by 5 % away from zero only.
+fn range_from_zero(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (lo, hi) = values.fold((0.0_f64, 0.0_f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    let r = padded(lo, hi);
+    (if lo < 0.0 { r.start } else { 0.0 })..(if hi > 0.0 { r.end } else { 0.0 })
 }
 
 /// Reference points from a CSV with the header `x,y,label`: one series per label.
@@ -155,23 +269,32 @@ fn references(path: &Path) -> Result<Series> {
     Ok(out)
 }
 
+/// What a figure shows besides its points: the axes' names and the caption line.
+struct Legend<'a> {
+    labels: &'a Labels,
+    caption: &'a str,
+}
+
 fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
+    whole: &DrawingArea<DB, Shift>,
     series: &Series,
     reference: &Series,
     args: &PlotArgs,
+    legend: &Legend<'_>,
 ) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
     let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {e:?}");
-    root.fill(&WHITE).map_err(fail)?;
+    whole.fill(&WHITE).map_err(fail)?;
+    let (root, foot) = whole.split_vertically(whole.dim_in_pixel().1.saturating_sub(28));
+    foot.draw_text(legend.caption, &("sans-serif", 12).into_font().color(&BLACK.mix(0.7)), (20, 6)).map_err(fail)?;
     let all = || series.values().chain(reference.values()).flatten();
     let xs = range(all().map(|p| p.0));
-    let ys = range(all().map(|p| p.1));
-    let (y_label, x_label) = (label(&args.y), label(&args.x));
-    let mut chart = ChartBuilder::on(root)
-        .caption(format!("{y_label} against {x_label}"), ("sans-serif", 22))
+    let ys = if args.y_from_data { range(all().map(|p| p.1)) } else { range_from_zero(all().map(|p| p.1)) };
+    let (y_label, x_label) = (label(&args.y, legend.labels), label(&args.x, legend.labels));
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("{} against {}", unitless(y_label), unitless(x_label)), ("sans-serif", 22))
         .margin(20)
         .x_label_area_size(50)
         .y_label_area_size(80)
@@ -199,7 +322,7 @@ where
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
+        .position(if args.y_from_data { SeriesLabelPosition::UpperLeft } else { SeriesLabelPosition::LowerRight })
         .label_font(("sans-serif", 14))
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
@@ -216,7 +339,10 @@ fn stem(args: &PlotArgs) -> String {
 }
 
 fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
-    let series = all_series(args)?;
+    let labels = labels(args)?;
+    let series = all_series(args, &labels)?;
+    let caption = caption(&args.dirs);
+    let legend = Legend { labels: &labels, caption: &caption };
     let reference = args.reference.as_deref().map(references).transpose()?.unwrap_or_default();
     register_font()?;
     let dir = args.out.as_ref().unwrap_or(&args.dirs[0]);
@@ -229,8 +355,8 @@ fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
     let mut outputs = Outputs::new();
     outputs.file(&png)?;
     outputs.file(&svg)?;
-    draw(&BitMapBackend::new(&png, (900, 600)).into_drawing_area(), &series, &reference, args)?;
-    draw(&SVGBackend::new(&svg, (900, 600)).into_drawing_area(), &series, &reference, args)?;
+    draw(&BitMapBackend::new(&png, (900, 628)).into_drawing_area(), &series, &reference, args, &legend)?;
+    draw(&SVGBackend::new(&svg, (900, 628)).into_drawing_area(), &series, &reference, args, &legend)?;
     outputs.keep();
     Ok((png, svg))
 }
@@ -256,6 +382,31 @@ fn shown(path: &Path) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_day_is_the_civil_date() {
+        // Days since 1970-01-01: 2026-12-24 is 56 * 365 + 14 leap days + 357 = 20811; 2024-02-29
+        // is 54 * 365 + 13 + 31 + 28 = 19782.
+        assert_eq!(civil_date(0), "1970-01-01");
+        assert_eq!(civil_date(20_811), "2026-12-24");
+        assert_eq!(civil_date(19_782), "2024-02-29");
+    }
+
+    #[test]
+    fn a_path_is_tidied_as_written() {
+        assert_eq!(tidy("sweeps/../scenes/p000.ron"), "scenes/p000.ron");
+        assert_eq!(tidy("../scenes/./a.ron"), "../scenes/a.ron");
+        assert_eq!(tidy("/tmp/x/../y.ron"), "/tmp/y.ron");
+    }
+
+    #[test]
+    fn a_range_from_zero_keeps_zero_in() {
+        let r = range_from_zero([0.072, 0.082].into_iter());
+        assert_eq!(r.start, 0.0);
+        assert!((r.end - 0.0861).abs() < 1e-12, "{r:?}");
+        let r = range_from_zero([-1.0, 3.0].into_iter());
+        assert!((r.start - -1.2).abs() < 1e-12 && (r.end - 3.2).abs() < 1e-12, "{r:?}");
+    }
 
     #[test]
     fn quoted_cells_keep_their_commas() {

@@ -8,7 +8,7 @@ use nekton_core::{Engine, RobotSummary};
 use nekton_run::{
     CsvRecorder, OutputError, Outputs, Recorder, RunControl, RunOutcome, Written, record_every, run_scene,
 };
-use nekton_scene::{LoadedScene, Registry, SceneSource, load_scene_with};
+use nekton_scene::{LoadedScene, PublishedSpeed, Registry, SceneSource, load_scene_with};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -53,13 +53,25 @@ fn optional(value: Option<f64>, precision: usize) -> String {
     value.map_or_else(|| "-".to_owned(), |v| format!("{v:.precision$}"))
 }
 
-fn print_summary(summaries: &[RobotSummary], time: f64) {
-    out!("{}", summary_table(summaries, time));
+fn print_summary(summaries: &[RobotSummary], time: f64, references: &[(String, PublishedSpeed)]) {
+    out!("{}", summary_table(summaries, time, references));
 }
 
-/// The run summary as printed: the simulated time, a row per robot, and a line on the columns.
+/// Each robot's published speed, by robot name, from the scene's `reference` fields.
 #[must_use]
-pub fn summary_table(summaries: &[RobotSummary], time: f64) -> String {
+pub fn published_speeds(scene: &LoadedScene) -> Vec<(String, PublishedSpeed)> {
+    scene
+        .robots
+        .iter()
+        .zip(&scene.references)
+        .filter_map(|(robot, reference)| reference.clone().map(|r| (robot.name.clone(), r)))
+        .collect()
+}
+
+/// The run summary as printed: the simulated time, a row per robot, a line per robot with a
+/// published speed (its `reference`) comparing the two, and a line on the columns.
+#[must_use]
+pub fn summary_table(summaries: &[RobotSummary], time: f64, references: &[(String, PublishedSpeed)]) -> String {
     use std::fmt::Write;
     let mut text = String::new();
     let mut line = |args: std::fmt::Arguments| {
@@ -96,17 +108,27 @@ pub fn summary_table(summaries: &[RobotSummary], time: f64) -> String {
             ));
         }
     }
+    for (name, reference) in references {
+        if let Some(s) = summaries.iter().find(|s| &s.name == name) {
+            line(format_args!("{}", reference.compare(name, s.forward_speed)));
+        }
+    }
     line(format_args!(
         "U: mean forward speed over whole gait cycles after settling (or distance / time without a gait); \
-         St = f A_pp / U; A/L: tail peak-to-peak over body length; P+: mean positive servo power; E+: positive work per metre"
+         St = f A_pp / U and A/L (tail peak-to-peak over body length) for a robot that beats its tail ('-' for one that \
+         rows or paddles, and before the first whole cycle); P+: mean positive servo power; E+: positive work per metre"
     ));
     text.pop();
     text
 }
 
-fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (anyhow::Error, u8)> {
+/// What a run ended with: its outcome, the simulated time, and the robots' published speeds.
+type Ended = (RunOutcome, f64, Vec<(String, PublishedSpeed)>);
+
+fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error, u8)> {
     let bad = |e: anyhow::Error| (e, EXIT_BAD_INPUT);
     let mut scene = load(args, registry).map_err(bad)?;
+    let references = published_speeds(&scene);
     scene.settings.threads = match args.threads {
         Some(n) => {
             nekton_core::rules::threads(n).map_err(|problem| bad(anyhow::anyhow!("--threads {n}: {problem}")))?
@@ -208,10 +230,10 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<(RunOutcome, f64), (an
     }
     if let Some(rerun) = rerun {
         let failed = |e: nekton_rerun::RecorderError| (e.into(), EXIT_RUN_FAILED);
-        rerun.summary(&engine, &summary_table(outcome.summaries(), engine.time())).map_err(failed)?;
+        rerun.summary(&engine, &summary_table(outcome.summaries(), engine.time(), &references)).map_err(failed)?;
         rerun.close().map_err(failed)?;
     }
-    Ok((outcome, engine.time()))
+    Ok((outcome, engine.time(), references))
 }
 
 /// What a run reads (its scene) and writes (its recording, `--rrd`, and its CSV files, `--csv`, the
@@ -231,17 +253,17 @@ fn check_files(args: &RunArgs, engine: &Engine) -> Result<(), OutputError> {
 /// `nekton run`: exit 0 when done, 1 when the run diverged, 2 on bad input, 130 when interrupted.
 pub(crate) fn command(args: &RunArgs, registry: &Registry) -> ExitCode {
     match execute(args, registry) {
-        Ok((RunOutcome::Done(summaries), time)) => {
-            print_summary(&summaries, time);
+        Ok((RunOutcome::Done(summaries), time, references)) => {
+            print_summary(&summaries, time, &references);
             ExitCode::SUCCESS
         }
-        Ok((RunOutcome::Diverged(summaries, divergence), time)) => {
-            print_summary(&summaries, time);
+        Ok((RunOutcome::Diverged(summaries, divergence), time, references)) => {
+            print_summary(&summaries, time, &references);
             report(&anyhow::Error::new(divergence).context(format!("the run stopped{}", kept(args))));
             ExitCode::from(EXIT_RUN_FAILED)
         }
-        Ok((RunOutcome::Interrupted(summaries), time)) => {
-            print_summary(&summaries, time);
+        Ok((RunOutcome::Interrupted(summaries), time, references)) => {
+            print_summary(&summaries, time, &references);
             report(&anyhow::anyhow!("interrupted at t = {time:.3} s{}", kept(args)));
             ExitCode::from(EXIT_INTERRUPTED)
         }

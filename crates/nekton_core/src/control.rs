@@ -117,6 +117,20 @@ impl Gait {
         }
     }
 
+    /// Whether the gait swims by beating the tail (a body wave: phase lag, serpenoid, body
+    /// wave, central pattern generator; a switch: the gait it switches to), so that the
+    /// tail-beat metrics (Strouhal number, A/L) mean something. A rowing stroke, tables and a
+    /// plugin's gait do not (a scene says otherwise with `metrics.tail_beat`).
+    #[must_use]
+    pub fn beats_tail(&self) -> bool {
+        match self {
+            Gait::PhaseLag(_) | Gait::Serpenoid(_) | Gait::BodyWave { .. } | Gait::Cpg { .. } => true,
+            Gait::Weighted(gait, _) => gait.beats_tail(),
+            Gait::Switch { to, .. } => to.beats_tail(),
+            Gait::Rowing { .. } | Gait::Tables(_) | Gait::Custom(_) => false,
+        }
+    }
+
     /// The shortest period among the gait's parts (a switch: of the gaits on both sides; tables:
     /// of every periodic track), s; `None` if no part is periodic.
     #[must_use]

@@ -19,6 +19,9 @@ pub struct MetricSpec {
     pub settling: f64,
     /// Gait period, s; `None` for a robot without a periodic gait (no cycles are counted).
     pub period: Option<f64>,
+    /// Whether the robot swims by beating its tail, so that its summary has a Strouhal number
+    /// and an A/L (`None`: as its gait says, [`crate::Gait::beats_tail`]).
+    pub tail_beat: Option<bool>,
 }
 
 /// One whole gait cycle of a robot.
@@ -279,7 +282,9 @@ impl RobotMetrics {
         } else {
             (if time > 0.0 { distance / time } else { 0.0 }, time, self.positive_work, distance, self.tow_impulse)
         };
-        let excursion = (n > 0).then(|| self.cycles.iter().map(|c| c.tail_excursion).sum::<f64>() / n as f64);
+        let beats_tail = self.spec.tail_beat != Some(false);
+        let excursion =
+            (n > 0 && beats_tail).then(|| self.cycles.iter().map(|c| c.tail_excursion).sum::<f64>() / n as f64);
         let strouhal = match (self.spec.period, excursion) {
             (Some(period), Some(a)) if forward_speed.abs() > 1e-12 => Some(a / (period * forward_speed)),
             _ => None,
@@ -371,7 +376,7 @@ mod tests {
         // the tail's peak-to-peak 0.02 m (sampled at 0, -0.01, 0, 0.01, 0 in each); the summary's
         // U = 0.2 / 1.0 = 0.2 m/s and St = f A / U = 2 * 0.02 / 0.2 = 0.2.
         let entity = Entity::from_raw_u32(1).expect("an index");
-        let spec = MetricSpec { settling: 0.25, period: Some(0.5) };
+        let spec = MetricSpec { settling: 0.25, period: Some(0.5), tail_beat: None };
         let mut metrics = RobotMetrics::start(DVec3::ZERO, DVec3::X, (entity, DVec3::ZERO), spec);
         let dt = 0.125;
         for k in 1..=10 {
@@ -422,7 +427,7 @@ mod tests {
         // rate from step to step and its mean rate (final - initial pitch) / period are 10 deg/s,
         // and the first cycle's final pitch is 5 deg.
         let entity = Entity::from_raw_u32(1).expect("an index");
-        let spec = MetricSpec { settling: 0.0, period: Some(0.5) };
+        let spec = MetricSpec { settling: 0.0, period: Some(0.5), tail_beat: None };
         let mut metrics = RobotMetrics::start(DVec3::ZERO, DVec3::X, (entity, DVec3::ZERO), spec);
         let dt = 0.05;
         for k in 1..=20 {

@@ -1,4 +1,4 @@
-//! The step schedule: seven chained sets (README, "Layout"; `docs/physics.md` for what each set
+//! The step schedule: seven chained sets (docs/reference.md, "Layout"; `docs/physics.md` for what each set
 //! computes), and the systems that wait until the world has something for them to do.
 //!
 //! Most systems of the step act on one kind of component (the servos on [`JointServo`], the fin

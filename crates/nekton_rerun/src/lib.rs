@@ -27,8 +27,8 @@
 //! Timelines: `step` (the physics step index, a sequence) and `sim_time` (simulated time, a
 //! duration). A force arrow one body length long stands for [`ARROW_WEIGHT_FRACTION`] of the
 //! robot's dry weight; arrows are coloured by model, each model's colour and whether it is drawn at
-//! first coming from the engine's force-model table (`nekton_core::ForceModels`, listed in the
-//! README). The blueprint leaves the models not drawn by default (weight and buoyancy) out of the
+//! first coming from the engine's force-model table (`nekton_core::ForceModels`, listed in
+//! docs/reference.md). The blueprint leaves the models not drawn by default (weight and buoyancy) out of the
 //! 3D view (they are recorded; the view's entity query brings them back).
 
 mod blueprint;

@@ -55,7 +55,7 @@ struct ForcesFile {
     links: Vec<(Entity, Vec<ForceModelId>)>,
 }
 
-/// Writes every robot's state at the sampled steps (see the README for the columns).
+/// Writes every robot's state at the sampled steps (see docs/reference.md for the columns).
 pub struct CsvRecorder {
     dir: PathBuf,
     robots: Vec<CsvFile>,

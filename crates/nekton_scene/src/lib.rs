@@ -20,6 +20,7 @@ mod error;
 mod gait;
 mod located;
 mod morphology;
+mod reference;
 mod registry;
 mod schema;
 mod spec_errors;
@@ -33,8 +34,9 @@ pub use checker::{Checker, Vec3Spec};
 pub use context::PluginContext;
 pub use error::{Collected, Location, SceneError, SceneWarning, SetPlace};
 pub use gait::{BUILTIN_GAITS, CpgChange, GaitContext, GaitFactory, GaitSpec, TrackSpec};
-pub use located::SceneSource;
+pub use located::{SceneSource, ron_message};
 pub use morphology::{EntrySource, Morphology, RobotBody};
+pub use reference::PublishedSpeed;
 pub use registry::{Plugin, Registry, RegistryError};
 pub use schema::{
     LoadedScene, NOTHING_RECORDED, SCHEMA_VERSION, load_scene, load_scene_str, load_scene_with, load_source_with,

@@ -133,7 +133,7 @@ impl SceneSource {
         let at = offset + ron_offset(part, &error.span.start);
         let at =
             at + self.text[at.min(self.text.len())..].len() - self.text[at.min(self.text.len())..].trim_start().len();
-        SceneError::Syntax { location: self.location_at(at), message: error.code.to_string() }
+        SceneError::Syntax { location: self.location_at(at), message: ron_message(&error.code) }
     }
 
     /// Parses the raw value as `T`, with errors located in the file.
@@ -147,6 +147,32 @@ impl SceneSource {
     pub fn invalid(&self, raw: &RawValue, key: &str, field: String, message: impl Into<String>) -> SceneError {
         SceneError::Invalid { location: self.field_location(raw, key), field, message: message.into() }
     }
+}
+
+/// ron's message without the Rust type it names (`Unexpected field named `x` in `MetricsEntry``,
+/// `... in enum `GaitSpec``):
+/// the location and the fields it lists say where, and the type's name is ours, not the scene's.
+#[must_use]
+pub fn ron_message(error: &ron::Error) -> String {
+    let message = error.to_string().replace(" in enum `", " in `");
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message.as_str();
+    while let Some(at) = rest.find(" in `") {
+        let (before, after) = rest.split_at(at);
+        let name = &after[5..];
+        let end = name.find('`').unwrap_or(name.len());
+        let rust_type = name[..end].chars().next().is_some_and(char::is_uppercase)
+            && name[..end].chars().all(|c| c.is_ascii_alphanumeric());
+        out.push_str(before);
+        if rust_type && end < name.len() {
+            rest = &name[end + 1..];
+        } else {
+            out.push_str(" in `");
+            rest = name;
+        }
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The byte offset in `text` of ron's line and column (from 1, characters) in it.

@@ -35,7 +35,12 @@ pub(crate) fn with_file(args: &SweepArgs) -> Result<(SweepArgs, Vec<String>)> {
     let Some(path) = &args.from else { return Ok((args.clone(), Vec::new())) };
     let text = std::fs::read_to_string(path).with_context(|| format!("cannot read sweep file `{}`", path.display()))?;
     let file: SweepFile = ron::from_str(&text).map_err(|e| {
-        anyhow!("{}:{e} (expected (scene: \"FILE\", set: [\"PATH=VALUES\", ...], zip: false))", path.display())
+        anyhow!(
+            "{}:{}: {} (expected (scene: \"FILE\", set: [\"PATH=VALUES\", ...], zip: false))",
+            path.display(),
+            e.span,
+            nekton_scene::ron_message(&e.code)
+        )
     })?;
     if file.set.is_empty() {
         return Err(anyhow!("{}: `set` is empty: give at least one \"PATH=VALUES\"", path.display()));

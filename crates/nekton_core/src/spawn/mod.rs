@@ -450,9 +450,16 @@ fn finish_robot(
     let (length, (tail_link, tail_point)) = body_length(&spec, poses);
     let spacing = servo_spacing(&spec, poses, (tail_link, tail_point));
     let period = wave_period(&spec).or_else(|| spec.gait.as_ref().and_then(Gait::period));
+    // A body wave beats the tail, whether a gait or the mount (prescribed, or towed with a wave)
+    // drives it.
+    let beats_tail = wave_period(&spec).is_some() || spec.gait.as_ref().is_some_and(Gait::beats_tail);
     let metric_spec = match spec.metrics {
-        Some(m) => MetricSpec { settling: m.settling, period: m.period.or(period) },
-        None => MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period },
+        Some(m) => MetricSpec {
+            settling: m.settling,
+            period: m.period.or(period),
+            tail_beat: m.tail_beat.or(Some(beats_tail)),
+        },
+        None => MetricSpec { settling: period.map_or(0.0, |p| 3.0 * p), period, tail_beat: Some(beats_tail) },
     };
     let tail = (links[tail_link], tail_point);
     let dry_mass = spec.links.iter().map(|l| l.mass).sum();

@@ -130,6 +130,8 @@ pub(super) struct RobotEntry<'a> {
     pub attach: Vec<AttachEntry<'a>>,
     #[serde(default)]
     pub metrics: Option<MetricsEntry>,
+    #[serde(default)]
+    pub reference: Option<crate::reference::ReferenceEntry>,
     #[serde(borrow)]
     pub params: &'a RawValue,
 }
@@ -143,13 +145,16 @@ pub(super) enum ControlEntry {
     ComputedTorque,
 }
 
-/// How a robot's metrics are taken: settling time (s) and cycle period (s; default the gait's).
+/// How a robot's metrics are taken: settling time (s), cycle period (s; default the gait's), and
+/// whether it swims by beating its tail (default: as its gait says).
 #[derive(Deserialize, Clone, Copy)]
 #[serde(deny_unknown_fields)]
 pub(super) struct MetricsEntry {
     pub settling: f64,
     #[serde(default)]
     pub period: Option<f64>,
+    #[serde(default)]
+    pub tail_beat: Option<bool>,
 }
 
 /// Coefficients of one link replaced after its morphology built it.

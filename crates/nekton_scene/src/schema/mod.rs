@@ -23,6 +23,7 @@ use crate::assign::Assignment;
 use crate::checker::Checker;
 use crate::error::{Location, SceneError, SceneWarning};
 use crate::located::{SceneSource, ron_options};
+use crate::reference::PublishedSpeed;
 use crate::registry::Registry;
 use file::{SceneFile, VersionProbe};
 use nekton_core::{Engine, EngineSettings, Extensions, RobotSpec, SpawnError};
@@ -46,6 +47,8 @@ pub struct LoadedScene {
     pub record_hz: Option<f64>,
     /// The robots, in file order.
     pub robots: Vec<RobotSpec>,
+    /// Each robot's published speed (its `reference`), in file order.
+    pub references: Vec<Option<PublishedSpeed>>,
     /// Where each robot starts in the file.
     pub robot_locations: Vec<Location>,
     /// Where each robot's pose is written (its entry's start when it has none): where an error of
@@ -186,6 +189,7 @@ fn read_scene(source: &SceneSource, registry: &Registry) -> Result<LoadedScene, 
     }
     let scene = SceneContext { source, registry, water: settings.engine.water, dt: settings.engine.dt };
     let mut robots: Vec<RobotSpec> = Vec::new();
+    let mut references = Vec::new();
     let mut read = nekton_core::rules::RobotNames::default();
     let mut robot_locations = Vec::new();
     let mut pose_locations = Vec::new();
@@ -195,13 +199,14 @@ fn read_scene(source: &SceneSource, registry: &Registry) -> Result<LoadedScene, 
         settings.warnings.into_iter().filter_map(SceneWarning::from_located).collect();
     for raw in &file.robots {
         match robot::read(raw, &scene, &read) {
-            Ok((spec, robot_warnings)) => {
+            Ok(robot) => {
                 let at = source.location_of(raw);
-                read.insert(&spec.name, at.clone());
+                read.insert(&robot.spec.name, at.clone());
                 robot_locations.push(at);
                 pose_locations.push(source.field_location(raw, "pose"));
-                robots.push(spec);
-                warnings.extend(robot_warnings.into_iter().filter_map(SceneWarning::from_located));
+                robots.push(robot.spec);
+                references.push(robot.reference);
+                warnings.extend(robot.warnings.into_iter().filter_map(SceneWarning::from_located));
             }
             Err(e) => errors.extend(e.into_all()),
         }
@@ -215,6 +220,7 @@ fn read_scene(source: &SceneSource, registry: &Registry) -> Result<LoadedScene, 
         duration: settings.duration,
         record_hz: settings.record_hz,
         robots,
+        references,
         pose_sets: vec![None; robot_locations.len()],
         robot_locations,
         pose_locations,

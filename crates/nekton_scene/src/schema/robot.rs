@@ -10,6 +10,7 @@ use crate::error::{Location, SceneError};
 use crate::gait::GaitParser;
 use crate::located::SceneSource;
 use crate::morphology::RobotBody;
+use crate::reference::PublishedSpeed;
 use crate::registry::Registry;
 use crate::spec_errors::{RobotSource, locate};
 use crate::specs::{MountSpec, drag_laws};
@@ -25,13 +26,20 @@ pub(super) struct SceneContext<'s> {
     pub dt: f64,
 }
 
-/// The robot written in `raw`, checked against the robots read before it (name, location), with
-/// its warnings (values that have no effect where they are), located.
+/// A robot as read: its spec, the published speed its summary is shown against, and its
+/// warnings (values that have no effect where they are), located.
+pub(super) struct ReadRobot {
+    pub spec: RobotSpec,
+    pub reference: Option<PublishedSpeed>,
+    pub warnings: Vec<SceneError>,
+}
+
+/// The robot written in `raw`, checked against the robots read before it (name, location).
 pub(super) fn read(
     raw: &RawValue,
     scene: &SceneContext<'_>,
     earlier: &nekton_core::rules::RobotNames<Location>,
-) -> Result<(RobotSpec, Vec<SceneError>), SceneError> {
+) -> Result<ReadRobot, SceneError> {
     let source = scene.source;
     let entry: RobotEntry<'_> = source.parse(raw)?;
     let path = format!("robots[{}]", entry.name);
@@ -81,7 +89,7 @@ pub(super) fn read(
                 if let Some(period) = m.period {
                     c.rule("metrics.period", nekton_core::rules::period_in_steps(period, scene.dt))?;
                 }
-                Some(MetricSpec { settling: m.settling, period: m.period })
+                Some(MetricSpec { settling: m.settling, period: m.period, tail_beat: m.tail_beat })
             }
             None => None,
         },
@@ -93,7 +101,8 @@ pub(super) fn read(
     }
     let mut warnings = gait_warnings;
     warnings.extend(spec.warnings().iter().map(|w| locate(w, &robot, &body)));
-    Ok((spec, warnings))
+    let reference = entry.reference.as_ref().map(|r| r.check(&c)).transpose()?;
+    Ok(ReadRobot { spec, reference, warnings })
 }
 
 /// The links' names, for errors that name one that is not there.
