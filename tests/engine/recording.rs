@@ -91,11 +91,24 @@ fn a_mixed_pool_recording_reads_back_with_the_engines_exact_poses() {
     {
         assert!(views.iter().any(|v| v == view), "a view {view}: {views:?}");
     }
+    // A 3D view per robot whose camera follows it (its follow frame: the root's position).
+    for robot in ["fish000", "rower", "seamour"] {
+        assert!(views.iter().any(|v| *v == format!("follow {robot}")), "a view following {robot}: {views:?}");
+        let follow = &recording.entities[&format!("world/follow/{robot}")];
+        assert!(follow.components.contains("Transform3D:translation"), "{robot}'s follow frame: {follow:?}");
+    }
+    // St and A/L only for the five robots that beat their tails (not the rower, not the sea lion),
+    // each panel saying when its first value comes.
+    let tail_panels: Vec<&String> = views.iter().filter(|v| v.starts_with("St and A/L")).collect();
+    assert_eq!(tail_panels.len(), 5, "{tail_panels:?}");
+    assert!(views.iter().any(|v| v == "St and A/L (cycles after 20 s)"), "fish000 settles 20 s: {views:?}");
     let queries = layout("ViewContents:query");
     for query in [
-        "+ $origin/**",
-        "- world/anguilliform/head/force/weight",
-        "- world/anguilliform/head/force/buoyancy",
+        "+ /world/**",
+        "- /world/anguilliform/head/force/weight",
+        "- /world/anguilliform/head/force/buoyancy",
+        "+ /world/fish000/**",
+        "- /world/fish000/trail/**",
         "+ $origin/joints/j1/angle",
         "+ $origin/joints/j1/target",
     ] {
@@ -369,4 +382,32 @@ fn head_samples_arriving(saved: &std::path::Path, want: usize) -> usize {
         }
     }
     samples
+}
+
+#[test]
+fn following_a_robot_the_scene_has_not_got_is_refused_and_leaves_no_recording() {
+    let dir = std::env::temp_dir().join(format!("nekton-rrd-follow-{}", std::process::id()));
+    let rrd = dir.join("pool.rrd");
+    let run = |follow: &str| {
+        Command::new(env!("CARGO_BIN_EXE_nekton"))
+            .args(["run", "scenes/mixed_pool.ron", "--duration", "0.02", "--quiet", "--follow", follow, "--rrd"])
+            .arg(&rrd)
+            .current_dir(crate::support::root())
+            .output()
+            .expect("the binary runs")
+    };
+    let out = run("fish");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--follow fish: the scene has no robot of that name; its robots are fish000, fish001, rower"),
+        "{err}"
+    );
+    assert!(!rrd.exists(), "a refused run leaves no recording");
+    let out = run("seamour");
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let recording = read_recording(&rrd).expect("the recording reads back");
+    let views = recording.blueprint.get("ViewBlueprint:display_name").cloned().unwrap_or_default();
+    assert!(views.iter().any(|v| v == "follow seamour") && views.iter().any(|v| v == "pool"), "{views:?}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -447,6 +447,10 @@ pub struct RunArgs {
     /// Stream the run to a running Rerun viewer at this URL, e.g. rerun+http://127.0.0.1:9876/proxy.
     #[arg(long, value_name = "URL", group = "rerun_sink")]
     pub connect: Option<String>,
+    /// With a Rerun recording: open the viewer on a camera that follows this robot instead of the
+    /// whole pool (every robot has such a view among the 3D tabs either way).
+    #[arg(long, value_name = "ROBOT", requires = "rerun_sink")]
+    pub follow: Option<String>,
     /// Recording rate in Hz for CSV and Rerun alike (they sample the same steps), instead of the
     /// scene's. Default: every step, or 30 Hz when recording for Rerun.
     #[arg(long, value_name = "HZ")]

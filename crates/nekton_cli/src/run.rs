@@ -186,8 +186,11 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
         Some(sink) => {
             let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
             let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
-            let recorder =
+            let mut recorder =
                 nekton_rerun::Recorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+            if let Some(robot) = &args.follow {
+                recorder.follow(robot).map_err(|e| bad(e.into()))?;
+            }
             let run = format!(
                 "Run for {duration} s at dt = {dt} s, sampled every {record_every} steps{}.",
                 if args.duration.is_some() { " (--duration)" } else { "" }
@@ -255,6 +258,7 @@ pub(crate) fn command(args: &RunArgs, registry: &Registry) -> ExitCode {
     match execute(args, registry) {
         Ok((RunOutcome::Done(summaries), time, references)) => {
             print_summary(&summaries, time, &references);
+            print_written(args);
             ExitCode::SUCCESS
         }
         Ok((RunOutcome::Diverged(summaries, divergence), time, references)) => {
@@ -271,6 +275,16 @@ pub(crate) fn command(args: &RunArgs, registry: &Registry) -> ExitCode {
             report(&error);
             ExitCode::from(code)
         }
+    }
+}
+
+/// Where a run wrote its files.
+fn print_written(args: &RunArgs) {
+    if let Some(dir) = &args.csv {
+        out!("CSV files in {}", dir.display());
+    }
+    if let Some(rrd) = &args.rrd {
+        out!("recording in {} (open it with `rerun {}`)", rrd.display(), rrd.display());
     }
 }
 

@@ -4,14 +4,35 @@
 use crate::args::ValidateArgs;
 use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
 use anyhow::{Context, anyhow};
+use indicatif::{ProgressBar, ProgressStyle};
 use nekton_run::Outputs;
 use nekton_scene::Registry;
 use nekton_validate::{Case, Check, ValidateError, cases, markdown};
 use rayon::prelude::*;
+use std::io::IsTerminal;
 use std::process::ExitCode;
+use std::time::Instant;
 
 /// The report's file name, in `--out`.
 const REPORT: &str = "validation_report.md";
+
+/// A case's line as it finishes: its checks passed, failed and printed, and its time.
+fn finished(case: &Case, result: &Result<Vec<Check>, ValidateError>, seconds: f64) -> String {
+    match result {
+        Ok(checks) => {
+            let count = |want: Option<bool>| checks.iter().filter(|c| c.passed() == want).count();
+            format!(
+                "{}: {} checks, {} pass, {} fail, {} printed ({seconds:.1} s)",
+                case.ids,
+                checks.len(),
+                count(Some(true)),
+                count(Some(false)),
+                count(None)
+            )
+        }
+        Err(e) => format!("{}: could not run: {e} ({seconds:.1} s)", case.ids),
+    }
+}
 
 /// `nekton validate`.
 pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
@@ -35,8 +56,28 @@ pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
         .iter()
         .filter(|c| args.cases.is_empty() || c.each_id().any(|i| args.cases.iter().any(|a| a == i)))
         .collect();
-    let results: Vec<(&Case, Result<Vec<Check>, ValidateError>)> =
-        chosen.par_iter().map(|case| (*case, case.run(registry))).collect();
+    let bar =
+        if std::io::stderr().is_terminal() { ProgressBar::new(chosen.len() as u64) } else { ProgressBar::hidden() };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed, ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let results: Vec<(&Case, Result<Vec<Check>, ValidateError>)> = chosen
+        .par_iter()
+        .map(|case| {
+            let started = Instant::now();
+            let result = case.run(registry);
+            let line = finished(case, &result, started.elapsed().as_secs_f64());
+            if bar.is_hidden() {
+                eprintln!("{line}");
+            } else {
+                bar.println(line);
+            }
+            bar.inc(1);
+            (*case, result)
+        })
+        .collect();
+    bar.finish_and_clear();
     let mut text = markdown(&results);
     match &report_files {
         Some((path, figure)) => {

@@ -15,6 +15,7 @@
 //! | `world/<robot>/<link>/shape` | the geometry the force models use, link frame | static |
 //! | `world/<robot>/<link>/fin` | a blade-element fin: the outline of each strip, link frame | static |
 //! | `world/<robot>/<link>/force/<model>` | force arrow of one model (drag, added_mass, lift, fin_drag, buoyancy, reactive, ...) at the centre of mass | every sample |
+//! | `world/follow/<robot>` | the root link's position, a translation only: the frame of the view that follows the robot | every sample |
 //! | `world/<robot>/trail/<k>` | the root link's path since the start, in segments of [`TRAIL_SEGMENT_SAMPLES`] samples (k = 0, 1, ...; only the open one is re-sent) | every sample |
 //! | `plots/<robot>/speed`, `plots/<robot>/power` | root speed (m/s), summed joint power (W) | every sample |
 //! | `plots/<robot>/joints/<joint>/{angle,target,torque}` | rad, rad, N m | every sample |

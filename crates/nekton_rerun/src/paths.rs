@@ -10,6 +10,11 @@ pub(crate) fn link(robot: &str, link: &str) -> String {
     format!("world/{robot}/{link}")
 }
 
+/// A robot's follow frame: its root's position, not turned (what a view that follows it sits in).
+pub(crate) fn follow(robot: &str) -> String {
+    format!("world/follow/{robot}")
+}
+
 /// A link's static shape, in the link's frame.
 pub(crate) fn shape(robot: &str, link_name: &str) -> String {
     format!("{}/shape", link(robot, link_name))

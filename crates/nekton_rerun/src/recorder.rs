@@ -105,6 +105,8 @@ pub struct Recorder {
     robots: Vec<RobotEntry>,
     /// The viewer layout, sent after the first sample.
     layout: Option<Vec<blueprint::RobotLayout>>,
+    /// The robot whose following view opens first ([`Recorder::follow`]).
+    follow: Option<String>,
 }
 
 /// The arrows of a robot's links left out of the 3D view at first (models not `shown`), as
@@ -183,10 +185,13 @@ impl Recorder {
                     Some(JointEntry { entity, name: joint.name.clone(), series, saturated: false })
                 })
                 .collect();
+            let spec = world.get::<RobotMetrics>(entity).map(|m| m.spec);
             layouts.push(blueprint::RobotLayout {
                 name: robot.name.clone(),
                 hidden_arrows: hidden_arrows(world, &robot, engine.force_models()),
                 joints: joints.iter().map(|j| j.name.clone()).collect(),
+                cycles_after: spec.filter(|s| s.period.is_some()).map(|s| s.settling),
+                tail_beat: spec.is_some_and(|s| s.tail_beat != Some(false)),
             });
             let weight = robot.dry_mass * gravity;
             robots.push(RobotEntry {
@@ -207,7 +212,7 @@ impl Recorder {
                 robot,
             });
         }
-        let recorder = Self { rec, robots, layout: Some(layouts) };
+        let recorder = Self { rec, robots, layout: Some(layouts), follow: None };
         recorder.set_time(engine);
         recorder.rec.log(
             paths::EVENTS,
@@ -215,6 +220,20 @@ impl Recorder {
                 .with_level("INFO"),
         )?;
         Ok(recorder)
+    }
+
+    /// Opens the viewer on a camera that follows `robot` (its view first among the 3D tabs),
+    /// instead of the whole pool.
+    ///
+    /// # Errors
+    /// [`RecorderError::NoSuchRobot`] when the scene has no robot of that name.
+    pub fn follow(&mut self, robot: &str) -> Result<(), RecorderError> {
+        if !self.robots.iter().any(|r| r.name == robot) {
+            let names: Vec<&str> = self.robots.iter().map(|r| r.name.as_str()).collect();
+            return Err(RecorderError::NoSuchRobot { robot: robot.to_owned(), robots: names.join(", ") });
+        }
+        self.follow = Some(robot.to_owned());
+        Ok(())
     }
 
     fn set_time(&self, engine: &Engine) {
@@ -257,6 +276,7 @@ impl Recorder {
             }
             let Some(root) = world.get::<LinkState>(robot.root) else { continue };
             robot.trail.extend(&self.rec, &robot.name, root.position.to_array())?;
+            self.rec.log(paths::follow(&robot.name), &Transform3D::from_translation(root.position.to_array()))?;
             self.rec.log(robot.speed.clone(), &Scalars::single(f64::from(root.linear_velocity.length())))?;
             let mut power = 0.0;
             for joint in &mut robot.joints {
@@ -343,7 +363,7 @@ impl nekton_run::Recorder for Recorder {
     fn sample(&mut self, engine: &Engine) -> Result<(), RecordError> {
         self.record(engine).map_err(boxed)?;
         if let Some(layouts) = self.layout.take() {
-            blueprint::send(&self.rec, &layouts).map_err(|e| boxed(e.into()))?;
+            blueprint::send(&self.rec, &layouts, self.follow.as_deref()).map_err(|e| boxed(e.into()))?;
         }
         Ok(())
     }

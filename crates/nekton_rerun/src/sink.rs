@@ -45,6 +45,14 @@ pub enum RecorderError {
          machine with a screen"
     )]
     NoDisplay,
+    /// `--follow` names a robot the scene does not have.
+    #[error("--follow {robot}: the scene has no robot of that name; its robots are {robots}")]
+    NoSuchRobot {
+        /// The name given.
+        robot: String,
+        /// The scene's robots.
+        robots: String,
+    },
     /// The file could not be created.
     #[error("cannot create the recording {path}")]
     File {
