@@ -14,7 +14,8 @@ fn failed<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> anyhow::Error + '_ {
     move |e| anyhow!("cannot draw {}: {e:?}", path.display())
 }
 
-/// Draws the checks that have a scaled error into `path` (PNG, 1100 x 500).
+/// Draws the checks that have a scaled error into `path` (PNG, 1100 x 524: the chart and its
+/// caption line).
 pub(crate) fn draw(checks: &[&Check], path: &Path) -> Result<()> {
     crate::plot::register_font()?;
     // Grouped by case, in the order the cases first appear.
@@ -32,8 +33,18 @@ pub(crate) fn draw(checks: &[&Check], path: &Path) -> Result<()> {
         .enumerate()
         .map(|(i, (e, k))| (i, e.clamp(-3.0, 3.0), k.passed(), k.case))
         .collect();
-    let root = BitMapBackend::new(path, (1100, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(failed(path))?;
+    let whole = BitMapBackend::new(path, (1100, 524)).into_drawing_area();
+    whole.fill(&WHITE).map_err(failed(path))?;
+    // The caption line: what the figure is drawn from. No commit and no day: the shipped figure
+    // is checked byte for byte against what the code draws (tests/engine/validation.rs).
+    let (root, foot) = whole.split_vertically(500);
+    let caption = format!(
+        "{} checks of the {} cases of docs/validation.md with a band, as `nekton validate` ran them (nekton {}); their rows: validation_report.md",
+        points.len(),
+        order.len(),
+        env!("CARGO_PKG_VERSION")
+    );
+    foot.draw_text(&caption, &("sans-serif", 12).into_font().color(&BLACK.mix(0.7)), (15, 4)).map_err(failed(path))?;
     let n = points.len().max(1);
     let mut chart = ChartBuilder::on(&root)
         .caption("each check's error in units of its band (|error| <= 1 passes; clipped at 3)", ("sans-serif", 20))
@@ -79,5 +90,5 @@ pub(crate) fn draw(checks: &[&Check], path: &Path) -> Result<()> {
             Circle::new((x as f64, e), 4, color)
         }))
         .map_err(failed(path))?;
-    root.present().map_err(failed(path))
+    whole.present().map_err(failed(path))
 }
