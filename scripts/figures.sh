@@ -11,7 +11,8 @@ mkdir -p "$work"
 plot() { "${nekton[@]}" plot "$@"; }
 
 # Each sweep is a file in sweeps/ (its comment says what it is).
-sweep() { "${nekton[@]}" sweep --from "sweeps/$1.ron" --out "$work/$1" --quiet; }
+# Each sweep shows its progress bar and ETA on a terminal.
+sweep() { echo "sweep $1"; "${nekton[@]}" sweep --from "sweeps/$1.ron" --out "$work/$1"; }
 f000="robots[fish000].gait.frequency"
 l000="$f000=tail-beat frequency f, Hz"
 

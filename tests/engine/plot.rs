@@ -48,6 +48,20 @@ fn a_sweep_is_drawn_and_a_column_that_is_not_there_is_refused() {
     assert_eq!(code, Some(0), "{err}");
     let svg = std::fs::read_to_string(dir.join("U_vs_robots_swimmer__gait_frequency.svg")).expect("the SVG");
     assert!(svg.contains("a paper, Table 9"), "the reference's label is in the legend");
+    // A band around a reference point where its source gives one (an error bar): y_low <= y <= y_high,
+    // both given or neither.
+    std::fs::write(&table, "x,y,label,y_low,y_high\n1.5,0.01,lab,0.008,0.013\n2.5,0.02,lab,,\n").expect("written");
+    let (code, _, err) = nekton(&["plot", &out, "--x", x, "--reference", &table.to_string_lossy()]);
+    assert_eq!(code, Some(0), "{err}");
+    for (rows, says) in [
+        ("1.5,0.01,lab,0.011,0.013", "expected y_low <= y <= y_high, got 0.011, 0.01, 0.013"),
+        ("1.5,0.01,lab,0.008,", "expected both y_low and y_high, or neither"),
+    ] {
+        std::fs::write(&table, format!("x,y,label,y_low,y_high\n{rows}\n")).expect("written");
+        let (code, _, err) = nekton(&["plot", &out, "--x", x, "--reference", &table.to_string_lossy()]);
+        assert_eq!(code, Some(2), "{rows}: {err}");
+        assert!(err.contains("paper.csv:2: ") && err.contains(says), "{rows}: {err}");
+    }
     std::fs::write(&table, "f,U\n1.5,0.01\n").expect("written");
     let (code, _, err) = nekton(&["plot", &out, "--x", x, "--reference", &table.to_string_lossy()]);
     assert_eq!(code, Some(2), "{err}");

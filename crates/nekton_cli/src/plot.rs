@@ -8,6 +8,7 @@ use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
 use nekton_run::{Outputs, Written};
 use plotters::coord::Shift;
+use plotters::element::ErrorBar;
 use plotters::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -245,26 +246,48 @@ fn range_from_zero(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     (if lo < 0.0 { r.start } else { 0.0 })..(if hi > 0.0 { r.end } else { 0.0 })
 }
 
-/// Reference points from a CSV with the header `x,y,label`: one series per label.
-fn references(path: &Path) -> Result<Series> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+/// Reference points: for each label, `(x, y, band)`, the band `(y_low, y_high)` where the
+/// source gives one.
+type References = BTreeMap<String, Vec<(f64, f64, Option<(f64, f64)>)>>;
+
+/// Reference points from a CSV with the header `x,y,label` or `x,y,label,y_low,y_high` (a band
+/// or error bar around `y`, both cells given or both empty): one series per label.
+fn references(path: &Path) -> Result<References> {
+    let file = path.display();
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {file}"))?;
     let mut lines = text.lines();
     let header = cells(lines.next().unwrap_or_default());
-    if header.len() != 3 || header[0] != "x" || header[1] != "y" || header[2] != "label" {
-        bail!("{}: expected the header `x,y,label`, got `{}`", path.display(), header.join(","));
-    }
-    let mut out = Series::new();
+    let banded = match header.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
+        ["x", "y", "label"] => false,
+        ["x", "y", "label", "y_low", "y_high"] => true,
+        _ => bail!("{file}: expected the header `x,y,label` or `x,y,label,y_low,y_high`, got `{}`", header.join(",")),
+    };
+    let mut out = References::new();
     for (n, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
         let row = cells(line);
+        let cell = |i: usize| row.get(i).map_or("", |c| c.trim());
         let number = |i: usize| -> Result<f64> {
-            let text = row.get(i).map_or("", |c| c.trim());
+            let text = cell(i);
             text.parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| anyhow!("{}:{}: `{text}` is not a finite number", path.display(), n + 2))
+                .ok_or_else(|| anyhow!("{file}:{}: `{text}` is not a finite number", n + 2))
         };
         let (x, y) = (number(0)?, number(1)?);
-        out.entry(row.get(2).cloned().unwrap_or_default()).or_default().push((x, y));
+        let band = match (banded, cell(3).is_empty(), cell(4).is_empty()) {
+            (false, _, _) | (true, true, true) => None,
+            (true, true, false) | (true, false, true) => {
+                bail!("{file}:{}: expected both y_low and y_high, or neither (a point without a band)", n + 2)
+            }
+            (true, false, false) => {
+                let (low, high) = (number(3)?, number(4)?);
+                if !(low <= y && y <= high) {
+                    bail!("{file}:{}: expected y_low <= y <= y_high, got {low}, {y}, {high}", n + 2);
+                }
+                Some((low, high))
+            }
+        };
+        out.entry(row.get(2).cloned().unwrap_or_default()).or_default().push((x, y, band));
     }
     Ok(out)
 }
@@ -278,7 +301,7 @@ struct Legend<'a> {
 fn draw<DB: DrawingBackend>(
     whole: &DrawingArea<DB, Shift>,
     series: &Series,
-    reference: &Series,
+    reference: &References,
     args: &PlotArgs,
     legend: &Legend<'_>,
 ) -> Result<()>
@@ -289,9 +312,12 @@ where
     whole.fill(&WHITE).map_err(fail)?;
     let (root, foot) = whole.split_vertically(whole.dim_in_pixel().1.saturating_sub(28));
     foot.draw_text(legend.caption, &("sans-serif", 12).into_font().color(&BLACK.mix(0.7)), (20, 6)).map_err(fail)?;
-    let all = || series.values().chain(reference.values()).flatten();
-    let xs = range(all().map(|p| p.0));
-    let ys = if args.y_from_data { range(all().map(|p| p.1)) } else { range_from_zero(all().map(|p| p.1)) };
+    let xs = range(series.values().flatten().map(|p| p.0).chain(reference.values().flatten().map(|p| p.0)));
+    let ys = || {
+        let bands = reference.values().flatten().filter_map(|p| p.2).flat_map(|(low, high)| [low, high]);
+        series.values().flatten().map(|p| p.1).chain(reference.values().flatten().map(|p| p.1)).chain(bands)
+    };
+    let ys = if args.y_from_data { range(ys()) } else { range_from_zero(ys()) };
     let (y_label, x_label) = (label(&args.y, legend.labels), label(&args.x, legend.labels));
     let mut chart = ChartBuilder::on(&root)
         .caption(format!("{} against {}", unitless(y_label), unitless(x_label)), ("sans-serif", 22))
@@ -313,8 +339,15 @@ where
     for (i, (name, points)) in reference.iter().enumerate() {
         let color = Palette99::pick(series.len() + i).mix(1.0);
         chart
+            .draw_series(points.iter().filter_map(|&(x, y, band)| {
+                band.map(|(low, high)| ErrorBar::new_vertical(x, low, y, high, color.stroke_width(2), 10))
+            }))
+            .map_err(fail)?;
+        chart
             .draw_series(
-                points.iter().map(|&p| EmptyElement::at(p) + Rectangle::new([(-6, -6), (6, 6)], color.stroke_width(2))),
+                points.iter().map(|&(x, y, _)| {
+                    EmptyElement::at((x, y)) + Rectangle::new([(-6, -6), (6, 6)], color.stroke_width(2))
+                }),
             )
             .map_err(fail)?
             .label(name.as_str())
