@@ -7,6 +7,7 @@
 mod support;
 
 mod assign;
+mod attitude;
 mod bad_input;
 mod bounds;
 mod calibrate_budget;

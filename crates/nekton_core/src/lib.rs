@@ -5,6 +5,7 @@
 //! The step is one schedule of seven chained sets (see [`StepSet`]); [`Engine`] owns the world
 //! and runs it. Core knows no file format, no plugin and no recorder.
 
+pub mod attitude;
 mod bridge;
 mod components;
 mod computed_torque;

@@ -6,6 +6,7 @@
 //! joint work), from which the forward speed, Strouhal number and A/L follow. Per joint: power
 //! `tau qd` and its positive and net work.
 
+use crate::attitude::ContinuousAngles;
 use crate::components::{JointState, LinkState, Robot};
 use crate::towing::Carriage;
 use crate::water::{SimClock, Water};
@@ -41,9 +42,11 @@ pub struct CycleRecord {
     pub max_speed: f64,
     /// Mean root speed (magnitude), m/s.
     pub mean_speed: f64,
-    /// Root pitch at the end: the angle of its x axis above the horizontal, degrees (nose up > 0).
+    /// Root pitch at the end: the angle of its x axis above the horizontal, degrees (nose up > 0),
+    /// continuous along the run (a body that loops reads past 90 and on to 360).
     pub final_pitch_deg: f64,
-    /// Root yaw at the end relative to the initial heading, degrees (left > 0).
+    /// Root yaw at the end relative to the initial heading, degrees (left > 0), continuous along
+    /// the run (past 180, and not flipped when the body pitches past the vertical).
     pub final_yaw_deg: f64,
     /// Peak-to-peak excursion of the tail tip across the heading, m.
     pub tail_excursion: f64,
@@ -126,9 +129,13 @@ pub struct RobotMetrics {
     pub tow_impulse: Option<f64>,
     /// Whole cycles after settling.
     pub cycles: Vec<CycleRecord>,
-    /// The root's pitch at the last step of a robot with a period (at the start, that of the
-    /// initial heading), degrees.
+    /// The root's pitch (nose up) at the last step of a robot with a period (at the start, that
+    /// of the initial heading), degrees, continuous along the run ([`ContinuousAngles`]: 120 deg
+    /// past the vertical reads 120, not 60).
     pitch: f64,
+    /// The root's Z-Y-X angles in the frame of the heading, the across axis and the vertical,
+    /// continuous along the run.
+    attitude: ContinuousAngles,
     open: Option<OpenCycle>,
 }
 
@@ -164,6 +171,7 @@ impl RobotMetrics {
             tow_impulse: None,
             cycles: Vec::new(),
             pitch: forward.normalize().z.clamp(-1.0, 1.0).asin().to_degrees(),
+            attitude: ContinuousAngles::new(),
             open: None,
         }
     }
@@ -175,9 +183,16 @@ impl RobotMetrics {
         self.position = position;
         self.max_speed = self.max_speed.max(speed);
         let Some(period) = self.spec.period else { return };
-        // The pitch every step (settling too), for its rate from step to step.
-        let x_axis = root.rotation_f64() * DVec3::X;
-        let pitch = x_axis.z.clamp(-1.0, 1.0).asin().to_degrees();
+        // The attitude every step (settling too), continuous, and the pitch rate from step to
+        // step: roll `atan2(y_z, z_z)`, pitch (nose up) `asin(x_z)`, yaw `atan2(x . across,
+        // x . heading)` as the formulas give them, then the solution nearest the last step's.
+        let rotation = root.rotation_f64();
+        let (x_axis, y_axis, z_axis) = (rotation * DVec3::X, rotation * DVec3::Y, rotation * DVec3::Z);
+        let [_, pitch, yaw] = self.attitude.next([
+            y_axis.z.atan2(z_axis.z).to_degrees(),
+            x_axis.z.clamp(-1.0, 1.0).asin().to_degrees(),
+            x_axis.dot(self.across).atan2(x_axis.dot(self.heading)).to_degrees(),
+        ]);
         let (pitch_before, pitch_rate) = (self.pitch, (pitch - self.pitch) / dt);
         self.pitch = pitch;
         if t + 0.5 * dt < self.spec.settling {
@@ -210,7 +225,7 @@ impl RobotMetrics {
                 max_speed: open.max_speed,
                 mean_speed: open.speed_sum / open.samples.max(1) as f64,
                 final_pitch_deg: pitch,
-                final_yaw_deg: x_axis.dot(self.across).atan2(x_axis.dot(self.heading)).to_degrees(),
+                final_yaw_deg: yaw,
                 tail_excursion: open.tail_max - open.tail_min,
                 positive_work: self.positive_work - open.positive_work,
                 net_work: self.net_work - open.net_work,

@@ -12,6 +12,7 @@
 //!   writes, so that a run is a target), turned into roll, pitch and yaw.
 
 use glam::{DQuat, DVec3};
+use nekton_core::attitude::ContinuousAngles;
 use std::fmt;
 
 /// One fitted column of a trajectory.
@@ -178,6 +179,7 @@ impl Target {
             times: Vec::new(),
             columns: columns.iter().map(|&c| (c, Vec::new())).collect(),
         };
+        let mut attitude = ContinuousAngles::new();
         for (index, line) in lines {
             if target.times.len() == MAX_TARGET_ROWS {
                 return Err(fail(index + 1, 1, format!("more than {MAX_TARGET_ROWS} rows")));
@@ -219,7 +221,7 @@ impl Target {
                             "qw, qx, qy, qz: expected a unit quaternion".into(),
                         ));
                     }
-                    Some(angles(rotation.normalize()))
+                    Some(attitude.next(angles(rotation.normalize())))
                 }
                 None => None,
             };
@@ -240,8 +242,11 @@ impl Target {
                 format!("expected at least two rows of values, found {}", target.times.len()),
             ));
         }
+        // Angles given as columns are unwrapped (a tracker's series may wrap at +-180 deg); those
+        // from quaternions are continuous already, solution by solution.
         for (column, values) in &mut target.columns {
-            if !column.is_position() {
+            let given = wanted.iter().any(|(c, i)| c == column && i.is_some());
+            if !column.is_position() && given {
                 unwrap_degrees(values);
             }
         }

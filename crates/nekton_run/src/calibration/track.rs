@@ -1,8 +1,9 @@
 //! A run's trajectory of one robot's root, sampled at every step, and its values at any time
 //! within the run.
 
-use super::target::{Column, angles, unwrap_degrees};
+use super::target::{Column, angles};
 use crate::recorder::{RecordError, Recorder, RunEvent};
+use nekton_core::attitude::ContinuousAngles;
 use nekton_core::{CycleRecord, Engine};
 
 /// A robot root's trajectory: its [`Column`]s at every sampled step.
@@ -12,10 +13,13 @@ pub struct Track {
     pub robot: String,
     /// Sample times, s.
     pub times: Vec<f64>,
-    /// Each column's values, in [`Column::ALL`]'s order (angles unwrapped once the run ends).
+    /// Each column's values, in [`Column::ALL`]'s order (the angles continuous along the run:
+    /// [`ContinuousAngles`]).
     pub values: [Vec<f64>; 6],
     /// The robot's whole gait cycles, once the run ends.
     pub cycles: Vec<CycleRecord>,
+    /// The angles so far, for the next sample's continuity.
+    attitude: ContinuousAngles,
 }
 
 impl Track {
@@ -53,7 +57,7 @@ impl Recorder for Track {
     fn sample(&mut self, engine: &Engine) -> Result<(), RecordError> {
         let Some(root) = engine.root_state(&self.robot) else { return Ok(()) };
         let p = root.position.as_dvec3();
-        let [roll, pitch, yaw] = angles(root.rotation.as_dquat().normalize());
+        let [roll, pitch, yaw] = self.attitude.next(angles(root.rotation.as_dquat().normalize()));
         self.times.push(engine.time());
         for (values, v) in self.values.iter_mut().zip([p.x, p.y, p.z, roll, pitch, yaw]) {
             values.push(v);
@@ -66,9 +70,6 @@ impl Recorder for Track {
     }
 
     fn finish(&mut self, engine: &Engine) -> Result<(), RecordError> {
-        for values in &mut self.values[3..] {
-            unwrap_degrees(values);
-        }
         self.cycles =
             engine.cycles().into_iter().find(|(name, _)| *name == self.robot).map(|(_, c)| c).unwrap_or_default();
         Ok(())
