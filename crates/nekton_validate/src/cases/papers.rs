@@ -105,6 +105,30 @@ pub(crate) fn b4(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     Ok(checks)
 }
 
+/// Paper 004's Table II (max |V|) and Table III (final pitch, max and mean pitch rate) for the
+/// characteristic stroke's robot, cycles 1 to 3: (quantity, unit, the robot's value, the source
+/// with the paper's model's value).
+const C4_TABLES: [[(&str, &str, f64, &str); 4]; 3] = [
+    [
+        ("max |V|", "m/s", 0.33, "paper 004, Table II, CS robot (its model 0.21)"),
+        ("final pitch", "deg", 16.89, "paper 004, Table III, CS robot (its model 12.02)"),
+        ("max pitch rate", "deg/s", 22.62, "paper 004, Table III, CS robot (its model 10.93)"),
+        ("mean pitch rate", "deg/s", 5.81, "paper 004, Table III, CS robot (its model 4.68)"),
+    ],
+    [
+        ("max |V|", "m/s", 0.37, "paper 004, Table II, CS robot (its model 0.32)"),
+        ("final pitch", "deg", 29.43, "paper 004, Table III, CS robot (its model 30.65)"),
+        ("max pitch rate", "deg/s", 14.85, "paper 004, Table III, CS robot (its model 8.95)"),
+        ("mean pitch rate", "deg/s", 4.31, "paper 004, Table III, CS robot (its model 6.17)"),
+    ],
+    [
+        ("max |V|", "m/s", 0.36, "paper 004, Table II, CS robot (its model 0.39)"),
+        ("final pitch", "deg", 42.16, "paper 004, Table III, CS robot (its model 35.15)"),
+        ("max pitch rate", "deg/s", 15.16, "paper 004, Table III, CS robot (its model 4.35)"),
+        ("mean pitch rate", "deg/s", 4.82, "paper 004, Table III, CS robot (its model 1.71)"),
+    ],
+];
+
 /// C4 and C5: SEAMOUR's characteristic stroke, three cycles (printed until calibration).
 pub(crate) fn c4_c5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let engine = run_scene(registry, "scenes/p004_sealion.ron", &[])?;
@@ -119,8 +143,23 @@ pub(crate) fn c4_c5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
             Band::Printed(0.3),
         ));
     }
+    // Every other number Tables II and III give for the characteristic stroke's robot, each with
+    // the paper's own model beside it in its source; the angles continuous along the run.
+    for (c, rows) in cycles.iter().zip(C4_TABLES) {
+        let ours = [c.max_speed, c.final_pitch_deg, c.max_pitch_rate_deg_s, c.mean_pitch_rate_deg_s];
+        for ((quantity, unit, robot, source), simulated) in rows.into_iter().zip(ours) {
+            let name = format!("{quantity} in cycle {}, {unit}", c.index + 1);
+            let mut check = Check::new("C4", name, robot, simulated, Band::Printed(0.3));
+            check.claim = Some(source);
+            checks.push(check);
+        }
+    }
     let surge: f64 = cycles.iter().map(|c| c.surge).sum();
     checks.push(Check::new("C5", "surge after three cycles, m", 1.79, surge, Band::Printed(0.2)));
+    let heave: f64 = cycles.iter().map(|c| c.heave).sum();
+    let mut heave_check = Check::new("C5", "heave after three cycles, m", 0.73, heave, Band::Printed(0.4));
+    heave_check.claim = Some("paper 004, section 3.2: the robot 0.73 m (its model 0.57 m)");
+    checks.push(heave_check);
     // Mirror symmetry keeps the body's left axis where it was and its path in the x-z plane. (Its
     // heading's yaw is no measure once the body pitches past 90 deg, as the uncalibrated robot does
     // in its third cycle.)
