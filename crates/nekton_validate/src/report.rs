@@ -39,9 +39,45 @@ pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> Strin
         checks.len() - failed - printed,
         broken.len()
     );
+    // What disagrees comes first: every check that fails, and every printed one outside its band,
+    // the farthest first (in units of its band).
+    let mut outside: Vec<&(&Case, &Check)> = checks
+        .iter()
+        .filter(|(_, k)| {
+            k.passed() == Some(false) || (k.passed().is_none() && k.scaled_error().is_some_and(|e| e.abs() > 1.0))
+        })
+        .collect();
+    outside.sort_by(|a, b| {
+        let far = |k: &Check| k.scaled_error().map_or(f64::INFINITY, f64::abs);
+        far(b.1).total_cmp(&far(a.1))
+    });
+    if !outside.is_empty() {
+        let _ = writeln!(
+            out,
+            "## Outside their bands, the farthest first
+"
+        );
+        table(&mut out, outside.iter().copied());
+        let _ = writeln!(out, "\n## Every check\n");
+    }
+    table(&mut out, checks.iter());
+    if !broken.is_empty() {
+        let _ = writeln!(out, "\n## Cases that could not run\n");
+        for (case, error) in broken {
+            if let Err(e) = error {
+                let _ = writeln!(out, "- {} ({}): {e}", case.ids, case.scenes);
+            }
+        }
+    }
+    out
+}
+
+/// A table of checks, one row each: case, quantity, source, expected, simulated, error, band,
+/// verdict.
+fn table<'a>(out: &mut String, checks: impl Iterator<Item = &'a (&'a Case, &'a Check)>) {
     let _ = writeln!(out, "| case | quantity | source | expected | simulated | error | band | verdict |");
     let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
-    for (case, k) in &checks {
+    for (case, k) in checks {
         let (expected, simulated) = match k.band {
             Band::Holds => ("yes".to_owned(), (if k.simulated == 1.0 { "yes" } else { "no" }).to_owned()),
             Band::Within(..) => (String::new(), shown(k.simulated)),
@@ -54,20 +90,31 @@ pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> Strin
         let cells: Vec<String> = cells.iter().map(|c| c.replace('|', "\\|")).collect();
         let _ = writeln!(out, "| {} |", cells.join(" | "));
     }
-    if !broken.is_empty() {
-        let _ = writeln!(out, "\n## Cases that could not run\n");
-        for (case, error) in broken {
-            if let Err(e) = error {
-                let _ = writeln!(out, "- {} ({}): {e}", case.ids, case.scenes);
-            }
-        }
-    }
-    out
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn what_disagrees_comes_first_the_farthest_first() {
+        fn no_run(_: &nekton_scene::Registry) -> Result<Vec<Check>, ValidateError> {
+            Ok(Vec::new())
+        }
+        let case = Case { ids: "X1", title: "t", source: "s", scenes: "none", run: no_run };
+        // Errors in units of the band: +0.5 (passes, not listed), +3, -2 (fails), +1.5.
+        let checks = vec![
+            Check::new("X1", "inside", 1.0, 1.05, Band::Relative(0.1)),
+            Check::new("X1", "three bands", 1.0, 1.9, Band::Printed(0.3)),
+            Check::new("X1", "failing", 1.0, 0.8, Band::Relative(0.1)),
+            Check::new("X1", "one and a half", 1.0, 1.45, Band::Printed(0.3)),
+        ];
+        let text = markdown(&[(&case, Ok(checks))]);
+        let every = text.find("## Every check").expect("the whole table follows");
+        let at = |name: &str| text.find(&format!("| X1 | {name} |")).unwrap_or_else(|| panic!("{name}: {text}"));
+        assert!(at("three bands") < at("failing") && at("failing") < at("one and a half"), "{text}");
+        assert!(at("one and a half") < every && at("inside") > every, "{text}");
+    }
 
     #[test]
     fn a_failing_check_is_counted_and_marked() {
