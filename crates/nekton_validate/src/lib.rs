@@ -178,9 +178,9 @@ pub fn cases() -> Vec<Case> {
         ),
         case(
             "C4, C5",
-            "SEAMOUR's characteristic stroke",
+            "SEAMOUR's characteristic stroke, without and with pelvis actuation",
             "paper 004, Table II and section 3.2",
-            "scenes/p004_sealion.ron",
+            "scenes/p004_sealion.ron, scenes/p004_sealion_pelvis.ron",
             p::c4_c5,
         ),
         case(

@@ -6,7 +6,7 @@ use nekton_core::Engine;
 use nekton_scene::{Assignment, LoadedScene, Registry, SceneSource, load_source_with};
 
 /// Every scene a case runs: its path in the repository and its text.
-const SCENES: [(&str, &str); 18] = [
+const SCENES: [(&str, &str); 19] = [
     ("scenes/a1_sphere_release.ron", include_str!("../../../scenes/a1_sphere_release.ron")),
     ("scenes/a2_falling_sphere.ron", include_str!("../../../scenes/a2_falling_sphere.ron")),
     ("scenes/a3_pendulum.ron", include_str!("../../../scenes/a3_pendulum.ron")),
@@ -23,6 +23,7 @@ const SCENES: [(&str, &str); 18] = [
     ("scenes/p003_carangiform.ron", include_str!("../../../scenes/p003_carangiform.ron")),
     ("scenes/p003_combined.ron", include_str!("../../../scenes/p003_combined.ron")),
     ("scenes/p004_sealion.ron", include_str!("../../../scenes/p004_sealion.ron")),
+    ("scenes/p004_sealion_pelvis.ron", include_str!("../../../scenes/p004_sealion_pelvis.ron")),
     ("scenes/p004_sealion_pitch_manoeuvre.ron", include_str!("../../../scenes/p004_sealion_pitch_manoeuvre.ron")),
     ("scenes/p004_sealion_yaw_manoeuvre.ron", include_str!("../../../scenes/p004_sealion_yaw_manoeuvre.ron")),
 ];

@@ -129,6 +129,55 @@ const C4_TABLES: [[(&str, &str, f64, &str); 4]; 3] = [
     ],
 ];
 
+/// Table II's mean |V| of the stroke with pelvis actuation, per cycle, as sources.
+const PELVIS_MEAN_SPEED: [&str; 3] = [
+    "paper 004, Table II, CS with pelvis robot (its model 0.11)",
+    "paper 004, Table II, CS with pelvis robot (its model 0.27)",
+    "paper 004, Table II, CS with pelvis robot (its model 0.36)",
+];
+
+/// Tables II and III for the stroke with pelvis actuation, as [`C4_TABLES`].
+const C4_PELVIS_TABLES: [[(&str, &str, f64, &str); 4]; 3] = [
+    [
+        ("max |V|", "m/s", 0.35, "paper 004, Table II, CS with pelvis robot (its model 0.22)"),
+        ("final pitch", "deg", 8.04, "paper 004, Table III, CS with pelvis robot (its model 1.58)"),
+        ("max pitch rate", "deg/s", 17.56, "paper 004, Table III, CS with pelvis robot (its model 24.39)"),
+        ("mean pitch rate", "deg/s", 2.73, "paper 004, Table III, CS with pelvis robot (its model 0.81)"),
+    ],
+    [
+        ("max |V|", "m/s", 0.38, "paper 004, Table II, CS with pelvis robot (its model 0.35)"),
+        ("final pitch", "deg", 5.63, "paper 004, Table III, CS with pelvis robot (its model 3.15)"),
+        ("max pitch rate", "deg/s", 16.72, "paper 004, Table III, CS with pelvis robot (its model 21.77)"),
+        ("mean pitch rate", "deg/s", -0.86, "paper 004, Table III, CS with pelvis robot (its model 0.87)"),
+    ],
+    [
+        ("max |V|", "m/s", 0.38, "paper 004, Table II, CS with pelvis robot (its model 0.42)"),
+        ("final pitch", "deg", 0.94, "paper 004, Table III, CS with pelvis robot (its model -1.88)"),
+        ("max pitch rate", "deg/s", 18.43, "paper 004, Table III, CS with pelvis robot (its model 23.73)"),
+        ("mean pitch rate", "deg/s", -1.61, "paper 004, Table III, CS with pelvis robot (its model -1.37)"),
+    ],
+];
+
+/// One printed C4 check per number of `tables` (per cycle: max |V|, final pitch, max and mean
+/// pitch rate), against the run's cycles, the quantity's name followed by `note`.
+fn table_checks(
+    cycles: &[nekton_core::CycleRecord],
+    tables: &[[(&str, &str, f64, &'static str); 4]; 3],
+    note: &str,
+) -> Vec<Check> {
+    let mut checks = Vec::new();
+    for (c, rows) in cycles.iter().zip(tables) {
+        let ours = [c.max_speed, c.final_pitch_deg, c.max_pitch_rate_deg_s, c.mean_pitch_rate_deg_s];
+        for (&(quantity, unit, robot, source), simulated) in rows.iter().zip(ours) {
+            let name = format!("{quantity} in cycle {}, {unit}{note}", c.index + 1);
+            let mut check = Check::new("C4", name, robot, simulated, Band::Printed(0.3));
+            check.claim = Some(source);
+            checks.push(check);
+        }
+    }
+    checks
+}
+
 /// C4 and C5: SEAMOUR's characteristic stroke, three cycles (printed until calibration).
 pub(crate) fn c4_c5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let engine = run_scene(registry, "scenes/p004_sealion.ron", &[])?;
@@ -145,21 +194,39 @@ pub(crate) fn c4_c5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     }
     // Every other number Tables II and III give for the characteristic stroke's robot, each with
     // the paper's own model beside it in its source; the angles continuous along the run.
-    for (c, rows) in cycles.iter().zip(C4_TABLES) {
-        let ours = [c.max_speed, c.final_pitch_deg, c.max_pitch_rate_deg_s, c.mean_pitch_rate_deg_s];
-        for ((quantity, unit, robot, source), simulated) in rows.into_iter().zip(ours) {
-            let name = format!("{quantity} in cycle {}, {unit}", c.index + 1);
-            let mut check = Check::new("C4", name, robot, simulated, Band::Printed(0.3));
-            check.claim = Some(source);
-            checks.push(check);
-        }
-    }
+    checks.extend(table_checks(&cycles, &C4_TABLES, ""));
     let surge: f64 = cycles.iter().map(|c| c.surge).sum();
     checks.push(Check::new("C5", "surge after three cycles, m", 1.79, surge, Band::Printed(0.2)));
     let heave: f64 = cycles.iter().map(|c| c.heave).sum();
     let mut heave_check = Check::new("C5", "heave after three cycles, m", 0.73, heave, Band::Printed(0.4));
     heave_check.claim = Some("paper 004, section 3.2: the robot 0.73 m (its model 0.57 m)");
     checks.push(heave_check);
+    // The same rows of the stroke with pelvis actuation, printed: the paper gives no pelvis
+    // trajectory in numbers, so the scene's is a stand-in (a 30 deg step, its comment says why).
+    let pelvis = run_scene(registry, "scenes/p004_sealion_pelvis.ron", &[])?;
+    let (_, pelvis_cycles) = pelvis.cycles().into_iter().next().ok_or_else(|| missing("the pelvis run's cycles"))?;
+    for (c, paper) in pelvis_cycles.iter().zip([0.16, 0.27, 0.29]) {
+        let mut check = Check::new(
+            "C4",
+            format!("mean |V| in cycle {}, m/s (with the stand-in pelvis)", c.index + 1),
+            paper,
+            c.mean_speed,
+            Band::Printed(0.3),
+        );
+        check.claim = Some(PELVIS_MEAN_SPEED[c.index.min(2)]);
+        checks.push(check);
+    }
+    checks.extend(table_checks(&pelvis_cycles, &C4_PELVIS_TABLES, " (with the stand-in pelvis)"));
+    let pelvis_surge: f64 = pelvis_cycles.iter().map(|c| c.surge).sum();
+    let mut surge_check = Check::new(
+        "C5",
+        "surge after three cycles, m (with the stand-in pelvis)",
+        2.09,
+        pelvis_surge,
+        Band::Printed(0.2),
+    );
+    surge_check.claim = Some("paper 004, section 3.6: the robot 2.09 m with pelvis actuation (its model 2.10 m)");
+    checks.push(surge_check);
     // Mirror symmetry keeps the body's left axis where it was and its path in the x-z plane. (Its
     // heading's yaw is no measure once the body pitches past 90 deg, as the uncalibrated robot does
     // in its third cycle.)
