@@ -90,11 +90,15 @@ pub(super) fn step_free_body(
     let kick_angular = start.inertia * (w_after - w_start);
     let (f0, f1) = link.factors;
     let (u, _) = split(current);
-    let (p0, l0) = generalized_mass(link, rb, f0).impulse(r0.conjugate() * (v_start - u), r0.conjugate() * w_start);
+    // One generalized mass for the whole step unless a fin deploys during it.
+    let start_mass = generalized_mass(link, rb, f0);
+    let mass_at = |f: f64| if f == f0 { start_mass } else { generalized_mass(link, rb, f) };
+    let end_mass = mass_at(f1);
+    let (p0, l0) = start_mass.impulse(r0.conjugate() * (v_start - u), r0.conjugate() * w_start);
     let (p, l) = (p0 + r0.conjugate() * kick_linear, l0 + r0.conjugate() * kick_angular);
-    let step = midpoint_step(&generalized_mass(link, rb, 0.5 * (f0 + f1)), p, l, dt)?;
+    let step = midpoint_step(&mass_at(0.5 * (f0 + f1)), p, l, dt)?;
     let r1 = (r0 * step.turn).normalize();
-    let (v1, w1) = generalized_mass(link, rb, f1).velocity(step.impulse.0, step.impulse.1)?;
+    let (v1, w1) = end_mass.velocity(step.impulse.0, step.impulse.1)?;
     let velocity = joined(r1 * v1 + u, r1 * w1);
     let mut change = velocity - after;
     let local_com = rb.mass_properties().local_mprops.local_com.as_dvec3();
@@ -103,7 +107,7 @@ pub(super) fn step_free_body(
         rb.set_rotation(r1.as_quat(), false);
         rb.set_translation((centre - r1 * local_com).as_vec3(), false);
     } else {
-        let metric = world_metric(&generalized_mass(link, rb, f1), r1);
+        let metric = world_metric(&end_mass, r1);
         let lu = metric.lu();
         let centre = rb.center_of_mass().as_dvec3();
         let normals: Vec<DVector<f64>> = contacts
