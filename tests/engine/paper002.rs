@@ -5,8 +5,8 @@
 use crate::support::{root, scene_text};
 use nekton::scene::{Assignment, load_scene_with};
 
-/// The HS-5086WP's no-load speed at 6 V, rad/s, as the scene gives it.
-const NO_LOAD_SPEED: f64 = 6.98;
+/// The motor's no-load speed, rad/s, as the scene gives it: paper 002's 0.11 s per 60 deg.
+const NO_LOAD_SPEED: f64 = 9.52;
 
 /// The paper's peak forward speeds (its Figs. 22-29, read in its text), m/s, by R_F; at R_F = 5
 /// the power stroke's (the recovery's is 0.028); none at R_F = 1 ("no noticeable velocity gain").
@@ -56,8 +56,9 @@ fn speed_with_cup(cupped: &str) -> f64 {
 
 #[test]
 fn the_cup_leads_with_its_concave_face_in_the_power_stroke() {
-    // The concave face drags more: the rower swims forward with the scene's cup, and backward with
-    // its two factors swapped (the convex face then leads in the power stroke), whatever R_F is.
+    // The concave face drags more: the rower swims forward with a deep cup (Hoerner's hollow
+    // hemisphere, whose factors outweigh the stroke's ratio), and backward with its two factors
+    // swapped (the convex face then leads in the power stroke).
     let forward = speed_with_cup("(power: 1.214, recovery: 0.325)");
     let swapped = speed_with_cup("(power: 0.325, recovery: 1.214)");
     println!("U with the cup {forward:.4} m/s, with its faces swapped {swapped:.4} m/s");
@@ -78,7 +79,7 @@ fn located_error(from: &str, to: &str, at: &str) -> String {
 #[test]
 fn a_cup_factor_that_is_negative_is_located() {
     // Located at the plugin parameter's top field, `fin`, with the whole path in the message.
-    let error = located_error("cupped: (power: 1.214", "cupped: (power: -1.214", "fin: (span");
+    let error = located_error("cupped: (power: 1.032", "cupped: (power: -1.032", "fin: (span");
     assert!(error.contains("robots[rower].params.fin.cupped.power"), "{error}");
 }
 

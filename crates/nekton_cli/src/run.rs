@@ -128,7 +128,18 @@ type Ended = (RunOutcome, f64, Vec<(String, PublishedSpeed)>);
 fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error, u8)> {
     let bad = |e: anyhow::Error| (e, EXIT_BAD_INPUT);
     let mut scene = load(args, registry).map_err(bad)?;
-    let references = published_speeds(&scene);
+    let mut references = published_speeds(&scene);
+    // A robot's published speed is for the scene as written: a run that sets any of the robot's
+    // values (by name or by index) shows it without comparing.
+    for (robot, reference) in &mut references {
+        let index = scene.robots.iter().position(|r| &r.name == robot);
+        let prefixes = [Some(format!("robots[{robot}]")), index.map(|i| format!("robots[{i}]"))];
+        reference.changed = args
+            .set
+            .iter()
+            .find(|a| prefixes.iter().flatten().any(|p| a.path.starts_with(p.as_str())))
+            .map(|a| a.path.clone());
+    }
     scene.settings.threads = match args.threads {
         Some(n) => {
             nekton_core::rules::threads(n).map_err(|problem| bad(anyhow::anyhow!("--threads {n}: {problem}")))?

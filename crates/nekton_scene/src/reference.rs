@@ -22,6 +22,9 @@ pub struct PublishedSpeed {
     pub speed: f64,
     /// The band, relative: the run agrees when `|U - speed| <= band * speed`.
     pub band: f64,
+    /// A value of the robot that the run set apart from the scene as written (`--set`), if any:
+    /// the published speed is for the scene as written, so it is then shown but not compared.
+    pub changed: Option<String>,
 }
 
 impl PublishedSpeed {
@@ -29,6 +32,13 @@ impl PublishedSpeed {
     /// difference and the verdict.
     #[must_use]
     pub fn compare(&self, robot: &str, simulated: f64) -> String {
+        if let Some(path) = &self.changed {
+            return format!(
+                "{robot}: U {simulated:.4} m/s; published {:.4} m/s for the scene as written, not compared: \
+                 this run set {path}: {}",
+                self.speed, self.source
+            );
+        }
         let difference = (simulated - self.speed) / self.speed;
         let verdict = if difference.abs() <= self.band { "within" } else { "OUTSIDE" };
         format!(
@@ -76,7 +86,7 @@ impl ReferenceEntry {
                 format!("expected a relative band in (0, 1] (0.2 for +-20 %), got {}", self.band),
             ));
         }
-        Ok(PublishedSpeed { source: source.to_owned(), speed: self.speed, band: self.band })
+        Ok(PublishedSpeed { source: source.to_owned(), speed: self.speed, band: self.band, changed: None })
     }
 }
 
@@ -86,12 +96,27 @@ mod tests {
 
     #[test]
     fn the_comparison_names_both_speeds_and_its_verdict() {
-        let r = PublishedSpeed { source: "paper 000, Table 3".into(), speed: 0.25, band: 0.1 };
+        let r = PublishedSpeed { source: "paper 000, Table 3".into(), speed: 0.25, band: 0.1, changed: None };
         // (0.26 - 0.25) / 0.25 = +4.0 %; (0.2 - 0.25) / 0.25 = -20.0 %.
         assert_eq!(
             r.compare("fish", 0.26),
             "fish: U 0.2600 m/s, published 0.2500 m/s (+4.0 %, within its +-10 % band): paper 000, Table 3"
         );
         assert!(r.compare("fish", 0.2).contains("(-20.0 %, OUTSIDE its +-10 % band)"), "{}", r.compare("fish", 0.2));
+    }
+
+    #[test]
+    fn a_run_that_changed_the_robot_shows_the_published_speed_without_comparing() {
+        let r = PublishedSpeed {
+            source: "paper 000, Table 3".into(),
+            speed: 0.25,
+            band: 0.1,
+            changed: Some("robots[fish].gait.frequency".into()),
+        };
+        assert_eq!(
+            r.compare("fish", 0.38),
+            "fish: U 0.3800 m/s; published 0.2500 m/s for the scene as written, not compared: this run set \
+             robots[fish].gait.frequency: paper 000, Table 3"
+        );
     }
 }

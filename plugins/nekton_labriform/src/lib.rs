@@ -8,7 +8,7 @@
 //!             yaw_damping: 1.52e-3, buoyancy_offset: 0.005),
 //!      fin: (span: 0.05, area: 8.31e-4, mass: 0.00282, thickness: 0.002,
 //!            mount: (0.04, 0.03, 0.0), law: Labriform, strips: 10),
-//!      servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.353, integral: 2.0, no_load_speed: 6.98),
+//!      servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.353, integral: 2.0, no_load_speed: 9.52),
 //!  ))
 //! ```
 //!

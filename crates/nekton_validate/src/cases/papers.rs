@@ -1,7 +1,7 @@
 //! Cases B1-B4 and C1-C6: behaviour every credible swimmer model shows, and the papers' results
 //! (docs/validation.md, sections B and C). The papers' values are literals from their tables.
 
-use crate::run::{load, run_scene, run_through};
+use crate::run::{load, run_scene, run_through, steps};
 use crate::{Band, Check, ValidateError};
 use nekton_core::{Engine, RobotSummary};
 use nekton_scene::Registry;
@@ -19,9 +19,18 @@ fn missing(what: &str) -> ValidateError {
 /// C1 with B1 and B2: paper 000's fish swept in tail-beat frequency.
 pub(crate) fn c1_b1_b2(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     // C1 (paper 000, Table 3, after link optimisation): 0.17 / 0.25 / 0.32 m/s at 0.5 / 1.0 /
-    // 1.5 Hz; band +-50 % at 1.0 Hz, the others printed. B1: with A/L in [0.1, 0.3] (its
-    // precondition), St in [0.2, 0.4]. B2: the speed rises with frequency.
-    let paper = [(0.5, Some(0.17)), (0.75, None), (1.0, Some(0.25)), (1.25, None), (1.5, Some(0.32))];
+    // 1.5 Hz; band +-30 % at 1.0 and 1.5 Hz; 0.5 Hz printed (0.85 body lengths a beat, past what
+    // carangiform swimmers reach). B1: with A/L in [0.1, 0.3] (its precondition), St in [0.2, 0.4].
+    // B2: the speed rises with frequency, on past the table to 2 Hz.
+    let paper = [
+        (0.5, Some(0.17)),
+        (0.75, None),
+        (1.0, Some(0.25)),
+        (1.25, None),
+        (1.5, Some(0.32)),
+        (1.75, None),
+        (2.0, None),
+    ];
     let mut checks = Vec::new();
     let mut speeds = Vec::new();
     for (f, expected) in paper {
@@ -29,37 +38,107 @@ pub(crate) fn c1_b1_b2(registry: &Registry) -> Result<Vec<Check>, ValidateError>
             summary(registry, "scenes/p000_three_link_fish.ron", &[("robots[fish000].gait.frequency", f.to_string())])?;
         let (st, al) = (s.strouhal.ok_or_else(|| missing("St"))?, s.amplitude_ratio.ok_or_else(|| missing("A/L"))?);
         if let Some(u) = expected {
-            let band = if f == 1.0 { Band::Relative(0.5) } else { Band::Printed(0.5) };
-            checks.push(Check::new("C1", format!("U at {f} Hz, m/s"), u, s.forward_speed, band));
+            let mut check = Check::new("C1", format!("U at {f} Hz, m/s"), u, s.forward_speed, Band::Relative(0.3));
+            if f == 0.5 {
+                check.band = Band::Printed(0.3);
+                check.claim = Some(
+                    "paper 000, Table 3: 0.17 m/s at 0.5 Hz is 0.85 body lengths a beat, where carangiform \
+                     swimmers make 0.5-0.7 (Nekton: 0.63 at every frequency)",
+                );
+            }
+            checks.push(check);
         }
         checks.push(Check::new("B1", format!("A/L at {f} Hz (the precondition)"), 0.2, al, Band::Within(0.1, 0.3)));
         checks.push(Check::new("B1", format!("St at {f} Hz"), 0.3, st, Band::Within(0.2, 0.4)));
         speeds.push(s.forward_speed);
     }
-    checks.push(Check::holds("B2", "U rises with frequency, 0.5 to 1.5 Hz", speeds.windows(2).all(|w| w[1] > w[0])));
+    checks.push(Check::holds("B2", "U rises with frequency, 0.5 to 2 Hz", speeds.windows(2).all(|w| w[1] > w[0])));
     Ok(checks)
 }
 
-/// C3 with B3: paper 002's rower at R_F = 3 and at R_F = 1.
-pub(crate) fn c3_b3(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
-    // C3 (paper 002, Table III, experiment): 0.0735 m/s at R_F = 3; +-40 %. B3: |U(R_F = 1)| <
-    // 0.2 U(R_F = 3) for a fin the same both ways (its cup off): a symmetric stroke of a symmetric
-    // fin undoes itself. (A cupped fin rows forward at R_F = 1 too, as a cup anemometer turns.)
+/// Paper 002's experiment, its Figs. 22-29 as its text reads them: the peak forward speed at each
+/// R_F (m/s) and the figure's source.
+const P002_PEAKS: [(f64, f64, &str); 4] = [
+    (2.0, 0.038, "paper 002, Fig. 22 (experiment): about 3.8 cm/s"),
+    (3.0, 0.054, "paper 002, Fig. 24 (experiment): the highest speed about 5.4 cm/s"),
+    (4.0, 0.042, "paper 002, Fig. 26 (experiment): about 4.2 cm/s"),
+    (5.0, 0.058, "paper 002, Fig. 28 (experiment): about 5.8 cm/s in the power stroke"),
+];
+
+/// The rower of paper 002 at one stroke ratio: its cycle-mean speed, the mean over whole cycles
+/// of each cycle's highest root speed, and its lowest root speed after settling, m/s.
+struct Rowed {
+    speed: f64,
+    peak: f64,
+    slowest: f64,
+}
+
+/// Runs the shipped rower at stroke ratio `ratio`, with the fins' cup replaced by `cup` if given.
+fn rowed(registry: &Registry, ratio: f64, cup: Option<&str>) -> Result<Rowed, ValidateError> {
     let path = "scenes/p002_labriform_rower.ron";
-    let fast = summary(registry, path, &[("robots[rower].gait.ratio", "3.0".to_owned())])?;
-    let flat = ("robots[rower].params.fin.cupped", "(power: 1.0, recovery: 1.0)".to_owned());
-    let flat_fast = summary(registry, path, &[("robots[rower].gait.ratio", "3.0".to_owned()), flat.clone()])?;
-    let flat_even = summary(registry, path, &[("robots[rower].gait.ratio", "1.0".to_owned()), flat])?;
-    Ok(vec![
-        Check::new("C3", "U at R_F = 3, m/s", 0.0735, fast.forward_speed, Band::Relative(0.4)),
+    let mut sets = vec![("robots[rower].gait.ratio", format!("{ratio:?}"))];
+    sets.extend(cup.map(|c| ("robots[rower].params.fin.cupped", c.to_owned())));
+    let (scene, mut engine) = load(registry, path, &sets)?;
+    let mut speeds = Vec::new();
+    for _ in 0..(scene.duration / scene.settings.dt).round() as u64 {
+        steps(&mut engine, 1, path)?;
+        let body = engine.link_state("rower", "body").ok_or_else(|| missing("the rower's body"))?;
+        speeds.push((engine.time(), f64::from(body.linear_velocity.length())));
+    }
+    let summary = engine.summaries().into_iter().next().ok_or_else(|| missing("the rower"))?;
+    let (_, cycles) = engine.cycles().into_iter().next().ok_or_else(|| missing("the rower's cycles"))?;
+    let first = cycles.first().ok_or_else(|| missing("a whole cycle of the rower"))?;
+    let peak = cycles.iter().map(|c| c.max_speed).sum::<f64>() / cycles.len() as f64;
+    let slowest = speeds.iter().filter(|(t, _)| *t > first.start).map(|&(_, v)| v).fold(f64::INFINITY, f64::min);
+    Ok(Rowed { speed: summary.forward_speed, peak, slowest })
+}
+
+/// C3 with B3: paper 002's rower at R_F = 1 to 5, beside the paper's experiment.
+pub(crate) fn c3_b3(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
+    // C3 (paper 002, Table III): 0.0735 m/s at R_F = 3, the cycle-mean speed; +-40 %. Table III
+    // does not say how it was taken, and it is above every speed of the paper's own figures, which
+    // read peaks: those are printed beside the rower's peaks, R_F = 5's recovery beside its
+    // slowest. B3: |U(R_F = 1)| < 0.2 U(R_F = 3) with the fins as shipped (cupped) and flat.
+    let even = rowed(registry, 1.0, None)?;
+    let fast = rowed(registry, 3.0, None)?;
+    let flat = "(power: 1.0, recovery: 1.0)";
+    let (flat_even, flat_fast) = (rowed(registry, 1.0, Some(flat))?, rowed(registry, 3.0, Some(flat))?);
+    let mut checks = vec![
+        Check::new("C3", "U at R_F = 3, m/s", 0.0735, fast.speed, Band::Relative(0.4)),
         Check::new(
             "B3",
-            "|U(R_F = 1)| / U(R_F = 3), fin without its cup",
+            "|U(R_F = 1)| / U(R_F = 3), the fins as shipped (cupped)",
             0.2,
-            (flat_even.forward_speed / flat_fast.forward_speed).abs(),
+            (even.speed / fast.speed).abs(),
             Band::Below,
         ),
-    ])
+        Check::new(
+            "B3",
+            "|U(R_F = 1)| / U(R_F = 3), the fins flat (their cup off)",
+            0.2,
+            (flat_even.speed / flat_fast.speed).abs(),
+            Band::Below,
+        ),
+    ];
+    for (ratio, paper, source) in P002_PEAKS {
+        let other = if ratio == 3.0 { None } else { Some(rowed(registry, ratio, None)?) };
+        let run = other.as_ref().unwrap_or(&fast);
+        let mut check = Check::new(
+            "C3",
+            format!("peak speed per cycle at R_F = {ratio}, m/s"),
+            paper,
+            run.peak,
+            Band::Printed(0.4),
+        );
+        check.claim = Some(source);
+        checks.push(check);
+        if ratio == 5.0 {
+            let mut check = Check::new("C3", "slowest speed at R_F = 5, m/s", 0.028, run.slowest, Band::Printed(0.4));
+            check.claim = Some("paper 002, Fig. 28 (experiment): 2.8 cm/s in the recovery stroke");
+            checks.push(check);
+        }
+    }
+    Ok(checks)
 }
 
 /// `(U, COT)` of a p003 robot at gait frequency `f`.
