@@ -6,6 +6,7 @@
 
 mod support;
 
+mod added_mass_form;
 mod assign;
 mod attitude;
 mod bad_input;
@@ -27,6 +28,7 @@ mod initial_velocity;
 mod limits;
 mod metrics;
 mod mixed_pool;
+mod moments;
 mod mujoco_fluid;
 mod names;
 mod outputs_not_inputs;

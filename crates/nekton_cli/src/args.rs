@@ -33,6 +33,10 @@ pub enum Command {
     /// Draw a finished sweep's metric against a swept value (PNG and SVG, in the sweep's folder),
     /// one line per robot, or per robot and value of a second swept value.
     Plot(PlotArgs),
+    /// Draw columns of run CSV files (`nekton run --csv`) against time or another column (PNG and
+    /// SVG): one line per file and column, e.g. each force model's pitching moment from
+    /// `<robot>_moments.csv`, or two runs' speeds on the same axes.
+    Series(SeriesArgs),
     /// Find the link-length ratio that fits a robot's body wave best (paper 000's eq. 8 linear
     /// error, or eq. 9's square error), for 1 to N links over the robot's own span, and print it
     /// in paper 000's Table 4 layout beside the robot's own lengths.
@@ -333,6 +337,39 @@ pub struct PlotArgs {
     pub y_from_data: bool,
 }
 
+/// Arguments of `nekton series`.
+#[derive(Args, Debug, Clone)]
+pub struct SeriesArgs {
+    /// The CSV files (a header row, then numbers), at most 8.
+    #[arg(required = true, value_name = "FILE")]
+    pub files: Vec<PathBuf>,
+    /// A column to draw from every file (repeatable, at most 8), e.g. `added_mass/my`.
+    #[arg(long, required = true, value_name = "COLUMN")]
+    pub y: Vec<String>,
+    /// The column along x.
+    #[arg(long, value_name = "COLUMN", default_value = "time")]
+    pub x: String,
+    /// What the legend calls a file's or a column's lines: `--label run_a/seamour_moments.csv=Kirchhoff`,
+    /// `--label added_mass/my="added mass"` (repeatable; default: the file's name and the column).
+    #[arg(long, value_name = "KEY=NAME")]
+    pub label: Vec<String>,
+    /// The y axis's name, with its unit (default: the columns).
+    #[arg(long, value_name = "NAME")]
+    pub y_label: Option<String>,
+    /// The x axis's name, with its unit (default: the column; `time, s` for time).
+    #[arg(long, value_name = "NAME")]
+    pub x_label: Option<String>,
+    /// The figure's title (default: the y axis's name against the x axis's, without units).
+    #[arg(long, value_name = "TEXT")]
+    pub title: Option<String>,
+    /// The figure's file name, without extension: letters, digits, `_`, `-`, `.`.
+    #[arg(long, value_name = "NAME", default_value = "series")]
+    pub name: String,
+    /// The folder for the figure (default: the first file's folder).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
 /// Arguments of `nekton sweep`: a sweep, or with `merge`, the joining of its shards.
 #[derive(Args, Debug, Clone)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -399,7 +436,8 @@ pub struct SweepArgs {
     /// With --csv, the sampling rate in Hz instead of each point's scene's (default: every step).
     #[arg(long, value_name = "HZ", requires = "csv")]
     pub record_hz: Option<f64>,
-    /// With --csv, also <robot>_forces.csv: every force model's wrench on every link.
+    /// With --csv, also <robot>_forces.csv (every force model's wrench on every link) and
+    /// <robot>_moments.csv (each model's force and moment on the whole robot).
     #[arg(long, requires = "csv")]
     pub forces: bool,
     /// Run only the I-th of N disjoint slices of the points (point k is in slice k mod N + 1), for
@@ -434,7 +472,9 @@ pub struct RunArgs {
     #[arg(long, value_name = "DIR")]
     pub csv: Option<PathBuf>,
     /// With --csv, also write <robot>_forces.csv: every force model's wrench on every link it is
-    /// attached to (world frame, N and N m about the link's centre of mass).
+    /// attached to (world frame, N and N m about the link's centre of mass), and
+    /// <robot>_moments.csv: each model's force on the whole robot and its moment about the robot's
+    /// centre of mass, in the root link's frame (forward, left, up; `my` > 0 pitches the nose down).
     #[arg(long, requires = "csv")]
     pub forces: bool,
     /// Record the run for the Rerun viewer into this .rrd file (open it with `rerun FILE`).

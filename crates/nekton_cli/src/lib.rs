@@ -21,6 +21,7 @@ mod inspect;
 mod links;
 mod plot;
 mod run;
+mod series;
 mod slurm;
 mod sweep;
 mod validate;
@@ -56,6 +57,7 @@ pub fn main_with(registry: Registry) -> ExitCode {
         Command::Inspect(args) => inspect::inspect(&args, &registry),
         Command::Sweep(args) => sweep::command(&args, &registry),
         Command::Plot(args) => plot::command(&args),
+        Command::Series(args) => series::command(&args),
         Command::OptimiseLinks(args) => links::command(&args, &registry),
         Command::Validate(args) => validate::command(&args, &registry),
         Command::Calibrate(args) => calibrate::command(&args, &registry),

@@ -121,7 +121,7 @@ fn tidy(path: &str) -> String {
 }
 
 /// Today's date (UTC), `YYYY-MM-DD`.
-fn today() -> String {
+pub(crate) fn today() -> String {
     let seconds = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
     civil_date(i64::try_from(seconds / 86_400).unwrap_or(0))
 }

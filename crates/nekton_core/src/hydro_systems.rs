@@ -14,11 +14,12 @@ use crate::prescribed::PrescribedLink;
 use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Has, Query, Res};
 use glam::DVec3;
+use nekton_hydro::acceleration_form::acceleration_form_change;
 use nekton_hydro::added_mass::kirchhoff_wrench;
 use nekton_hydro::buoyancy::{buoyancy_wrench, weight_wrench};
 use nekton_hydro::drag::{implicit_drag_factor, stokes_wrench, strip_drag_wrench};
 use nekton_hydro::reactive::trailing_edge_force;
-use nekton_hydro::{AddedMassMatrices, BodyVelocity, Wrench};
+use nekton_hydro::{AddedMassForm, AddedMassMatrices, BodyVelocity, Wrench};
 
 /// The deployment factor of a link (1 when it is not deployable).
 fn deployed(deployable: Option<&Deployable>) -> f64 {
@@ -120,7 +121,11 @@ pub fn compute_added_mass(water: Res<Water>, mut links: Query<AddedMassLink>) {
             // force, acceleration terms included, is computed from its known motion.
             let acceleration = rotation.conjugate() * state.linear_acceleration.as_dvec3() - v.angular.cross(v.linear);
             let angular_acceleration = rotation.conjugate() * state.angular_acceleration.as_dvec3();
-            let w = kirchhoff_wrench(&added.matrices, v.linear, v.angular, acceleration, angular_acceleration);
+            let mut w = kirchhoff_wrench(&added.matrices, v.linear, v.angular, acceleration, angular_acceleration);
+            if added.form == AddedMassForm::Acceleration {
+                let (force, moment) = acceleration_form_change(&added.matrices, v.linear, v.angular);
+                w = Wrench::new(w.force + force, w.torque + moment);
+            }
             wrench.add(ForceModelId::ADDED_MASS, w.rotated(rotation));
             continue;
         }
@@ -130,7 +135,16 @@ pub fn compute_added_mass(water: Res<Water>, mut links: Query<AddedMassLink>) {
         }
         let (impulse, _) = rest.impulse(v.linear, v.angular);
         let munk = -v.linear.cross(impulse);
-        wrench.add(ForceModelId::ADDED_MASS, Wrench::new(DVec3::ZERO, munk).rotated(rotation));
+        let explicit = match added.form {
+            AddedMassForm::Kirchhoff => Wrench::new(DVec3::ZERO, munk),
+            AddedMassForm::Acceleration => {
+                // The acceleration form: Kirchhoff's less his velocity products, which cancels
+                // the Munk moment (docs/physics.md section 2.12).
+                let (force, moment) = acceleration_form_change(&rest, v.linear, v.angular);
+                Wrench::new(force, munk + moment)
+            }
+        };
+        wrench.add(ForceModelId::ADDED_MASS, explicit.rotated(rotation));
     }
 }
 

@@ -17,6 +17,7 @@ mod forces;
 mod hydro_systems;
 mod measure;
 mod prescribed;
+mod robot_wrench;
 mod schedule;
 mod spawn;
 mod towing;

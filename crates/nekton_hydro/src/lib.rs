@@ -21,6 +21,7 @@
 //! - [`buoyancy`]: buoyancy at the centre of buoyancy and weight at the centre of mass.
 //! - [`shape`]: link geometry (volume, inertia, enclosing ellipsoid).
 
+pub mod acceleration_form;
 pub mod added_mass;
 pub mod buoyancy;
 pub mod drag;
@@ -32,6 +33,7 @@ pub mod reactive;
 pub mod shape;
 pub mod wrench;
 
+pub use acceleration_form::AddedMassForm;
 pub use added_mass::AddedMassMatrices;
 pub use kinematics::BodyVelocity;
 pub use shape::Shape;

@@ -7,7 +7,7 @@
 use crate::Outputs;
 use crate::recorder::{RecordError, Recorder};
 use nekton_core::bevy_ecs::prelude::Entity;
-use nekton_core::rules::{CYCLES_FILE, FORCES_FILE, JOINTS_FILE};
+use nekton_core::rules::{CYCLES_FILE, FORCES_FILE, JOINTS_FILE, MOMENTS_FILE};
 use nekton_core::{Engine, ForceModelId, Link, LinkModels, LinkWrench, Robot, RobotReport};
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -49,10 +49,13 @@ impl CsvFile {
     }
 }
 
-/// A robot's per-model force file: the links and the models attached to each, in column order.
+/// A robot's per-model force file: the links and the models attached to each, in column order;
+/// and its whole-robot file, each model's force and moment about the robot's centre of mass.
 struct ForcesFile {
     file: CsvFile,
     links: Vec<(Entity, Vec<ForceModelId>)>,
+    robot: Entity,
+    moments: CsvFile,
 }
 
 /// Writes every robot's state at the sampled steps (see docs/reference.md for the columns).
@@ -111,7 +114,7 @@ impl ReservedCsv {
 
 impl CsvRecorder {
     /// Creates `<dir>/<robot>.csv` and `<dir>/<robot>_joints.csv` for every robot, with headers,
-    /// and with `forces`, `<dir>/<robot>_forces.csv`; checks that `<dir>/<robot>_cycles.csv`, written
+    /// and with `forces`, `<dir>/<robot>_forces.csv` and `<dir>/<robot>_moments.csv`; checks that `<dir>/<robot>_cycles.csv`, written
     /// at the end, can be. When one of them cannot be made, none is left (nor the folder, if it was
     /// made).
     ///
@@ -148,7 +151,8 @@ impl CsvRecorder {
     }
 
     /// Every file a recorder writes in `dir` for robots of these names, with `forces` their forces
-    /// files too: `<robot>.csv`, `<robot>_joints.csv`, `<robot>_forces.csv`, `<robot>_cycles.csv`.
+    /// files too: `<robot>.csv`, `<robot>_joints.csv`, `<robot>_forces.csv`, `<robot>_moments.csv`,
+    /// `<robot>_cycles.csv`.
     #[must_use]
     pub fn files<'a>(dir: &Path, robots: impl IntoIterator<Item = &'a str>, forces: bool) -> Vec<PathBuf> {
         robots
@@ -223,6 +227,15 @@ impl Recorder for CsvRecorder {
                 }
                 writeln!(w)
             })?;
+            let robot = engine.robot_wrench_by_model(forces.robot);
+            forces.moments.write(|w| {
+                write!(w, "{step},{time}")?;
+                for (_, wrench) in &robot {
+                    let (f, m) = (wrench.force, wrench.torque);
+                    write!(w, ",{},{},{},{},{},{}", f.x, f.y, f.z, m.x, m.y, m.z)?;
+                }
+                writeln!(w)
+            })?;
         }
         Ok(())
     }
@@ -230,7 +243,8 @@ impl Recorder for CsvRecorder {
     /// Writes the cycles tables and flushes every file.
     fn finish(&mut self, engine: &Engine) -> Result<(), RecordError> {
         self.write_cycles(engine)?;
-        for file in self.robots.iter_mut().chain(&mut self.joints).chain(self.forces.iter_mut().map(|f| &mut f.file)) {
+        let forces = self.forces.iter_mut().flat_map(|f| [&mut f.file, &mut f.moments]);
+        for file in self.robots.iter_mut().chain(&mut self.joints).chain(forces) {
             file.flush()?;
         }
         Ok(())
@@ -252,6 +266,11 @@ fn forces_path(dir: &Path, robot: &str) -> PathBuf {
     dir.join(format!("{robot}{FORCES_FILE}.csv"))
 }
 
+/// `<dir>/<robot>_moments.csv`.
+fn moments_path(dir: &Path, robot: &str) -> PathBuf {
+    dir.join(format!("{robot}{MOMENTS_FILE}.csv"))
+}
+
 /// `<dir>/<robot>_cycles.csv`, written at the end of a run.
 fn cycles_file(dir: &Path, robot: &str) -> PathBuf {
     dir.join(format!("{robot}{CYCLES_FILE}.csv"))
@@ -262,16 +281,19 @@ fn started_files(dir: &Path, robot: &str, forces: bool) -> Vec<PathBuf> {
     let mut files = vec![robot_file(dir, robot), joints_file(dir, robot)];
     if forces {
         files.push(forces_path(dir, robot));
+        files.push(moments_path(dir, robot));
     }
     files
 }
 
 /// A robot's forces file with its header: `step,time`, then for every link and every force model
 /// attached to it, `<link>/<model>/fx,fy,fz,tx,ty,tz` (N and N m, world frame, about the link's
-/// centre of mass).
-fn forces_file(dir: &Path, engine: &Engine, robot: Entity) -> Result<ForcesFile, RecordError> {
+/// centre of mass); and its moments file: `step,time`, then for every model attached to any of
+/// its links, `<model>/fx,fy,fz,mx,my,mz`, the model's force on the robot and its moment about
+/// the robot's centre of mass, in the root link's frame ([`Engine::robot_wrench_by_model`]).
+fn forces_file(dir: &Path, engine: &Engine, entity: Entity) -> Result<ForcesFile, RecordError> {
     let world = engine.world();
-    let Some(robot) = world.get::<Robot>(robot) else {
+    let Some(robot) = world.get::<Robot>(entity) else {
         return Err(RecordError::Other("a robot entity without its robot".into()));
     };
     let mut file = CsvFile::create(forces_path(dir, &robot.name))?;
@@ -289,7 +311,16 @@ fn forces_file(dir: &Path, engine: &Engine, robot: Entity) -> Result<ForcesFile,
         links.push((entity, models.0.clone()));
     }
     file.write(|w| writeln!(w, "{header}"))?;
-    Ok(ForcesFile { file, links })
+    let mut moments = CsvFile::create(moments_path(dir, &robot.name))?;
+    let mut header = String::from("step,time");
+    for (model, _) in engine.robot_wrench_by_model(entity) {
+        let name = &table.info(model).name;
+        for axis in ["fx", "fy", "fz", "mx", "my", "mz"] {
+            header.push_str(&format!(",{name}/{axis}"));
+        }
+    }
+    moments.write(|w| writeln!(w, "{header}"))?;
+    Ok(ForcesFile { file, links, robot: entity, moments })
 }
 
 fn write_robot_row(w: &mut impl Write, step: u64, time: f64, r: &RobotReport) -> std::io::Result<()> {

@@ -263,7 +263,8 @@ pub struct PointSeries {
     pub dir: PathBuf,
     /// The sampling rate, Hz, instead of the scene's.
     pub record_hz: Option<f64>,
-    /// Also every force model's wrench on every link (`<robot>_forces.csv`).
+    /// Also every force model's wrench on every link (`<robot>_forces.csv`) and on the whole robot
+    /// (`<robot>_moments.csv`).
     pub forces: bool,
 }
 

@@ -66,6 +66,10 @@ pub struct LinkEntry {
     /// link's added mass blends between the two with the deployment.
     #[serde(default)]
     pub retracted_added_mass: Option<AddedMassSpec>,
+    /// How the added mass acts: `Kirchhoff` (default) or `Acceleration` (the added mass times the
+    /// link's acceleration in its own axes, no Munk moment, as block-diagram models build it).
+    #[serde(default)]
+    pub added_mass_form: AddedMassFormSpec,
     /// Drag laws.
     #[serde(default)]
     pub drag: Vec<DragSpec>,
@@ -126,6 +130,28 @@ fn one() -> f64 {
     1.0
 }
 
+/// How a link's added mass acts, as written (`docs/physics.md` sections 2.8 and 2.12).
+#[derive(Deserialize, Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[serde(deny_unknown_fields)]
+pub enum AddedMassFormSpec {
+    /// Kirchhoff's equations, the Munk moment with them.
+    #[default]
+    Kirchhoff,
+    /// The added mass times the link's acceleration in its own axes; no Munk moment.
+    Acceleration,
+}
+
+impl AddedMassFormSpec {
+    /// The engine's form.
+    #[must_use]
+    pub fn form(self) -> nekton_hydro::AddedMassForm {
+        match self {
+            Self::Kirchhoff => nekton_hydro::AddedMassForm::Kirchhoff,
+            Self::Acceleration => nekton_hydro::AddedMassForm::Acceleration,
+        }
+    }
+}
+
 /// The trailing edge of a body.
 #[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -176,6 +202,7 @@ impl LinkEntry {
             .with_volume(volume)
             .with_buoyancy_offset(buoyancy_offset)
             .with_added_mass(added_mass, added_mass_basis)
+            .with_added_mass_form(self.added_mass_form.form())
             .with_drag(drag)
             .with_implicit_drag(self.implicit_drag);
         if let Some(retracted) = &self.retracted_added_mass {

@@ -34,7 +34,7 @@ use nekton_core::gait::PdGains;
 use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec, rules};
 use nekton_hydro::drag::{DragStrip, QuadraticDrag};
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
-use nekton_hydro::{AddedMassMatrices, Shape, added_mass};
+use nekton_hydro::{AddedMassForm, AddedMassMatrices, Shape, added_mass};
 use nekton_scene::{
     Collected, Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec,
 };
@@ -75,6 +75,21 @@ struct Params {
     neck_servo: ServoSpec,
     #[serde(default)]
     buoyancy_offset: f64,
+    #[serde(default)]
+    added_mass_model: AddedMassModel,
+}
+
+/// How the robot's added mass is modelled.
+#[derive(Deserialize, Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[serde(deny_unknown_fields)]
+enum AddedMassModel {
+    /// Each segment's added mass at its centre (the main body's Table 1 values, the head's and the
+    /// pelvis's from their ellipsoids), in Kirchhoff's form: the Munk moment with it.
+    #[default]
+    Kirchhoff,
+    /// Paper 004's: the main body's sway and heave added mass shared over the strips, every force
+    /// the added mass times the acceleration ([`strips`]).
+    Strips,
 }
 
 #[derive(Deserialize, Clone)]
@@ -101,15 +116,15 @@ fn one() -> f64 {
 /// eight segments, each pushed back at its centre in y and z by `1/2 rho C_D A v |v|`).
 #[derive(Deserialize, Clone, Copy)]
 #[serde(deny_unknown_fields)]
-struct SideStrip {
+pub(crate) struct SideStrip {
     /// Centre along the segment's x, m.
-    x: f64,
+    pub(crate) x: f64,
     /// Sway drag coefficient and its area, m^2.
-    cd_y: f64,
-    area_y: f64,
+    pub(crate) cd_y: f64,
+    pub(crate) area_y: f64,
     /// Heave drag coefficient and its area, m^2.
-    cd_z: f64,
-    area_z: f64,
+    pub(crate) cd_z: f64,
+    pub(crate) area_z: f64,
 }
 
 #[derive(Deserialize, Clone, Copy)]
@@ -383,6 +398,23 @@ impl Morphology for Sealion {
             errors.take::<()>(Err(bad("hind_flipper.segmented", what)));
         }
         errors.take(c.finite("buoyancy_offset", p.buoyancy_offset));
+        if p.added_mass_model == AddedMassModel::Strips {
+            for (key, s) in [("head", &p.head), ("pelvis", &p.pelvis)] {
+                if s.added_mass.is_some() {
+                    let what = format!(
+                        "no `{key}.added_mass` with `added_mass_model: Strips` (the {key}'s added mass is then its \
+                         strips' share of the main body's)"
+                    );
+                    errors.take::<()>(Err(bad(&format!("{key}.added_mass"), &what)));
+                }
+            }
+            let strips = [p.main_body.strips.as_slice(), &p.head.strips, &p.pelvis.strips];
+            if strips::per_area(1.0, 1.0, &strips).is_none() {
+                let what = "strips with area in y and in z for `added_mass_model: Strips` (the main body's sway and \
+                            heave added mass is shared over them by area)";
+                errors.take::<()>(Err(bad("added_mass_model", what)));
+            }
+        }
         let servos = (
             errors.take(p.flipper_servo.check(&c, "flipper_servo")),
             errors.take(p.neck_servo.check(&c, "neck_servo")),
@@ -456,9 +488,28 @@ impl Morphology for Sealion {
             let named: Vec<(&str, DVec3)> = names.iter().map(|(n, a)| (n.as_str(), *a)).collect();
             b.chain(&named, pelvis, hind_mount, hind, hind_root, fs);
         }
+        if p.added_mass_model == AddedMassModel::Strips {
+            let main = b.links[body].added_mass.translational;
+            let segments = [(body, &p.main_body, main.x), (head, &p.head, 0.0), (pelvis, &p.pelvis, 0.0)];
+            let strips = [p.main_body.strips.as_slice(), &p.head.strips, &p.pelvis.strips];
+            let per = strips::per_area(main.y, main.z, &strips).ok_or_else(|| bad("added_mass_model", "strips"))?;
+            for (index, segment, surge) in segments {
+                let link = &mut b.links[index];
+                link.added_mass = strips::segment_added_mass(surge, &segment.strips, per);
+                link.added_mass_basis =
+                    "paper 004's strips (section 2.4): the main body's Table 1 sway and heave added \
+                                         mass shared over the strips by area, its surge at its centre"
+                        .to_owned();
+            }
+            for link in &mut b.links {
+                link.added_mass_form = AddedMassForm::Acceleration;
+            }
+        }
         Ok(RobotBody::new(b.links, b.joints))
     }
 }
+
+mod strips;
 
 #[cfg(test)]
 mod tests;

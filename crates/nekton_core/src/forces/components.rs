@@ -2,8 +2,8 @@
 
 use bevy_ecs::prelude::Component;
 use glam::DVec3;
-use nekton_hydro::AddedMassMatrices;
 use nekton_hydro::drag::{DragStrip, QuadraticDrag, SlenderDrag};
+use nekton_hydro::{AddedMassForm, AddedMassMatrices};
 
 /// Buoyancy: displaced volume and the centre of buoyancy relative to the centre of mass.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
@@ -48,6 +48,8 @@ pub struct AddedMass {
     pub matrices: AddedMassMatrices,
     /// How they were obtained (method and basis).
     pub basis: String,
+    /// How the added mass acts (Kirchhoff's equations, or the acceleration form).
+    pub form: AddedMassForm,
 }
 
 /// Marks the link of a free body (a single-link robot) whose whole added-mass force, Munk moment

@@ -49,15 +49,23 @@ fn attach_force_models(
         });
         models.attach(ForceModelId::DRAG);
     }
+    let form = match link.added_mass_form {
+        nekton_hydro::AddedMassForm::Kirchhoff => "",
+        nekton_hydro::AddedMassForm::Acceleration => "; acting in the acceleration form (no Munk moment)",
+    };
     if let Some((retracted, retracted_basis)) = &link.retracted_added_mass {
-        let basis = format!("deployed: {}; retracted: {retracted_basis}", link.added_mass_basis);
+        let basis = format!("deployed: {}; retracted: {retracted_basis}{form}", link.added_mass_basis);
         entity.insert((
-            AddedMass { matrices: link.added_mass, basis },
+            AddedMass { matrices: link.added_mass, basis, form: link.added_mass_form },
             Retractable { retracted: *retracted, deployed: link.added_mass },
         ));
         models.attach(ForceModelId::ADDED_MASS);
     } else if link.added_mass != AddedMassMatrices::ZERO {
-        entity.insert(AddedMass { matrices: link.added_mass, basis: link.added_mass_basis.clone() });
+        entity.insert(AddedMass {
+            matrices: link.added_mass,
+            basis: format!("{}{form}", link.added_mass_basis),
+            form: link.added_mass_form,
+        });
         models.attach(ForceModelId::ADDED_MASS);
     }
     if !loads.is_empty() {

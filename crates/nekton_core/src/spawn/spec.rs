@@ -7,7 +7,7 @@ use crate::forces::{DragLaw, ExtraForce};
 use crate::measure::MetricSpec;
 use glam::{DQuat, DVec3};
 use nekton_gait::PdGains;
-use nekton_hydro::{AddedMassMatrices, Shape};
+use nekton_hydro::{AddedMassForm, AddedMassMatrices, Shape};
 
 /// How a robot's root link is held.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -67,6 +67,9 @@ pub struct LinkSpec {
     pub added_mass: AddedMassMatrices,
     /// How they were obtained (method and basis), for inspection.
     pub added_mass_basis: String,
+    /// How the added mass acts: Kirchhoff's equations, or the acceleration form of block-diagram
+    /// models (no Munk moment; `docs/physics.md` section 2.12).
+    pub added_mass_form: AddedMassForm,
     /// The added mass with the link's fin retracted, and how it was obtained: on a link that a
     /// gait deploys or retracts, [`LinkSpec::added_mass`] is the deployed one and the link's added
     /// mass blends between the two with the deployment (`docs/physics.md` section 2.9).
@@ -99,6 +102,7 @@ impl Default for LinkSpec {
             buoyancy_offset: DVec3::ZERO,
             added_mass: AddedMassMatrices::ZERO,
             added_mass_basis: "none".to_owned(),
+            added_mass_form: AddedMassForm::Kirchhoff,
             retracted_added_mass: None,
             drag: Vec::new(),
             implicit_drag: false,
@@ -160,6 +164,13 @@ impl LinkSpec {
     pub fn with_added_mass(mut self, matrices: AddedMassMatrices, basis: impl Into<String>) -> Self {
         self.added_mass = matrices;
         self.added_mass_basis = basis.into();
+        self
+    }
+
+    /// How the added mass acts (Kirchhoff's equations, or the acceleration form).
+    #[must_use]
+    pub fn with_added_mass_form(mut self, form: AddedMassForm) -> Self {
+        self.added_mass_form = form;
         self
     }
 

@@ -193,6 +193,9 @@ pub enum Problem {
     },
     /// An initial velocity on a robot that is not free (its mount holds its root).
     VelocityOnAMount,
+    /// The acceleration form of added mass on a free robot of one link (which the bridge steps
+    /// whole by Kirchhoff's equations).
+    AccelerationFormOnAFreeBody,
     /// A link that a gait deploys or retracts without its retracted added mass.
     NoRetractedAddedMass {
         /// The link.
@@ -345,6 +348,11 @@ impl fmt::Display for Problem {
             Problem::GaitWithMotion { mount } => write!(
                 f,
                 "the {mount} moves this robot's joints, so a gait would have no effect: remove the gait (or the mount's wave)"
+            ),
+            Problem::AccelerationFormOnAFreeBody => write!(
+                f,
+                "the acceleration form is for a link of a jointed or mounted robot: a free robot of one link is \
+                 stepped whole by Kirchhoff's equations (use `Kirchhoff`, or give the robot a mount)"
             ),
             Problem::NoRetractedAddedMass { link } => write!(
                 f,

@@ -80,9 +80,11 @@ pub const JOINTS_FILE: &str = "_joints";
 pub const CYCLES_FILE: &str = "_cycles";
 /// The suffix of a robot's per-model wrench file, `<robot>_forces.csv`.
 pub const FORCES_FILE: &str = "_forces";
+/// The suffix of a robot's per-model whole-robot wrench file, `<robot>_moments.csv`.
+pub const MOMENTS_FILE: &str = "_moments";
 /// What a run appends to a robot's name for the files it writes beside `<robot>.csv` (the CSV
 /// recorder of `nekton_run` names its files with these).
-pub const ROBOT_FILE_SUFFIXES: [&str; 3] = [JOINTS_FILE, CYCLES_FILE, FORCES_FILE];
+pub const ROBOT_FILE_SUFFIXES: [&str; 4] = [JOINTS_FILE, CYCLES_FILE, FORCES_FILE, MOMENTS_FILE];
 
 /// A name given to a robot, link or joint: 1 to [`MAX_NAME_LENGTH`] ASCII letters, digits, `_`,
 /// `-` or `.`, the first a letter or digit. Names become file names (`<robot>.csv`), Rerun entity

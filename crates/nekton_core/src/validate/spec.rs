@@ -5,7 +5,7 @@ use crate::components::JointKind;
 use crate::forces::DragLaw;
 use crate::spawn::{Control, JointSpec, LinkSpec, Mount, RobotSpec};
 use glam::DVec3;
-use nekton_hydro::AddedMassMatrices;
+use nekton_hydro::{AddedMassForm, AddedMassMatrices};
 use std::collections::HashMap;
 
 /// The errors found so far.
@@ -137,6 +137,12 @@ impl RobotSpec {
         report.check(&place, "velocity", rules::bounded_vector(self.velocity, rules::MAX_SPEED, "m/s"));
         if self.velocity != DVec3::ZERO && !matches!(self.mount, Mount::Free) {
             report.add(&place, "velocity", Problem::VelocityOnAMount);
+        }
+        if matches!(self.mount, Mount::Free)
+            && self.links.len() == 1
+            && self.links[0].added_mass_form == AddedMassForm::Acceleration
+        {
+            report.add(&link_place(self, 0), "added_mass_form", Problem::AccelerationFormOnAFreeBody);
         }
         let q = self.rotation;
         if !(q.is_finite() && (q.length() - 1.0).abs() < 1e-9) {
