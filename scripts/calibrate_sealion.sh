@@ -1,43 +1,54 @@
 #!/usr/bin/env bash
-# The sea lion's calibration (issue 12, docs/calibration.md "The sea lion"): fits the four values
-# paper 004 fitted (the main body's mass with the water inside it, its heave added mass, its
-# buoyancy offset, a factor on its strips' heave drag) to the robot's per-cycle table of the
-# characteristic stroke with pelvis actuation, then runs the held-out cases (C4, C5 on the
-# characteristic stroke, C6 on both manoeuvres) with the fitted set and prints them beside the
-# paper's. About 6 minutes on two cores.
-# usage: scripts/calibrate_sealion.sh OUTDIR NEKTON_BINARY
+# The sea lion's calibration (docs/calibration.md, "The sea lion"): fits the four values paper 004
+# fitted (the main body's mass with the water inside it, its heave added mass, its buoyancy
+# offset, a factor on its strips' heave drag) to the robot's first two cycles of the
+# characteristic stroke (scenes/targets/p004_cs_robot_cycles_1_2.csv: max and mean |V|, final
+# pitch, max and mean pitch rate), from paper 004's Table 1 values (and docs/sealion.md's 2 mm
+# offset); then runs what is held out with the fitted set (the third cycle, the surge and the
+# heave, both manoeuvres) and prints it beside the paper's. MODEL is the sea lion's
+# `added_mass_model`: Kirchhoff (default, the shipped scenes' fit) or Strips (paper 004's own).
+# About 3 minutes on two cores.
+# usage: scripts/calibrate_sealion.sh OUTDIR NEKTON_BINARY [MODEL]
 set -euo pipefail
-out=$(realpath -m "$1"); bin=$(realpath "$2")
+out=$(realpath -m "$1"); bin=$(realpath "$2"); model=${3:-Kirchhoff}
 cd "$(dirname "$0")/.."
+mkdir -p "$out"
+# The start: the shipped scene with Table 1's values in place of the fitted ones.
+sed -e 's/mass: 7.010, cd: (0.2, 0.0, 0.0), heave_drag_scale: 3.446,/mass: 6.08, cd: (0.2, 0.0, 0.0), heave_drag_scale: 1.0,/' \
+    -e 's/added_mass: (1.17, 21.26, 59.78),/added_mass: (1.17, 21.26, 25.51),/' \
+    -e 's/buoyancy_offset: 0.01959,/buoyancy_offset: 0.002,/' \
+    -e "s/added_mass_model: Kirchhoff,/added_mass_model: $model,/" scenes/p004_sealion.ron > "$out/start.ron"
 fits=(
   --fit 'robots[seamour].params.main_body.mass=4.5:9.0'
   --fit 'robots[seamour].params.main_body.added_mass[2]=5:60'
   --fit 'robots[seamour].params.buoyancy_offset=0:0.03'
   --fit 'robots[seamour].params.main_body.heave_drag_scale=0.25:4'
 )
-"$bin" calibrate scenes/p004_sealion_pelvis.ron --objective cycles \
-  --target scenes/targets/p004_cs_pelvis_robot_cycles.csv "${fits[@]}" --budget 400 --seed 1 \
-  --out "$out" --quiet | tee "$out.log"
-sets=()
-while read -r path value; do sets+=(--set "$path=$value"); done < <(grep -oP '^  \K\S+ = \S+' "$out.log" | sed 's/ = / /')
+"$bin" calibrate "$out/start.ron" --objective cycles --target scenes/targets/p004_cs_robot_cycles_1_2.csv \
+  "${fits[@]}" --budget 400 --seed 1 --out "$out/fit" --quiet | tee "$out/fit.log"
+sets=(--set "robots[seamour].params.added_mass_model=$model")
+while read -r path value; do sets+=(--set "$path=$value"); done < <(grep -oP '^  \K\S+ = \S+' "$out/fit.log" | sed 's/ = / /')
 "$bin" run scenes/p004_sealion.ron --quiet "${sets[@]}" --csv "$out/held_out_cs" > /dev/null
 for m in pitch yaw; do
   "$bin" run "scenes/p004_sealion_${m}_manoeuvre.ron" --quiet "${sets[@]}" --csv "$out/held_out_$m" > /dev/null
 done
 python3 - "$out" <<'PY'
-import csv, math, sys
+import csv, sys
 out = sys.argv[1]
-cycles = list(csv.DictReader(open(f"{out}/held_out_cs/seamour_cycles.csv")))
 def row(case, what, paper, sim, band):
     err = (sim - paper) / paper
-    print(f"{case}  {what:<34} paper {paper:8.3f}  fitted model {sim:8.3f}  {100 * err:+7.1f} %  band +-{band} %  {'in' if abs(err) <= band / 100 else 'OUT'}")
-for c, paper in zip(cycles, [0.15, 0.26, 0.27]):
-    row("C4", f"mean |V| in cycle {int(c['cycle']) + 1}, m/s", paper, float(c["mean_speed"]), 30)
+    print(f"{case}  {what:<44} paper {paper:8.3f}  fitted {sim:8.3f}  {100 * err:+7.1f} %  band +-{band} %  {'in' if abs(err) <= band / 100 else 'OUT'}")
+cycles = list(csv.DictReader(open(f"{out}/held_out_cs/seamour_cycles.csv")))
+third = cycles[2]
+for name, column, paper in [("max |V|", "max_speed", 0.36), ("mean |V|", "mean_speed", 0.27),
+                            ("final pitch", "final_pitch_deg", 42.16), ("max pitch rate", "max_pitch_rate_deg_s", 15.16),
+                            ("mean pitch rate", "mean_pitch_rate_deg_s", 4.82)]:
+    row("C4", f"{name} in cycle 3", paper, float(third[column]), 30)
 row("C5", "surge after three cycles, m", 1.79, sum(float(c["surge"]) for c in cycles), 20)
-for m, paper in [("pitch", 42.4), ("yaw", 34.8)]:
-    r = list(csv.DictReader(open(f"{out}/held_out_{m}/seamour.csv")))[-1]
-    qw, qx, qy, qz = (float(r[k]) for k in ("qw", "qx", "qy", "qz"))
-    xz, xy, xx = 2 * (qx * qz - qw * qy), 2 * (qx * qy + qw * qz), 1 - 2 * (qy * qy + qz * qz)
-    turned = math.degrees(math.asin(xz)) if m == "pitch" else math.degrees(math.atan2(xy, xx))
-    row("C6", f"final |{m}| after the manoeuvre, deg", paper, abs(turned), 25)
+row("C5", "heave after three cycles, m", 0.73, sum(float(c["heave"]) for c in cycles), 40)
+for m, columns, papers in [("pitch", ("final_pitch_deg", "max_pitch_rate_deg_s", "mean_pitch_rate_deg_s"), (42.40, 42.8, 10.6)),
+                           ("yaw", ("final_yaw_deg", "peak_yaw_rate_deg_s", "mean_yaw_rate_deg_s"), (34.80, 24.63, 8.70))]:
+    c = list(csv.DictReader(open(f"{out}/held_out_{m}/seamour_cycles.csv")))[0]
+    for name, column, paper in zip(("final angle", "max rate", "mean rate"), columns, papers):
+        row("C6", f"{m} manoeuvre's {name} over 4 s", paper, abs(float(c[column])), 25)
 PY

@@ -42,4 +42,32 @@ for y in P_plus COT; do
 done
 cp "$work/figures/P_plus_vs_U.png" docs/figures/p003_power_against_speed.png
 cp "$work/figures/COT_vs_U.png" docs/figures/p003_cost_of_transport_against_speed.png
+# Paper 004: what pitches SEAMOUR (docs/sealion.md): each force model's pitching moment about the
+# robot's centre of mass, over the coast and the characteristic stroke, with Kirchhoff's added mass
+# (the shipped scenes') and paper 004's strips in the acceleration form, the fitted values in both.
+moments() { # scene, added_mass_model, folder
+    "${nekton[@]}" run "scenes/$1.ron" --quiet --csv "$work/$3" --forces --record-hz 100 \
+        --set "robots[seamour].params.added_mass_model=$2" > /dev/null
+}
+for m in Kirchhoff Strips; do moments p004_sealion_coast "$m" "coast_$m"; moments p004_sealion "$m" "stroke_$m"; done
+y_label="pitching moment about the centre of mass, N m (> 0 nose down)"
+series() { # kind, title, columns...
+    local kind=$1 title=$2; shift 2
+    local columns=()
+    for c in "$@"; do
+        case $c in
+            added_mass/my) name="added mass";; buoyancy/my) name="buoyancy";; drag/my) name="body drag";;
+            fin_drag/my) name="flippers' drag";; lift/my) name="flippers' lift";; *) name=$c;;
+        esac
+        columns+=(--y "$c" --label "$c=$name")
+    done
+    "${nekton[@]}" series "$work/${kind}_Kirchhoff/seamour_moments.csv" "$work/${kind}_Strips/seamour_moments.csv" "${columns[@]}" \
+        --label "$work/${kind}_Kirchhoff/seamour_moments.csv=Kirchhoff" --label "$work/${kind}_Strips/seamour_moments.csv=paper 004's strips" \
+        --y-label "$y_label" --title "$title" --name "p004_${kind}_moments" --out "$work/figures"
+    cp "$work/figures/p004_${kind}_moments.png" docs/figures/
+}
+series coast "SEAMOUR coasting 5 deg nose up: each force model's pitching moment" \
+    added_mass/my buoyancy/my drag/my fin_drag/my
+series stroke "SEAMOUR's stroke: each force model's pitching moment" \
+    added_mass/my buoyancy/my fin_drag/my lift/my
 echo "figures in docs/figures; sweeps in $work"

@@ -20,9 +20,9 @@ fn value(row: &[(String, f64)], column: &str) -> f64 {
 #[test]
 fn the_moments_file_gives_each_models_moment_about_the_robots_centre_of_mass() {
     // scenes/p004_sealion_coast.ron at its start: every segment neutral, the main body's centre
-    // of buoyancy 2 mm above its centre of mass along its z axis, the body 5 deg nose up. The
-    // buoyancy's moment about the robot's centre of mass is then the main body's buoyancy, 6.08
-    // kg x 9.81 m/s^2 = 59.645 N, times 0.002 m sin 5 deg: 0.0103970 N m about the left axis,
+    // of buoyancy 19.59 mm above its centre of mass along its z axis, the body 5 deg nose up. The
+    // buoyancy's moment about the robot's centre of mass is then the main body's buoyancy, 7.010
+    // kg x 9.81 m/s^2 = 68.7681 N, times 0.01959 m sin 5 deg: 0.1174133 N m about the left axis,
     // nose down (the segments' own buoyancy acts at their centres of mass, where their weight
     // does, and the weights sum to no moment about the centre of mass). The servos' torques act
     // on two links each, equal and opposite: no moment on the robot.
@@ -41,8 +41,8 @@ fn the_moments_file_gives_each_models_moment_about_the_robots_centre_of_mass() {
     assert_eq!(code, Some(0), "{out} {err}");
     let row = first_step(&dir.join("seamour_moments.csv"));
     let buoyancy = value(&row, "buoyancy/my");
-    println!("buoyancy's pitching moment at the start: {buoyancy:.7} N m (0.0103970)");
-    assert!((buoyancy - 0.0103970).abs() < 1e-3 * 0.0103970, "buoyancy {buoyancy}");
+    println!("buoyancy's pitching moment at the start: {buoyancy:.7} N m (0.1174133)");
+    assert!((buoyancy - 0.1174133).abs() < 1e-3 * 0.1174133, "buoyancy {buoyancy}");
     let weight = value(&row, "weight/fz").abs();
     for axis in ["mx", "my", "mz"] {
         assert!(value(&row, &format!("weight/{axis}")).abs() < 1e-9 * weight, "weight {axis}");

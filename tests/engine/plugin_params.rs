@@ -52,15 +52,15 @@ fn the_sea_lions_parameters_are_checked_at_their_field() {
             "main_body.cd",
             "expected three numbers >= 0, got (-0.2, 0, 0)",
         ),
-        ("heave_drag_scale: 1.0", "heave_drag_scale: -1.0", "main_body.heave_drag_scale", ">= 0"),
-        ("heave_drag_scale: 1.0", "heave_drag_scale: 1e3", "main_body.heave_drag_scale", "at most 100"),
+        ("heave_drag_scale: 3.446", "heave_drag_scale: -1.0", "main_body.heave_drag_scale", ">= 0"),
+        ("heave_drag_scale: 3.446", "heave_drag_scale: 1e3", "main_body.heave_drag_scale", "at most 100"),
         (
             "cd_y: 0.5232, area_y: 0.024875",
             "cd_y: -0.5232, area_y: 0.024875",
             "main_body.strips[0].cd_y",
             "got -0.5232",
         ),
-        ("buoyancy_offset: 0.002", "buoyancy_offset: inf", "buoyancy_offset", "expected a finite number, got inf"),
+        ("buoyancy_offset: 0.01959", "buoyancy_offset: inf", "buoyancy_offset", "expected a finite number, got inf"),
     ] {
         let (got, message) = broken_scene(seal, from, to);
         assert_eq!(got, format!("robots[seamour].params.{field}"));
@@ -98,4 +98,26 @@ fn a_fish_section_too_thin_for_f32_is_refused_before_its_added_mass_is_integrate
         message.contains("expected a number that rapier's f32 holds") && message.contains("got 5e-301"),
         "{message}"
     );
+}
+
+#[test]
+fn the_sea_lions_strips_model_refuses_what_it_would_leave_unused() {
+    // With `added_mass_model: Strips` the head's and the pelvis's added mass are their strips'
+    // share of the main body's: one given as well is refused at its field, not dropped.
+    let text = crate::support::text("scenes/p004_sealion.ron")
+        .replace("added_mass_model: Kirchhoff,", "added_mass_model: Strips,")
+        .replace(
+            "head: (semi_axes: (0.11, 0.09, 0.08), mass: 2.33,",
+            "head: (semi_axes: (0.11, 0.09, 0.08), mass: 2.33, added_mass: (1.0, 1.0, 1.0),",
+        );
+    let (_, _, field, message) = crate::bad_input::error_of(&text);
+    assert_eq!(field, "robots[seamour].params.head.added_mass");
+    assert!(message.contains("added_mass_model: Strips"), "{message}");
+    // An unknown model is named with the two there are.
+    let (_, _, _, message) = crate::bad_input::error_of(&crate::support::edited(
+        "scenes/p004_sealion.ron",
+        "added_mass_model: Kirchhoff,",
+        "added_mass_model: Munk,",
+    ));
+    assert!(message.contains("Kirchhoff") && message.contains("Strips"), "{message}");
 }

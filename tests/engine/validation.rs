@@ -1,6 +1,7 @@
 //! docs/validation.md's cases through the library `nekton validate` runs (nekton::validate): each
-//! test runs one case's shipped scenes and asserts every check it returns; printed checks (C4-C6,
-//! until calibration lands) are printed with their error. The expected values are the literals in
+//! test runs one case's shipped scenes and asserts every check it returns; printed checks (a fit's
+//! own data, stand-in inputs, numbers the page says why the engine cannot meet) are printed with
+//! their error. The expected values are the literals in
 //! `crates/nekton_validate/src/cases/`, copied from docs/validation.md.
 
 use crate::bad_input::nekton;
@@ -98,12 +99,12 @@ fn b5_the_switch_does_not_jump_and_lowers_the_cost_of_transport() {
 }
 
 #[test]
-fn c4_c5_characteristic_stroke_printed_symmetric_and_tracked() {
+fn c4_c5_the_fitted_stroke_holds_its_third_cycle_surge_and_heave() {
     assert_case("C4, C5");
 }
 
 #[test]
-fn c6_head_and_pelvis_manoeuvres_printed() {
+fn c6_the_fitted_robot_holds_the_yaw_manoeuvre() {
     assert_case("C6");
 }
 

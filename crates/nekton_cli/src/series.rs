@@ -203,7 +203,16 @@ fn series(args: &SeriesArgs) -> Result<(PathBuf, PathBuf)> {
     let labels = labels(args)?;
     let lines = lines(args, &labels)?;
     let y_label = args.y_label.clone().unwrap_or_else(|| args.y.join(", "));
-    let shown: Vec<String> = args.files.iter().map(|f| f.display().to_string()).collect();
+    // Each file by its folder's name and its own (a run's folder names the run).
+    let shown: Vec<String> = args
+        .files
+        .iter()
+        .map(|f| {
+            let tail: Vec<String> =
+                f.components().rev().take(2).map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+            tail.into_iter().rev().collect::<Vec<_>>().join("/")
+        })
+        .collect();
     let commit = env!("NEKTON_COMMIT");
     let drawn = if commit.is_empty() { String::new() } else { format!(" (commit {commit})") };
     let caption = format!("{}; drawn by nekton {}{drawn} on {}", shown.join(", "), env!("CARGO_PKG_VERSION"), today());

@@ -60,6 +60,11 @@ pub struct CycleRecord {
     pub max_pitch_rate_deg_s: f64,
     /// Mean rate of the root's pitch over the cycle, `(final - initial pitch) / period`, deg/s.
     pub mean_pitch_rate_deg_s: f64,
+    /// The root's yaw rate of largest magnitude over the cycle, with its sign (from step to step;
+    /// left > 0), deg/s.
+    pub peak_yaw_rate_deg_s: f64,
+    /// Mean rate of the root's yaw over the cycle, `(final - initial yaw) / period`, deg/s.
+    pub mean_yaw_rate_deg_s: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,16 +79,24 @@ struct OpenCycle {
     positive_work: f64,
     net_work: f64,
     tow_impulse: f64,
-    /// The root's pitch at the start, degrees.
+    /// The root's pitch and yaw at the start, degrees.
     pitch: f64,
+    yaw: f64,
     max_pitch_rate: f64,
+    peak_yaw_rate: f64,
 }
 
 impl OpenCycle {
-    /// A cycle opening at `start` with the root at `position` and `pitch` (degrees), the tail at
-    /// `lateral` across the heading, the root's `speed`, and the robot's work and tow impulse so
-    /// far.
-    fn new(start: f64, (position, pitch): (DVec3, f64), lateral: f64, speed: f64, work: (f64, f64, f64)) -> Self {
+    /// A cycle opening at `start` with the root at `position`, `pitch` and `yaw` (degrees), the
+    /// tail at `lateral` across the heading, the root's `speed`, and the robot's work and tow
+    /// impulse so far.
+    fn new(
+        start: f64,
+        (position, pitch, yaw): (DVec3, f64, f64),
+        lateral: f64,
+        speed: f64,
+        work: (f64, f64, f64),
+    ) -> Self {
         Self {
             start,
             position,
@@ -96,7 +109,9 @@ impl OpenCycle {
             net_work: work.1,
             tow_impulse: work.2,
             pitch,
+            yaw,
             max_pitch_rate: f64::NEG_INFINITY,
+            peak_yaw_rate: 0.0,
         }
     }
 }
@@ -133,6 +148,8 @@ pub struct RobotMetrics {
     /// of the initial heading), degrees, continuous along the run ([`ContinuousAngles`]: 120 deg
     /// past the vertical reads 120, not 60).
     pitch: f64,
+    /// The root's yaw from the initial heading (left > 0) at the last step, degrees, continuous.
+    yaw: f64,
     /// The root's Z-Y-X angles in the frame of the heading, the across axis and the vertical,
     /// continuous along the run.
     attitude: ContinuousAngles,
@@ -171,6 +188,7 @@ impl RobotMetrics {
             tow_impulse: None,
             cycles: Vec::new(),
             pitch: forward.normalize().z.clamp(-1.0, 1.0).asin().to_degrees(),
+            yaw: 0.0,
             attitude: ContinuousAngles::new(),
             open: None,
         }
@@ -194,15 +212,20 @@ impl RobotMetrics {
             x_axis.dot(self.across).atan2(x_axis.dot(self.heading)).to_degrees(),
         ]);
         let (pitch_before, pitch_rate) = (self.pitch, (pitch - self.pitch) / dt);
+        let (yaw_before, yaw_rate) = (self.yaw, (yaw - self.yaw) / dt);
         self.pitch = pitch;
+        self.yaw = yaw;
         if t + 0.5 * dt < self.spec.settling {
             return;
         }
         let lateral = (tail - self.start).dot(self.across);
         // Cycles run between the nominal times settling + k period; the first opens at the
         // settling time (at the start position when there is no settling).
-        let (first_start, first_place) =
-            if self.spec.settling < 0.5 * dt { (0.0, (self.start, pitch_before)) } else { (t, (position, pitch)) };
+        let (first_start, first_place) = if self.spec.settling < 0.5 * dt {
+            (0.0, (self.start, pitch_before, yaw_before))
+        } else {
+            (t, (position, pitch, yaw))
+        };
         let work = (self.positive_work, self.net_work, self.tow_impulse.unwrap_or(0.0));
         let open = self.open.get_or_insert(OpenCycle::new(first_start, first_place, lateral, speed, work));
         open.tail_min = open.tail_min.min(lateral);
@@ -212,6 +235,9 @@ impl RobotMetrics {
             open.speed_sum += speed;
             open.samples += 1;
             open.max_pitch_rate = open.max_pitch_rate.max(pitch_rate);
+            if yaw_rate.abs() > open.peak_yaw_rate.abs() {
+                open.peak_yaw_rate = yaw_rate;
+            }
         }
         if t + 0.5 * dt >= open.start + period {
             let end = open.start + period;
@@ -232,8 +258,10 @@ impl RobotMetrics {
                 tow_impulse: work.2 - open.tow_impulse,
                 max_pitch_rate_deg_s: open.max_pitch_rate,
                 mean_pitch_rate_deg_s: (pitch - open.pitch) / period,
+                peak_yaw_rate_deg_s: open.peak_yaw_rate,
+                mean_yaw_rate_deg_s: (yaw - open.yaw) / period,
             });
-            self.open = Some(OpenCycle::new(end, (position, pitch), lateral, speed, work));
+            self.open = Some(OpenCycle::new(end, (position, pitch, yaw), lateral, speed, work));
         }
     }
 }

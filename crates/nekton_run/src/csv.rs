@@ -14,7 +14,7 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 /// Header of a robot's cycles file.
-pub const CYCLE_COLUMNS: &str = "cycle,start,end,surge,heave,max_speed,mean_speed,final_pitch_deg,final_yaw_deg,tail_excursion,positive_work,net_work,max_pitch_rate_deg_s,mean_pitch_rate_deg_s";
+pub const CYCLE_COLUMNS: &str = "cycle,start,end,surge,heave,max_speed,mean_speed,final_pitch_deg,final_yaw_deg,tail_excursion,positive_work,net_work,max_pitch_rate_deg_s,mean_pitch_rate_deg_s,peak_yaw_rate_deg_s,mean_yaw_rate_deg_s";
 
 /// Header of a robot's file.
 pub const ROBOT_COLUMNS: &str = "step,time,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz";
@@ -175,7 +175,7 @@ impl CsvRecorder {
                 for c in cycles {
                     writeln!(
                         w,
-                        "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                         c.index,
                         c.start,
                         c.end,
@@ -189,7 +189,9 @@ impl CsvRecorder {
                         c.positive_work,
                         c.net_work,
                         c.max_pitch_rate_deg_s,
-                        c.mean_pitch_rate_deg_s
+                        c.mean_pitch_rate_deg_s,
+                        c.peak_yaw_rate_deg_s,
+                        c.mean_yaw_rate_deg_s
                     )?;
                 }
                 w.flush()

@@ -16,8 +16,9 @@ pub enum Band {
     Below,
     /// A property that holds (simulated 1) or not (0); expected 1.
     Holds,
-    /// Printed with its relative error, not asserted: the relative band it is to be held to once
-    /// the engine can calibrate what the paper does not give.
+    /// Printed with its relative error and this relative band, not asserted: a number a fit was
+    /// made to, one that rests on a stand-in input, or one the case's page says why the engine
+    /// cannot meet.
     Printed(f64),
     /// `simulated < expected`, both simulated: the ordering a source claims (the check's
     /// [`Check::claim`] names where), not a reference value.

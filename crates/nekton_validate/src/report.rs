@@ -33,7 +33,7 @@ pub fn markdown(results: &[(&Case, Result<Vec<Check>, ValidateError>)]) -> Strin
     let _ = writeln!(out, "# Nekton validation report\n");
     let _ = writeln!(
         out,
-        "{} checks in {} cases: {} pass, {failed} fail, {printed} printed (held to their band once calibration lands), {} cases could not run. The cases are docs/validation.md's; `nekton validate` wrote this.\n",
+        "{} checks in {} cases: {} pass, {failed} fail, {printed} printed (shown with their band, not held: a fit's own data, a stand-in input, or a number docs/validation.md says why it cannot meet), {} cases could not run. The cases are docs/validation.md's; `nekton validate` wrote this.\n",
         checks.len(),
         results.iter().map(|(c, _)| c.each_id().count()).sum::<usize>(),
         checks.len() - failed - printed,

@@ -5,7 +5,8 @@
 //! The table has a `cycle` column (numbered as the run numbers them: 0 is the first whole cycle
 //! after settling) and any of the run's cycle metrics by their CSV names (`surge`, `heave`,
 //! `max_speed`, `mean_speed`, `final_pitch_deg`, `final_yaw_deg`, `tail_excursion`,
-//! `positive_work`, `net_work`, `max_pitch_rate_deg_s`, `mean_pitch_rate_deg_s`); other columns are
+//! `positive_work`, `net_work`, `max_pitch_rate_deg_s`, `mean_pitch_rate_deg_s`, `peak_yaw_rate_deg_s`,
+//! `mean_yaw_rate_deg_s`); other columns are
 //! ignored, an empty cell is a value the table does not give. Each metric is a term: the RMS over
 //! the table's cycles of `(run - table) / s`, with `s` the RMS of the table's own values of that
 //! metric, so that metrics of different units weigh alike.
@@ -15,7 +16,7 @@ use nekton_core::CycleRecord;
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The cycle metrics a table may give, by their CSV names.
-pub const CYCLE_METRICS: [&str; 11] = [
+pub const CYCLE_METRICS: [&str; 13] = [
     "surge",
     "heave",
     "max_speed",
@@ -27,6 +28,8 @@ pub const CYCLE_METRICS: [&str; 11] = [
     "net_work",
     "max_pitch_rate_deg_s",
     "mean_pitch_rate_deg_s",
+    "peak_yaw_rate_deg_s",
+    "mean_yaw_rate_deg_s",
 ];
 
 /// A metric of a cycle by its CSV name.
@@ -43,6 +46,8 @@ pub fn metric(record: &CycleRecord, name: &str) -> Option<f64> {
         "positive_work" => record.positive_work,
         "net_work" => record.net_work,
         "max_pitch_rate_deg_s" => record.max_pitch_rate_deg_s,
+        "peak_yaw_rate_deg_s" => record.peak_yaw_rate_deg_s,
+        "mean_yaw_rate_deg_s" => record.mean_yaw_rate_deg_s,
         "mean_pitch_rate_deg_s" => record.mean_pitch_rate_deg_s,
         _ => return None,
     })
@@ -199,6 +204,8 @@ mod tests {
             tow_impulse: 0.0,
             max_pitch_rate_deg_s: 0.0,
             mean_pitch_rate_deg_s: 0.0,
+            peak_yaw_rate_deg_s: 0.0,
+            mean_yaw_rate_deg_s: 0.0,
         }
     }
 
