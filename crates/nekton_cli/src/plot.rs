@@ -99,9 +99,33 @@ fn caption(dirs: &[PathBuf]) -> String {
         }
     }
     let run = if engines.is_empty() { String::new() } else { format!(" by {}", engines.join(" and ")) };
+    format!("{} run{run}; {}", scenes.join(", "), drawn_by())
+}
+
+/// `drawn by nekton VERSION (commit C) on DATE`: the end of every figure's caption line.
+pub(crate) fn drawn_by() -> String {
     let commit = env!("NEKTON_COMMIT");
     let drawn = if commit.is_empty() { String::new() } else { format!(" (commit {commit})") };
-    format!("{} run{run}; drawn by nekton {}{drawn} on {}", scenes.join(", "), env!("CARGO_PKG_VERSION"), today())
+    format!("drawn by nekton {}{drawn} on {}", env!("CARGO_PKG_VERSION"), today())
+}
+
+/// A figure's whole area filled white with its caption line along the foot; the area above it,
+/// where the chart goes.
+///
+/// # Errors
+/// The backend cannot draw.
+pub(crate) fn framed<DB: DrawingBackend>(
+    whole: &DrawingArea<DB, Shift>,
+    caption: &str,
+) -> Result<DrawingArea<DB, Shift>>
+where
+    DB::ErrorType: 'static,
+{
+    let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {e:?}");
+    whole.fill(&WHITE).map_err(fail)?;
+    let (root, foot) = whole.split_vertically(whole.dim_in_pixel().1.saturating_sub(28));
+    foot.draw_text(caption, &("sans-serif", 12).into_font().color(&BLACK.mix(0.7)), (20, 6)).map_err(fail)?;
+    Ok(root)
 }
 
 /// A path with its `name/..` pairs taken out, as written (`sweeps/../scenes/a.ron` is
@@ -121,7 +145,7 @@ fn tidy(path: &str) -> String {
 }
 
 /// Today's date (UTC), `YYYY-MM-DD`.
-pub(crate) fn today() -> String {
+fn today() -> String {
     let seconds = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
     civil_date(i64::try_from(seconds / 86_400).unwrap_or(0))
 }
@@ -309,9 +333,7 @@ where
     DB::ErrorType: 'static,
 {
     let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {e:?}");
-    whole.fill(&WHITE).map_err(fail)?;
-    let (root, foot) = whole.split_vertically(whole.dim_in_pixel().1.saturating_sub(28));
-    foot.draw_text(legend.caption, &("sans-serif", 12).into_font().color(&BLACK.mix(0.7)), (20, 6)).map_err(fail)?;
+    let root = framed(whole, legend.caption)?;
     let xs = range(series.values().flatten().map(|p| p.0).chain(reference.values().flatten().map(|p| p.0)));
     let ys = || {
         let bands = reference.values().flatten().filter_map(|p| p.2).flat_map(|(low, high)| [low, high]);

@@ -3,7 +3,7 @@
 //! a joint's torque from `<robot>_joints.csv`, two runs' speeds on the same axes.
 
 use crate::args::SeriesArgs;
-use crate::plot::{range, register_font, today};
+use crate::plot::{drawn_by, framed, range, register_font};
 use crate::sweep::cells;
 use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
@@ -155,9 +155,7 @@ where
     DB::ErrorType: 'static,
 {
     let fail = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {e:?}");
-    whole.fill(&WHITE).map_err(fail)?;
-    let (root, foot) = whole.split_vertically(whole.dim_in_pixel().1.saturating_sub(28));
-    foot.draw_text(texts.caption, &("sans-serif", 12).into_font().color(&BLACK.mix(0.7)), (20, 6)).map_err(fail)?;
+    let root = framed(whole, texts.caption)?;
     let xs = range(lines.iter().flat_map(|l| l.points.iter().map(|p| p.0)));
     let ys = range(lines.iter().flat_map(|l| l.points.iter().map(|p| p.1)).chain([0.0]));
     let corner = emptiest_corner(lines, &xs, &ys);
@@ -213,9 +211,7 @@ fn series(args: &SeriesArgs) -> Result<(PathBuf, PathBuf)> {
             tail.into_iter().rev().collect::<Vec<_>>().join("/")
         })
         .collect();
-    let commit = env!("NEKTON_COMMIT");
-    let drawn = if commit.is_empty() { String::new() } else { format!(" (commit {commit})") };
-    let caption = format!("{}; drawn by nekton {}{drawn} on {}", shown.join(", "), env!("CARGO_PKG_VERSION"), today());
+    let caption = format!("{}; {}", shown.join(", "), drawn_by());
     register_font()?;
     let dir = args.out.clone().unwrap_or_else(|| args.files[0].parent().map(Path::to_path_buf).unwrap_or_default());
     let (png, svg) = (dir.join(format!("{}.png", args.name)), dir.join(format!("{}.svg", args.name)));

@@ -53,6 +53,27 @@ pub(crate) fn c1_b1_b2(registry: &Registry) -> Result<Vec<Check>, ValidateError>
         speeds.push(s.forward_speed);
     }
     checks.push(Check::holds("B2", "U rises with frequency, 0.5 to 2 Hz", speeds.windows(2).all(|w| w[1] > w[0])));
+    // Table 3's "before optimisation" speeds, printed beside a robot of equal links over the same
+    // 0.2 m (sweeps/p000_links_equal.ron): the paper does not give its unoptimised lengths.
+    let equal = |f: f64| {
+        let third = "0.066667".to_owned();
+        summary(
+            registry,
+            "scenes/p000_three_link_fish.ron",
+            &[
+                ("robots[fish000].params.segments[0].length", third.clone()),
+                ("robots[fish000].params.segments[1].length", third.clone()),
+                ("robots[fish000].params.caudal_fin.chord", third),
+                ("robots[fish000].gait.frequency", f.to_string()),
+            ],
+        )
+    };
+    for (f, before) in [(0.5, 0.14), (1.0, 0.19), (1.5, 0.25)] {
+        let name = format!("U at {f} Hz with equal links (a stand-in for the unoptimised ones), m/s");
+        let mut check = Check::new("C1", name, before, equal(f)?.forward_speed, Band::Printed(0.3));
+        check.claim = Some("paper 000, Table 3, linear fit before optimisation (its link lengths are not given)");
+        checks.push(check);
+    }
     Ok(checks)
 }
 
