@@ -257,3 +257,16 @@ fn models_put_on_a_link_after_spawning_join_the_step() {
     assert_eq!(after.of(id).force, DVec3::new(0.0, 0.1, 0.0), "the plugin's model joined the step");
     assert_eq!(after.of(ForceModelId::APPLIED).force, DVec3::new(0.0, 0.0, 0.3), "so did the applied load");
 }
+
+#[test]
+fn a_morphology_of_a_name_taken_is_refused_with_its_name() {
+    // A scene's `morphology: "sealion"` must mean one thing: the shipped registry already has the
+    // sea lion, so adding its plugin again is refused, naming it, and the registry keeps the one
+    // it had (and its plugins' list).
+    let mut registry = nekton::registry();
+    let before = registry.plugins().to_vec();
+    let error = registry.add(&nekton_sealion::SealionPlugin).map(|_| ()).expect_err("refused");
+    assert_eq!(error, RegistryError::MorphologyTaken("sealion".to_owned()));
+    assert!(error.to_string().contains("a morphology named `sealion` is already registered"), "{error}");
+    assert_eq!(registry.plugins(), before.as_slice());
+}

@@ -18,7 +18,7 @@ use thiserror::Error;
 /// impl Plugin for LabPlugin {
 ///     fn name(&self) -> &str { "lab" }
 ///     fn build(&self, registry: &mut Registry) -> Result<(), RegistryError> {
-///         registry.register_morphology(Eel);
+///         registry.register_morphology(Eel)?;
 ///         registry.add_link_force_model(TETHER_INFO, tether_force, TetherAttachment)?;
 ///         Ok(())
 ///     }
@@ -42,6 +42,10 @@ pub enum RegistryError {
     /// The force-model table refused the model.
     #[error(transparent)]
     Table(#[from] TableError),
+    /// A morphology takes the name of one registered before (the built-in `chain`, or another
+    /// plugin's).
+    #[error("a morphology named `{0}` is already registered: give this one another name")]
+    MorphologyTaken(String),
     /// A plugin's gait takes a built-in gait's name, or another plugin's.
     #[error("a gait named `{0}` is already registered (built-in: {builtin})", builtin = BUILTIN_GAITS.join(", "))]
     GaitTaken(String),
@@ -79,7 +83,8 @@ impl Registry {
             gaits: BTreeMap::new(),
             plugins: Vec::new(),
         };
-        registry.register_morphology(crate::chain::Chain);
+        let chain = crate::chain::Chain;
+        registry.morphologies.insert(chain.name().to_owned(), Box::new(chain));
         registry
     }
 
@@ -93,10 +98,18 @@ impl Registry {
         Ok(self)
     }
 
-    /// Adds a morphology; one registered earlier under the same name is replaced.
-    pub fn register_morphology(&mut self, morphology: impl Morphology + 'static) -> &mut Self {
-        self.morphologies.insert(morphology.name().to_owned(), Box::new(morphology));
-        self
+    /// Adds a morphology.
+    ///
+    /// # Errors
+    /// A morphology of the same name is registered already ([`RegistryError::MorphologyTaken`]):
+    /// a scene's `morphology: "<name>"` must mean one thing.
+    pub fn register_morphology(&mut self, morphology: impl Morphology + 'static) -> Result<&mut Self, RegistryError> {
+        let name = morphology.name().to_owned();
+        if self.morphologies.contains_key(&name) {
+            return Err(RegistryError::MorphologyTaken(name));
+        }
+        self.morphologies.insert(name, Box::new(morphology));
+        Ok(self)
     }
 
     /// Adds a force model computed by a function of its component `C` on a link (a system in the

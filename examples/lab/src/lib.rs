@@ -36,7 +36,7 @@ impl Plugin for LabPlugin {
     }
 
     fn build(&self, registry: &mut Registry) -> Result<(), RegistryError> {
-        registry.register_morphology(Eel);
+        registry.register_morphology(Eel)?;
         registry.add_link_force_model(tether::tether_info(), tether::tether_force, tether::TetherAttachment)?;
         Ok(())
     }

@@ -67,7 +67,7 @@ impl Plugin for FishPlugin {
     }
 
     fn build(&self, registry: &mut Registry) -> Result<(), RegistryError> {
-        registry.register_morphology(Fish);
+        registry.register_morphology(Fish)?;
         Ok(())
     }
 }

@@ -62,7 +62,7 @@ impl Plugin for LabriformPlugin {
     }
 
     fn build(&self, registry: &mut Registry) -> Result<(), RegistryError> {
-        registry.register_morphology(Labriform);
+        registry.register_morphology(Labriform)?;
         Ok(())
     }
 }

@@ -53,7 +53,7 @@ impl Plugin for SealionPlugin {
     }
 
     fn build(&self, registry: &mut Registry) -> Result<(), RegistryError> {
-        registry.register_morphology(Sealion);
+        registry.register_morphology(Sealion)?;
         Ok(())
     }
 }
