@@ -71,7 +71,7 @@ fn positions(csv: &str) -> Vec<[f64; 4]> {
         .collect()
 }
 
-/// The recovery test of issue 12: from values 35-45 % off, CMA-ES (400 evaluations, about 6 s on
+/// The recovery test (docs/calibration.md): from values 35-45 % off, CMA-ES (400 evaluations, about 6 s on
 /// this machine's two cores) brings every value within 2 % of the truth, and the fitted scene,
 /// run again, follows the target within 1 % of the target's path length (RMS of the position
 /// error over the run).

@@ -104,7 +104,7 @@ fn the_foreflipper_carries_the_rotational_added_inertia_of_its_plate() {
     // its chord (z at the zero pose), m_a L^2 / 12 = 0.99 0.27^2 / 12 = 6.014e-3 kg m^2 for a long
     // plate; the exact elliptic plate's end correction at this aspect ratio (3.9, docs/physics.md
     // 2.5) takes off about a tenth, so within 15 % below. About its span (feathering), a small but
-    // nonzero term. Before issue 10 both were zero.
+    // nonzero term.
     let e = crate::support::engine("scenes/p004_sealion.ron");
     let report =
         e.link_reports().into_iter().find(|r| r.robot == "seamour" && r.link == "fore_left").expect("a flipper");

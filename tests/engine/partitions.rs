@@ -1,4 +1,4 @@
-//! Both cores on one pool (issue 13, goal 4): with contacts off, the pool is split into one rapier
+//! Both cores on one pool: with contacts off, the pool is split into one rapier
 //! world per thread, stepped in parallel, and every number is the same, bit for bit, for any
 //! thread count; with contacts on, it stays one world and the robots still touch.
 

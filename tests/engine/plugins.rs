@@ -234,8 +234,8 @@ fn an_attached_model_pushes_a_chain_link_and_is_recorded() {
 
 #[test]
 fn models_put_on_a_link_after_spawning_join_the_step() {
-    // A system that acts on one component joins the step once some entity carries it (issue 13:
-    // a scene without it does not pay for it). Here the arm carries neither the plugin's nudge
+    // A system that acts on one component joins the step once some entity carries it (a scene
+    // without it does not pay for it). Here the arm carries neither the plugin's nudge
     // nor an applied load when it is built; both are put on its tip after two steps, and the next
     // step adds both, as the model entries of the tip's wrench.
     use nekton::core::bevy_ecs::prelude::Entity;

@@ -27,12 +27,10 @@ fn settled_speed(dt: f64) -> (f64, f64) {
 
 #[test]
 fn the_swimmer_swims_forward_and_its_speed_converges_with_dt() {
-    // The mean speed changes by less than 1 % from dt = 1 ms to 0.5 ms and from 0.5 ms to 0.25 ms
-    // (issue 9). Issue 2 asked for at least 0.2 body lengths per second; the swimmer made 0.224
-    // only with the spurious added-mass force on its child links that issue 9 removed (it predicted
-    // -25 %; measured -24.5 %, to 0.169 BL/s). The scene is not retuned to win the number back: the
-    // floor is now 0.15 BL/s, which still fails a swimmer that merely drifts (the scene's gait off:
-    // 0).
+    // The mean speed changes by less than 1 % from dt = 1 ms to 0.5 ms and from 0.5 ms to 0.25 ms.
+    // The floor, 0.15 BL/s (the swimmer makes 0.169), fails a swimmer that merely drifts (the
+    // scene's gait off: 0); the scene is not tuned to any speed (docs/validation.md, "Other checks
+    // in the suite").
     let (u1, length) = settled_speed(1e-3);
     let (u2, _) = settled_speed(5e-4);
     let (u3, _) = settled_speed(2.5e-4);

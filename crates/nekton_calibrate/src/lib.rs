@@ -17,8 +17,8 @@
 //!   paper 004's settings as the defaults, its first population holding the start if given, its
 //!   evaluations within a budget if given.
 //!
-//! The objectives that run scenes, the command and the sea lion's fit come in later slices of
-//! issue 12; `docs/calibration.md` states the methods and their sources.
+//! The objectives that run scenes live in `nekton_run::calibration`, the command in `nekton_cli`;
+//! `docs/calibration.md` states the methods and their sources.
 
 mod bounds;
 mod dtw;

@@ -30,8 +30,8 @@ fn nsga2_with_the_papers_settings_reaches_and_spans_the_zdt1_front() {
         assert_eq!(evaluations, 80 * 51);
         // Within 0.1 of the true front everywhere, a hundredth of f2's range over random points
         // (0 to about 10), spanning it (f1 from below 0.05 to above 0.95) without a gap wider than
-        // a tenth. (A first bound of 0.05 failed for seed 3, at 0.054: the paper's 4080
-        // evaluations do not take every seed that close; the note of issue 12 says so.)
+        // a tenth. (The paper's 4080 evaluations do not take every seed within 0.05: seed 3
+        // reaches 0.054; docs/calibration.md gives the three seeds' distances.)
         assert!(worst <= 0.1, "{worst}");
         assert!(lo <= 0.05 && hi >= 0.95 && gap <= 0.1, "{lo} {hi} {gap}");
         assert!(front.len() >= 10, "{} members", front.len());

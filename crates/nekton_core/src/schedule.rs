@@ -3,8 +3,8 @@
 //!
 //! Most systems of the step act on one kind of component (the servos on [`JointServo`], the fin
 //! model on [`Fin`](crate::forces::Fin)); a scene without any spends about 150 ns per such system per step in
-//! bevy's executor for nothing, which at one small robot was 2 us of a 17.6 us step (issue 13,
-//! goal 2). So such a system joins the schedule, in its fixed slot, only once some entity has
+//! bevy's executor for nothing, which at one small robot was 2 us of a 17.6 us step
+//! (docs/performance.md). So such a system joins the schedule, in its fixed slot, only once some entity has
 //! carried its component ([`StepSchedule::run`] looks whenever the world's archetypes change, so
 //! a component added after spawning is seen before the next step). A system that is not in the
 //! schedule would have iterated over nothing: the numbers are the same.

@@ -1,4 +1,4 @@
-//! Property tests of the pure force models (issue 14): what physics guarantees for any input in
+//! Property tests of the pure force models: what physics guarantees for any input in
 //! the validated ranges. Drag and fins only take energy from a body; Kirchhoff's velocity terms of
 //! added mass do no work; a fin's wrench turns with the fin; the ellipsoid's added mass follows
 //! its axes; strip sums add up; everything is finite.
