@@ -87,7 +87,7 @@ impl Case {
 /// Every case the library runs, in docs/validation.md's order.
 #[must_use]
 pub fn cases() -> Vec<Case> {
-    use cases::{closed_form as a, lighthill as l, papers as p};
+    use cases::{closed_form as a, lighthill as l, papers as p, rower, sealion};
     let case = |ids, title, source, scenes, run| Case { ids, title, source, scenes, run };
     vec![
         case(
@@ -161,7 +161,7 @@ pub fn cases() -> Vec<Case> {
             "scenes/p000_three_link_fish.ron",
             p::c2,
         ),
-        case("C3, B3", "paper 002's rower", "paper 002, Table III", "scenes/p002_labriform_rower.ron", p::c3_b3),
+        case("C3, B3", "paper 002's rower", "paper 002, Table III", "scenes/p002_labriform_rower.ron", rower::c3_b3),
         case(
             "B4",
             "carangiform is the cheaper",
@@ -181,14 +181,14 @@ pub fn cases() -> Vec<Case> {
             "SEAMOUR's characteristic stroke, without and with pelvis actuation",
             "paper 004, Table II and section 3.2",
             "scenes/p004_sealion.ron, scenes/p004_sealion_pelvis.ron",
-            p::c4_c5,
+            sealion::c4_c5,
         ),
         case(
             "C6",
             "SEAMOUR's head and pelvis manoeuvres",
             "paper 004, sections 3.10-3.11",
             "scenes/p004_sealion_pitch_manoeuvre.ron, scenes/p004_sealion_yaw_manoeuvre.ron",
-            p::c6,
+            sealion::c6,
         ),
     ]
 }

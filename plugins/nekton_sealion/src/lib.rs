@@ -34,7 +34,7 @@ use nekton_core::gait::PdGains;
 use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec, rules};
 use nekton_hydro::drag::{DragStrip, QuadraticDrag};
 use nekton_hydro::fin::{BladeFin, CoefficientLaw, Planform};
-use nekton_hydro::{AddedMassForm, AddedMassMatrices, Shape, added_mass};
+use nekton_hydro::{AddedMassMatrices, Shape, added_mass};
 use nekton_scene::{
     Collected, Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec,
 };
@@ -399,20 +399,8 @@ impl Morphology for Sealion {
         }
         errors.take(c.finite("buoyancy_offset", p.buoyancy_offset));
         if p.added_mass_model == AddedMassModel::Strips {
-            for (key, s) in [("head", &p.head), ("pelvis", &p.pelvis)] {
-                if s.added_mass.is_some() {
-                    let what = format!(
-                        "no `{key}.added_mass` with `added_mass_model: Strips` (the {key}'s added mass is then its \
-                         strips' share of the main body's)"
-                    );
-                    errors.take::<()>(Err(bad(&format!("{key}.added_mass"), &what)));
-                }
-            }
-            let strips = [p.main_body.strips.as_slice(), &p.head.strips, &p.pelvis.strips];
-            if strips::per_area(1.0, 1.0, &strips).is_none() {
-                let what = "strips with area in y and in z for `added_mass_model: Strips` (the main body's sway and \
-                            heave added mass is shared over them by area)";
-                errors.take::<()>(Err(bad("added_mass_model", what)));
+            for (key, what) in strips::refusals(&p) {
+                errors.take::<()>(Err(bad(&key, &what)));
             }
         }
         let servos = (
@@ -489,21 +477,7 @@ impl Morphology for Sealion {
             b.chain(&named, pelvis, hind_mount, hind, hind_root, fs);
         }
         if p.added_mass_model == AddedMassModel::Strips {
-            let main = b.links[body].added_mass.translational;
-            let segments = [(body, &p.main_body, main.x), (head, &p.head, 0.0), (pelvis, &p.pelvis, 0.0)];
-            let strips = [p.main_body.strips.as_slice(), &p.head.strips, &p.pelvis.strips];
-            let per = strips::per_area(main.y, main.z, &strips).ok_or_else(|| bad("added_mass_model", "strips"))?;
-            for (index, segment, surge) in segments {
-                let link = &mut b.links[index];
-                link.added_mass = strips::segment_added_mass(surge, &segment.strips, per);
-                link.added_mass_basis =
-                    "paper 004's strips (section 2.4): the main body's Table 1 sway and heave added \
-                                         mass shared over the strips by area, its surge at its centre"
-                        .to_owned();
-            }
-            for link in &mut b.links {
-                link.added_mass_form = AddedMassForm::Acceleration;
-            }
+            strips::apply(&mut b.links, &p, [body, head, pelvis]).ok_or_else(|| bad("added_mass_model", "strips"))?;
         }
         Ok(RobotBody::new(b.links, b.joints))
     }

@@ -9,9 +9,56 @@
 //! coupling `M12 = -D [r x]` (`M12[y][z] = m_y x`, `M12[z][y] = -m_z x`) and the rotational
 //! `M22 = diag(0, m_z x^2, m_y x^2)`: the pitch and yaw inertia of the water the strips carry.
 
-use crate::SideStrip;
+use crate::{Params, SideStrip};
 use glam::{DMat3, DVec3};
-use nekton_hydro::AddedMassMatrices;
+use nekton_core::LinkSpec;
+use nekton_hydro::{AddedMassForm, AddedMassMatrices};
+
+/// What `added_mass_model: Strips` refuses in `p`, as (field, what is expected): a head's or a
+/// pelvis's own `added_mass` (it would be left unused), and strips without area in y or z.
+pub(crate) fn refusals(p: &Params) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for (key, s) in [("head", &p.head), ("pelvis", &p.pelvis)] {
+        if s.added_mass.is_some() {
+            out.push((
+                format!("{key}.added_mass"),
+                format!(
+                    "no `{key}.added_mass` with `added_mass_model: Strips` (the {key}'s added mass is then its \
+                     strips' share of the main body's)"
+                ),
+            ));
+        }
+    }
+    if per_area(1.0, 1.0, &[&p.main_body.strips, &p.head.strips, &p.pelvis.strips]).is_none() {
+        out.push((
+            "added_mass_model".to_owned(),
+            "strips with area in y and in z for `added_mass_model: Strips` (the main body's sway and heave added \
+             mass is shared over them by area)"
+                .to_owned(),
+        ));
+    }
+    out
+}
+
+/// Gives the main body, head and pelvis (`segments`, their indices in `links`) their strips'
+/// added mass, and every link the acceleration form; `None` if the strips have no area (which
+/// [`refusals`] reports first).
+pub(crate) fn apply(links: &mut [LinkSpec], p: &Params, segments: [usize; 3]) -> Option<()> {
+    let main = links[segments[0]].added_mass.translational;
+    let per = per_area(main.y, main.z, &[&p.main_body.strips, &p.head.strips, &p.pelvis.strips])?;
+    let surges = [(&p.main_body, main.x), (&p.head, 0.0), (&p.pelvis, 0.0)];
+    for (index, (segment, surge)) in segments.into_iter().zip(surges) {
+        let link = &mut links[index];
+        link.added_mass = segment_added_mass(surge, &segment.strips, per);
+        link.added_mass_basis = "paper 004's strips (section 2.4): the main body's Table 1 sway and heave added mass \
+                                 shared over the strips by area, its surge at its centre"
+            .to_owned();
+    }
+    for link in links.iter_mut() {
+        link.added_mass_form = AddedMassForm::Acceleration;
+    }
+    Some(())
+}
 
 /// The sway and heave added mass per unit strip area, kg/m^2: `Y_vdot / sum A_y` and
 /// `Z_wdot / sum A_z` over every strip of the model; `None` if the strips have no area in a

@@ -3,3 +3,5 @@
 pub(crate) mod closed_form;
 pub(crate) mod lighthill;
 pub(crate) mod papers;
+pub(crate) mod rower;
+pub(crate) mod sealion;
