@@ -111,7 +111,8 @@ type AddedMassLink = (
 /// and moment `-dP/dt`, `-dL/dt` the bridge applies implicitly in impulse form; what is left is
 /// Kirchhoff's moment `-v_b x P` (the Munk moment, which turns a slender body broadside),
 /// explicit, at the start-of-step state, except on a free body, which the bridge steps whole
-/// ([`KirchhoffStepped`]).
+/// ([`KirchhoffStepped`]). A link in the acceleration form (`docs/physics.md` section 2.12) gets
+/// the difference of that form from Kirchhoff's instead, which has no Munk moment.
 pub fn compute_added_mass(water: Res<Water>, mut links: Query<AddedMassLink>) {
     for (added, state, mut wrench, prescribed, stepped) in &mut links {
         let v = body_velocity(state, &water);
