@@ -39,6 +39,7 @@ mod paper003;
 mod paper004;
 mod partitions;
 mod plot;
+mod plugin_guide;
 mod plugin_params;
 mod plugins;
 mod published_reference;

@@ -20,6 +20,7 @@ mod error;
 mod gait;
 mod located;
 mod morphology;
+pub mod prelude;
 mod reference;
 mod registry;
 mod schema;

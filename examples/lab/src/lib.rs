@@ -18,12 +18,8 @@
 //!           servo: (stiffness: 2.0, damping: 0.02, max_torque: 0.5)))
 //! ```
 
-use glam::DVec3;
-use nekton_core::{DragLaw, JointKind, JointSpec, LinkSpec};
-use nekton_hydro::Shape;
-use nekton_hydro::added_mass;
-use nekton_hydro::drag::SlenderDrag;
-use nekton_scene::{Morphology, Plugin, PluginContext, Registry, RegistryError, RobotBody, SceneError, ServoSpec};
+use nekton_scene::prelude::*;
+use serde::Deserialize;
 
 pub mod tether;
 
@@ -41,9 +37,6 @@ impl Plugin for LabPlugin {
         Ok(())
     }
 }
-use ron::value::RawValue;
-use serde::Deserialize;
-
 /// The `eel` morphology.
 pub struct Eel;
 

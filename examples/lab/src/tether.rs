@@ -21,11 +21,7 @@
 //! sag (a massless, straight line), and its bending.
 
 use bevy_ecs::prelude::Component;
-use glam::DVec3;
-use nekton_core::{ExtraForce, ForceModelInfo, LinkContext, LinkSpec, ModelParameters, Parameter};
-use nekton_hydro::Wrench;
-use nekton_scene::{ForceAttachment, PluginContext, SceneError};
-use ron::value::RawValue;
+use nekton_scene::prelude::*;
 use serde::Deserialize;
 
 /// The model's name in the force-model table, entity paths and CSV headers.
