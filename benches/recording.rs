@@ -7,7 +7,7 @@
 #![allow(missing_docs)]
 
 use nekton::core::Engine;
-use nekton::rerun::Recorder;
+use nekton::rerun::RerunRecorder;
 use nekton::rerun::sdk::RecordingStreamBuilder;
 use nekton::run::{RunControl, run_scene};
 
@@ -51,7 +51,7 @@ fn rerun_at_30_hz(bencher: divan::Bencher) {
     let mut engine = settled_pool();
     let duration = STEPS as f64 * engine.dt();
     let (stream, _storage) = RecordingStreamBuilder::new("nekton_bench").memory().expect("memory stream");
-    let mut recorder = Recorder::new(stream, &engine, "mixed_pool").expect("recorder");
+    let mut recorder = RerunRecorder::new(stream, &engine, "mixed_pool").expect("recorder");
     bencher.counter(divan::counter::ItemsCount::new(STEPS)).bench_local(|| {
         run_scene(
             &mut engine,

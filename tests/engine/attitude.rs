@@ -2,7 +2,7 @@
 //! in its cycles table and in a calibration's track of its run, its yaw not flipped.
 
 use crate::support::engine;
-use nekton::run::calibration::{Column, Track};
+use nekton::run::calibration::{Column, RunTrack};
 use nekton::run::{RunControl, run_scene};
 
 #[test]
@@ -14,7 +14,7 @@ fn a_body_looping_in_pitch_reads_a_whole_turn_in_its_cycles_and_its_track() {
     // 0.05 deg/s; the angle read from the formulas alone would fold to 85.455 deg at the first
     // cycle's end and flip the yaw to 180.
     let mut e = engine("tests/scenes/looping_body.ron");
-    let mut track = Track::new("looper");
+    let mut track = RunTrack::new("looper");
     run_scene(&mut e, 4.1, 1, &mut [&mut track], RunControl::default()).expect("the run");
     let cycles = &e.cycles()[0].1;
     assert_eq!(cycles.len(), 4, "{cycles:?}");

@@ -198,7 +198,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
             let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
             let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
             let mut recorder =
-                nekton_rerun::Recorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+                nekton_rerun::RerunRecorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
             if let Some(robot) = &args.follow {
                 recorder.follow(robot).map_err(|e| bad(e.into()))?;
             }

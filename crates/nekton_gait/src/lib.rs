@@ -34,7 +34,7 @@ pub use phase_lag::{Envelope, PhaseLagWave};
 pub use rowing::RowingStroke;
 pub use serpenoid::Serpenoid;
 pub use servo::PdGains;
-pub use table::{TableError, Trajectory};
+pub use table::{Trajectory, TrajectoryError};
 
 /// A joint command: target angle (rad) and target rate (rad/s).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

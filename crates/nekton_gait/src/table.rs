@@ -18,7 +18,7 @@ pub struct Trajectory {
 
 /// Why a table cannot be used.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub enum TableError {
+pub enum TrajectoryError {
     /// Fewer than two rows.
     TooShort,
     /// Times not strictly increasing (the row index).
@@ -29,16 +29,16 @@ pub enum TableError {
 
 impl Trajectory {
     /// A trajectory through the rows `(time, angle)`.
-    pub fn new(rows: &[(f64, f64)]) -> Result<Self, TableError> {
+    pub fn new(rows: &[(f64, f64)]) -> Result<Self, TrajectoryError> {
         if rows.len() < 2 {
-            return Err(TableError::TooShort);
+            return Err(TrajectoryError::TooShort);
         }
         for (i, r) in rows.iter().enumerate() {
             if !(r.0.is_finite() && r.1.is_finite()) {
-                return Err(TableError::NotFinite(i));
+                return Err(TrajectoryError::NotFinite(i));
             }
             if i > 0 && r.0 <= rows[i - 1].0 {
-                return Err(TableError::NotIncreasing(i));
+                return Err(TrajectoryError::NotIncreasing(i));
             }
         }
         let times: Vec<f64> = rows.iter().map(|r| r.0).collect();
@@ -137,7 +137,7 @@ mod tests {
 
     #[test]
     fn times_must_increase() {
-        assert_eq!(Trajectory::new(&[(0.0, 0.0), (0.5, 1.0), (0.5, 2.0)]), Err(TableError::NotIncreasing(2)));
-        assert_eq!(Trajectory::new(&[(0.0, 0.0)]), Err(TableError::TooShort));
+        assert_eq!(Trajectory::new(&[(0.0, 0.0), (0.5, 1.0), (0.5, 2.0)]), Err(TrajectoryError::NotIncreasing(2)));
+        assert_eq!(Trajectory::new(&[(0.0, 0.0)]), Err(TrajectoryError::TooShort));
     }
 }

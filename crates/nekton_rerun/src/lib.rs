@@ -1,6 +1,6 @@
 //! Recording Nekton runs for the Rerun viewer.
 //!
-//! The [`Recorder`] reads the engine's components (it never changes them: no physics depends on
+//! The [`RerunRecorder`] reads the engine's components (it never changes them: no physics depends on
 //! it) and logs, at the steps it is asked to sample, to a `.rrd` file, a spawned viewer or a
 //! running one ([`Sink`]). [`read_recording`] reads a `.rrd` file back with rerun's own decoder.
 //!
@@ -42,8 +42,8 @@ mod sink;
 mod trail;
 
 pub use paths::{TIMELINE_STEP, TIMELINE_TIME};
-pub use readback::{EntityRecord, ReadError, Recording, Sample, read_recording};
-pub use recorder::{ARROW_WEIGHT_FRACTION, Recorder};
+pub use readback::{EntityRecord, ReadError, RecordedSample, Recording, read_recording};
+pub use recorder::{ARROW_WEIGHT_FRACTION, RerunRecorder};
 pub use sink::{RecorderError, Sink};
 pub use trail::TRAIL_SEGMENT_SAMPLES;
 

@@ -33,7 +33,7 @@ pub enum ReadError {
 
 /// One sample of an entity on the `step` timeline.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Sample {
+pub struct RecordedSample {
     /// The step index.
     pub step: i64,
     /// Simulated time, ns (the `sim_time` timeline).
@@ -58,7 +58,7 @@ pub struct EntityRecord {
     /// Components logged on the timelines.
     pub components: BTreeSet<String>,
     /// Samples in step order.
-    pub samples: Vec<Sample>,
+    pub samples: Vec<RecordedSample>,
 }
 
 /// A recording's data store, by entity path without the leading `/`, and its layout's text.
@@ -121,11 +121,11 @@ fn add_chunk(recording: &mut Recording, chunk: &Chunk) {
     let column = |name: &str| chunk.timelines().iter().find(|(k, _)| k.as_str() == name).map(|(_, c)| c.times_raw());
     let steps = column(crate::TIMELINE_STEP).unwrap_or_default();
     let times = column(crate::TIMELINE_TIME).unwrap_or_default();
-    let mut samples: Vec<Sample> = (0..chunk.num_rows())
-        .map(|row| Sample {
+    let mut samples: Vec<RecordedSample> = (0..chunk.num_rows())
+        .map(|row| RecordedSample {
             step: steps.get(row).copied().unwrap_or_default(),
             time_ns: times.get(row).copied().unwrap_or_default(),
-            ..Sample::default()
+            ..RecordedSample::default()
         })
         .collect();
     for descriptor in chunk.component_descriptors() {

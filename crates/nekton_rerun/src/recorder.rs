@@ -99,13 +99,13 @@ fn log_metrics(
 }
 
 /// Records a run for the Rerun viewer (see the crate documentation for the entity paths): a
-/// [`nekton_run::Recorder`] that `run_scene` samples, then [`Recorder::close`]d.
-pub struct Recorder {
+/// [`nekton_run::Recorder`] that `run_scene` samples, then [`RerunRecorder::close`]d.
+pub struct RerunRecorder {
     rec: RecordingStream,
     robots: Vec<RobotEntry>,
     /// The viewer layout, sent after the first sample.
     layout: Option<Vec<blueprint::RobotLayout>>,
-    /// The robot whose following view opens first ([`Recorder::follow`]).
+    /// The robot whose following view opens first ([`RerunRecorder::follow`]).
     follow: Option<String>,
 }
 
@@ -134,7 +134,7 @@ fn robots_in_order(world: &World) -> Vec<(Entity, Robot)> {
     robots
 }
 
-impl Recorder {
+impl RerunRecorder {
     /// Starts a recording of `engine`'s scene: logs the static geometry (pool, link shapes) and a
     /// first text entry; the viewer layout follows the first sample.
     ///
@@ -359,7 +359,7 @@ impl Recorder {
     }
 }
 
-impl nekton_run::Recorder for Recorder {
+impl nekton_run::Recorder for RerunRecorder {
     fn sample(&mut self, engine: &Engine) -> Result<(), RecordError> {
         self.record(engine).map_err(boxed)?;
         if let Some(layouts) = self.layout.take() {

@@ -23,7 +23,7 @@ mod run;
 mod sweep;
 
 pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS, ReservedCsv};
-pub use memory::{MemoryRecorder, Sample};
+pub use memory::{MemoryRecorder, MemorySample};
 pub use outputs::{OutputError, Outputs, Written};
 pub use recorder::{RecordError, Recorder, RunEvent};
 pub use run::{RunControl, RunError, RunOutcome, record_every, run_scene};

@@ -5,7 +5,7 @@ use nekton_core::{CycleRecord, Engine, RobotReport};
 
 /// One sampled step: every robot's root and joint state.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Sample {
+pub struct MemorySample {
     /// Step index.
     pub step: u64,
     /// Simulated time, s.
@@ -18,7 +18,7 @@ pub struct Sample {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MemoryRecorder {
     /// The samples, in step order.
-    pub samples: Vec<Sample>,
+    pub samples: Vec<MemorySample>,
     /// Events, with the step they happened at.
     pub events: Vec<(u64, RunEvent)>,
     /// Each robot's whole gait cycles (name, cycles), in spawn order, once the run is over.
@@ -27,7 +27,7 @@ pub struct MemoryRecorder {
 
 impl Recorder for MemoryRecorder {
     fn sample(&mut self, engine: &Engine) -> Result<(), RecordError> {
-        self.samples.push(Sample { step: engine.steps(), time: engine.time(), robots: engine.robot_reports() });
+        self.samples.push(MemorySample { step: engine.steps(), time: engine.time(), robots: engine.robot_reports() });
         Ok(())
     }
 

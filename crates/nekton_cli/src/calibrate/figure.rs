@@ -3,7 +3,7 @@
 
 use crate::plot::range;
 use anyhow::{Result, anyhow};
-use nekton_run::calibration::{CycleTarget, Evaluation, Goal, Objective, Problem, Track, metric};
+use nekton_run::calibration::{Calibration, CycleTarget, Evaluation, Goal, Objective, RunTrack, metric};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -14,9 +14,9 @@ use std::path::Path;
 /// The figure cannot be drawn or written.
 pub(super) fn draw(
     path: &Path,
-    problem: &Problem<'_>,
-    start: (&Evaluation, &Track),
-    fitted: (&Evaluation, &Track),
+    problem: &Calibration<'_>,
+    start: (&Evaluation, &RunTrack),
+    fitted: (&Evaluation, &RunTrack),
 ) -> Result<()> {
     crate::plot::register_font()?;
     let target = match &problem.goal {
@@ -34,7 +34,7 @@ pub(super) fn draw(
     let (first, last) = (target.times[0] + fitted.0.offset, target.times[target.times.len() - 1] + fitted.0.offset);
     let moved = Objective::moved(target, &fitted.0.frame);
     for ((column, _), (panel, (_, target_values))) in columns.iter().zip(panels.iter().zip(&moved)) {
-        let within = |track: &Track| -> Vec<(f64, f64)> {
+        let within = |track: &RunTrack| -> Vec<(f64, f64)> {
             track
                 .times
                 .iter()
@@ -54,14 +54,20 @@ pub(super) fn draw(
 
 /// The per-cycle figure: one panel per metric, the table's values against the start's and the
 /// fitted run's, by cycle.
-fn draw_cycles(path: &Path, problem: &Problem<'_>, table: &CycleTarget, start: &Track, fitted: &Track) -> Result<()> {
+fn draw_cycles(
+    path: &Path,
+    problem: &Calibration<'_>,
+    table: &CycleTarget,
+    start: &RunTrack,
+    fitted: &RunTrack,
+) -> Result<()> {
     let root = BitMapBackend::new(path, (1000, 260 * table.metrics.len() as u32 + 40)).into_drawing_area();
     let fail = |e: DrawingAreaErrorKind<_>| anyhow!("cannot draw {}: {e:?}", path.display());
     root.fill(&WHITE).map_err(fail)?;
     let title = format!("{}: per-cycle table against the start and the fitted run", problem.robot);
     let root = root.titled(&title, ("sans-serif", 20)).map_err(fail)?;
     for (panel, (name, values)) in root.split_evenly((table.metrics.len(), 1)).iter().zip(&table.metrics) {
-        let of = |track: &Track| -> Vec<(f64, f64)> {
+        let of = |track: &RunTrack| -> Vec<(f64, f64)> {
             track.cycles.iter().filter_map(|c| metric(c, name).map(|v| (c.index as f64, v))).collect()
         };
         let wanted: Vec<(f64, f64)> = values.iter().map(|(k, v)| (*k as f64, *v)).collect();

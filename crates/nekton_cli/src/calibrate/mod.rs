@@ -17,7 +17,7 @@ use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use journal::{FAILED, Journal};
 use nekton_calibrate::{Bounds, GaSettings, Least, Member, Method, Settings, minimise, pareto_front};
-use nekton_run::calibration::{Alignment, CycleTarget, Goal, Measure, Objective, Problem, Target, Term};
+use nekton_run::calibration::{Alignment, Calibration, CycleTarget, Goal, Measure, Objective, Target, Term};
 use nekton_scene::{Registry, SceneSource, written_value};
 use std::io::IsTerminal;
 use std::process::ExitCode;
@@ -49,7 +49,7 @@ pub(crate) struct Prepared<'a> {
     /// The fitted values.
     pub fitted: Vec<Fitted>,
     /// The problem the objective runs.
-    pub problem: Problem<'a>,
+    pub problem: Calibration<'a>,
     /// The target's text (for the journal's key).
     target_text: String,
     /// Most evaluations.
@@ -270,7 +270,7 @@ fn prepare<'a>(args: &CalibrateArgs, registry: &'a Registry) -> Result<Prepared<
             bail!("--pareto needs an objective of two or more terms (see --weights); this one has {count}");
         }
     }
-    let problem = Problem { source, registry, paths, robot, goal };
+    let problem = Calibration { source, registry, paths, robot, goal };
     if let Goal::Cycles { target, .. } = &problem.goal {
         // The run must have every cycle the table names: the start point shows it before the fit.
         let track = problem.track(&starts).map_err(|e| anyhow!("the scene at its written values does not run: {e}"))?;

@@ -11,6 +11,6 @@ mod track;
 
 pub use cycles::{CYCLE_METRICS, CycleTarget, metric};
 pub use objective::{Alignment, Evaluation, Frame, Measure, Objective, ObjectiveError, Term};
-pub use problem::{Goal, Problem, assignments, ron_number};
+pub use problem::{Calibration, Goal, assignments, ron_number};
 pub use target::{Column, MAX_TARGET_ROWS, Target, TargetError, angles, unwrap_degrees};
-pub use track::Track;
+pub use track::RunTrack;

@@ -4,7 +4,7 @@
 //! camera's axes: a turn about the vertical and a shift).
 
 use super::target::{Column, Target};
-use super::track::Track;
+use super::track::RunTrack;
 use nekton_calibrate::{MAX_DTW_CELLS, dtw, dtw_cells, rmse};
 use std::fmt;
 
@@ -193,7 +193,7 @@ impl Objective {
     /// # Errors
     /// [`ObjectiveError::NoOverlap`] when no allowed offset puts the target's times within the
     /// run.
-    pub fn evaluate(&self, target: &Target, track: &Track) -> Result<Evaluation, ObjectiveError> {
+    pub fn evaluate(&self, target: &Target, track: &RunTrack) -> Result<Evaluation, ObjectiveError> {
         let (first, last) = (target.times[0], target.times[target.times.len() - 1]);
         let (start, end) = track.span().unwrap_or((0.0, -1.0));
         let most = self.alignment.time.unwrap_or(0.0);
@@ -255,7 +255,7 @@ impl Objective {
     }
 
     /// The evaluation with the run's times at the target's plus `offset`.
-    fn at_offset(&self, target: &Target, track: &Track, offset: f64) -> Evaluation {
+    fn at_offset(&self, target: &Target, track: &RunTrack, offset: f64) -> Evaluation {
         let run: Vec<(Column, Vec<f64>)> = target
             .columns
             .iter()
@@ -330,9 +330,9 @@ mod tests {
 
     /// A track and a target of the same circle-ish path, the target turned by 30 deg, shifted by
     /// (1, -2, 0.5) and started 0.3 s late.
-    fn pair() -> (Track, Target) {
+    fn pair() -> (RunTrack, Target) {
         let path = |t: f64| [t.cos() + 0.2 * t, 0.5 * (2.0 * t).sin(), 0.1 * t, 0.0, 0.0, 20.0 * t];
-        let mut track = Track::new("r");
+        let mut track = RunTrack::new("r");
         for k in 0..=400 {
             let t = k as f64 * 0.01;
             track.times.push(t);

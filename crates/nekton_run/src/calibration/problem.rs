@@ -5,7 +5,7 @@
 use super::cycles::CycleTarget;
 use super::objective::{Evaluation, Frame, Objective};
 use super::target::Target;
-use super::track::Track;
+use super::track::RunTrack;
 use crate::{RunControl, RunOutcome, run_scene};
 use nekton_scene::{Assignment, LoadedScene, Registry, SceneError, SceneSource, load_source_with};
 
@@ -65,7 +65,7 @@ impl Goal {
     ///
     /// # Errors
     /// Why the run cannot be compared (its times or its cycles miss the target's).
-    pub fn evaluate(&self, track: &Track) -> Result<Evaluation, String> {
+    pub fn evaluate(&self, track: &RunTrack) -> Result<Evaluation, String> {
         match self {
             Goal::Trajectory { target, objective } => objective.evaluate(target, track).map_err(|e| e.to_string()),
             Goal::Cycles { target, terms } => {
@@ -79,7 +79,7 @@ impl Goal {
 }
 
 /// What the objective is evaluated from.
-pub struct Problem<'a> {
+pub struct Calibration<'a> {
     /// The scene as written.
     pub source: SceneSource,
     /// Its morphologies.
@@ -92,7 +92,7 @@ pub struct Problem<'a> {
     pub goal: Goal,
 }
 
-impl Problem<'_> {
+impl Calibration<'_> {
     /// The scene with `x` at the paths.
     ///
     /// # Errors
@@ -118,10 +118,10 @@ impl Problem<'_> {
     ///
     /// # Errors
     /// Why the point cannot be run: its scene does not load or build, or it diverges.
-    pub fn track(&self, x: &[f64]) -> Result<Track, String> {
+    pub fn track(&self, x: &[f64]) -> Result<RunTrack, String> {
         let scene = self.scene(x).map_err(|e| e.to_string())?;
         let mut engine = scene.build_engine().map_err(|e| e.to_string())?;
-        let mut track = Track::new(&self.robot);
+        let mut track = RunTrack::new(&self.robot);
         let outcome = run_scene(&mut engine, self.needed(&scene), 1, &mut [&mut track], RunControl::default())
             .map_err(|e| e.to_string())?;
         match outcome {
@@ -134,7 +134,7 @@ impl Problem<'_> {
     ///
     /// # Errors
     /// Why the point cannot be run or compared.
-    pub fn evaluate(&self, x: &[f64]) -> Result<(Evaluation, Track), String> {
+    pub fn evaluate(&self, x: &[f64]) -> Result<(Evaluation, RunTrack), String> {
         let track = self.track(x)?;
         let evaluation = self.goal.evaluate(&track)?;
         Ok((evaluation, track))

@@ -8,7 +8,7 @@ use nekton_core::{CycleRecord, Engine};
 
 /// A robot root's trajectory: its [`Column`]s at every sampled step.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Track {
+pub struct RunTrack {
     /// The robot.
     pub robot: String,
     /// Sample times, s.
@@ -22,7 +22,7 @@ pub struct Track {
     attitude: ContinuousAngles,
 }
 
-impl Track {
+impl RunTrack {
     /// An empty track of `robot`.
     #[must_use]
     pub fn new(robot: &str) -> Self {
@@ -53,7 +53,7 @@ impl Track {
     }
 }
 
-impl Recorder for Track {
+impl Recorder for RunTrack {
     fn sample(&mut self, engine: &Engine) -> Result<(), RecordError> {
         let Some(root) = engine.root_state(&self.robot) else { return Ok(()) };
         let p = root.position.as_dvec3();
@@ -82,7 +82,7 @@ mod tests {
 
     #[test]
     fn a_track_interpolates_between_samples_and_not_beyond() {
-        let mut track = Track::new("r");
+        let mut track = RunTrack::new("r");
         track.times = vec![0.0, 1.0, 2.0];
         track.values[0] = vec![0.0, 2.0, 6.0];
         assert_eq!(track.at(Column::X, 0.5), Some(1.0));

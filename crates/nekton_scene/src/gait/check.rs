@@ -10,7 +10,7 @@ use crate::checker::Checker;
 use crate::error::SceneError;
 use crate::specs::WaveSpec;
 use nekton_core::{Gait, Track, rules};
-use nekton_gait::{CpgParams, Envelope, Fitting, PhaseLagWave, RowingStroke, Serpenoid, TableError, Trajectory};
+use nekton_gait::{CpgParams, Envelope, Fitting, PhaseLagWave, RowingStroke, Serpenoid, Trajectory, TrajectoryError};
 use ron::value::RawValue;
 
 /// The ramp given, or one period by default.
@@ -121,13 +121,13 @@ fn tables(c: &Checker<'_>, tracks: &[TrackSpec], driven: &[String]) -> Result<Ga
             c.error(
                 &key,
                 match e {
-                    TableError::TooShort => "expected at least two rows".to_owned(),
-                    TableError::NotIncreasing(r) => format!(
+                    TrajectoryError::TooShort => "expected at least two rows".to_owned(),
+                    TrajectoryError::NotIncreasing(r) => format!(
                         "the table is not increasing in time at row {r} ({} s after {} s)",
                         t.rows[r].0,
                         t.rows[r - 1].0
                     ),
-                    TableError::NotFinite(r) => format!("row {r} is not finite"),
+                    TrajectoryError::NotFinite(r) => format!("row {r} is not finite"),
                 },
             )
         })?;
