@@ -8,6 +8,7 @@ use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
 use nekton_run::{Outputs, Written};
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::element::ErrorBar;
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -375,15 +376,30 @@ where
             .label(name.as_str())
             .legend(move |(x, y)| Rectangle::new([(x + 4, y - 5), (x + 14, y + 5)], color.stroke_width(2)));
     }
+    let corner = if args.y_from_data { SeriesLabelPosition::UpperLeft } else { SeriesLabelPosition::LowerRight };
+    legend_at(&mut chart, corner)?;
+    root.present().map_err(fail)
+}
+
+/// Draws a chart's legend in its figures' style at `corner`.
+///
+/// # Errors
+/// The backend cannot draw.
+pub(crate) fn legend_at<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    corner: SeriesLabelPosition,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
     chart
         .configure_series_labels()
-        .position(if args.y_from_data { SeriesLabelPosition::UpperLeft } else { SeriesLabelPosition::LowerRight })
+        .position(corner)
         .label_font(("sans-serif", 14))
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
         .draw()
-        .map_err(fail)?;
-    root.present().map_err(fail)
+        .map_err(|e| anyhow!("cannot draw the figure: {e:?}"))
 }
 
 /// The figure's file stem: `<y>_vs_<x>`, the path's brackets and dots made safe for a file name.

@@ -3,7 +3,7 @@
 //! a joint's torque from `<robot>_joints.csv`, two runs' speeds on the same axes.
 
 use crate::args::SeriesArgs;
-use crate::plot::{drawn_by, framed, range, register_font};
+use crate::plot::{drawn_by, framed, legend_at, range, register_font};
 use crate::sweep::cells;
 use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
@@ -175,14 +175,7 @@ where
             .label(line.name.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .position(corner)
-        .label_font(("sans-serif", 14))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .draw()
-        .map_err(fail)?;
+    legend_at(&mut chart, corner)?;
     root.present().map_err(fail)
 }
 

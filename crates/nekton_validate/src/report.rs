@@ -96,12 +96,16 @@ fn table<'a>(out: &mut String, checks: impl Iterator<Item = &'a (&'a Case, &'a C
 mod tests {
     use super::*;
 
+    fn no_run(_: &nekton_scene::Registry) -> Result<Vec<Check>, ValidateError> {
+        Ok(Vec::new())
+    }
+
+    /// A case of id X1 whose checks the test gives.
+    const CASE: Case = Case { ids: "X1", title: "t", source: "s", scenes: "none", run: no_run };
+
     #[test]
     fn what_disagrees_comes_first_the_farthest_first() {
-        fn no_run(_: &nekton_scene::Registry) -> Result<Vec<Check>, ValidateError> {
-            Ok(Vec::new())
-        }
-        let case = Case { ids: "X1", title: "t", source: "s", scenes: "none", run: no_run };
+        let case = CASE;
         // Errors in units of the band: +0.5 (passes, not listed), +3, -2 (fails), +1.5.
         let checks = vec![
             Check::new("X1", "inside", 1.0, 1.05, Band::Relative(0.1)),
@@ -118,10 +122,7 @@ mod tests {
 
     #[test]
     fn a_failing_check_is_counted_and_marked() {
-        fn no_run(_: &nekton_scene::Registry) -> Result<Vec<Check>, ValidateError> {
-            Ok(Vec::new())
-        }
-        let case = Case { ids: "X1", title: "t", source: "s", scenes: "none", run: no_run };
+        let case = CASE;
         let checks = vec![
             Check::new("X1", "a |b|", 1.0, 1.5, Band::Relative(0.1)),
             Check::new("X1", "c", 1.0, 1.05, Band::Relative(0.1)),
