@@ -23,6 +23,22 @@ fn a_chain_started_moving_keeps_its_velocity_in_the_world() {
 }
 
 #[test]
+fn a_one_link_robot_started_moving_coasts_at_its_velocity() {
+    // A free sphere without drag in a fluid without gravity keeps its velocity: 0.1 m/s along y
+    // for 1 s is 0.1 m (its added mass changes nothing in a straight line). A one-link robot is a
+    // single rigid body, not a multibody, and started at rest before its velocity was set on it.
+    let text = r#"(version: 1, gravity: 0.0, duration: 1.0, robots: [(name: "ball", morphology: "chain",
+        pose: (position: (0.0, 0.0, 1.0), velocity: (0.0, 0.1, 0.0)),
+        params: (links: [(name: "ball", shape: Sphere(radius: 0.05), mass: 0.5)]))])"#;
+    let mut e = scene_text("one_link_velocity.ron", text).expect("the scene loads").build_engine().expect("builds");
+    let v = e.link_state("ball", "ball").expect("the ball").linear_velocity.as_dvec3();
+    assert!((v - DVec3::new(0.0, 0.1, 0.0)).length() < 1e-7, "starts at {v:?}");
+    steps(&mut e, 1000);
+    let moved = e.link_state("ball", "ball").expect("the ball").position.as_dvec3() - DVec3::new(0.0, 0.0, 1.0);
+    assert!((moved - DVec3::new(0.0, 0.1, 0.0)).length() < 1e-5, "moved {moved:?}");
+}
+
+#[test]
 fn an_initial_velocity_on_a_mounted_robot_or_too_fast_is_located() {
     for (mount_or_speed, expected) in [
         (

@@ -52,6 +52,7 @@ mod scenery;
 mod servo_limits;
 mod set_errors;
 mod shards;
+mod simulation;
 mod soak;
 mod storage_order;
 mod strip_coupling;

@@ -6,7 +6,7 @@ use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::{Engine, RobotSummary};
 use nekton_run::{
-    CsvRecorder, OutputError, Outputs, Recorder, RunControl, RunOutcome, Written, record_every, run_scene,
+    CsvRecorder, OutputError, Outputs, Recorder, RunControl, RunOutcome, Simulation, Written, record_every,
 };
 use nekton_scene::{LoadedScene, PublishedSpeed, Registry, SceneSource, load_scene_with};
 use std::io::IsTerminal;
@@ -171,7 +171,8 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
         nekton_core::rules::recorded_samples(steps, record_every)
             .map_err(|problem| bad(anyhow::anyhow!("recording {duration} s: {problem}")))?;
     }
-    let mut engine = scene.build_engine().map_err(|e| bad(e.into()))?;
+    let mut sim = Simulation::new(scene).map_err(|e| bad(e.into()))?;
+    let scene = sim.scene();
     let sink = args.sink();
     let mut warnings: Vec<String> = scene.warnings.iter().map(ToString::to_string).collect();
     if args.csv.is_none() && sink.is_none() {
@@ -181,7 +182,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
         }
     }
     crate::warn(&warnings, args.deny_warnings).map_err(bad)?;
-    check_files(args, &engine).map_err(|e| bad(e.into()))?;
+    check_files(args, &sim).map_err(|e| bad(e.into()))?;
     // Every output is made before any is written; until `keep`, a refusal removes what was made.
     // The viewer is opened before the CSV files are started, so that a viewer that cannot be
     // opened leaves every existing file as it was.
@@ -190,7 +191,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
         sink.reserve(&mut outputs).map_err(|e| bad(e.into()))?;
     }
     let csv = match &args.csv {
-        Some(dir) => Some(CsvRecorder::reserve(&mut outputs, dir, &engine, args.forces).map_err(|e| bad(e.into()))?),
+        Some(dir) => Some(CsvRecorder::reserve(&mut outputs, dir, &sim, args.forces).map_err(|e| bad(e.into()))?),
         None => None,
     };
     let mut rerun = match sink {
@@ -198,7 +199,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
             let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
             let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
             let mut recorder =
-                nekton_rerun::RerunRecorder::new(stream, &engine, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+                nekton_rerun::RerunRecorder::new(stream, &sim, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
             if let Some(robot) = &args.follow {
                 recorder.follow(robot).map_err(|e| bad(e.into()))?;
             }
@@ -211,7 +212,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
         }
         None => None,
     };
-    let mut csv = csv.map(|reserved| reserved.open(&engine)).transpose().map_err(|e| bad(e.into()))?;
+    let mut csv = csv.map(|reserved| reserved.open(&sim)).transpose().map_err(|e| bad(e.into()))?;
     outputs.keep();
     let steps = (duration / dt).round() as u64;
     let bar = (!args.quiet && std::io::stderr().is_terminal() && steps > 2000).then(|| {
@@ -236,18 +237,17 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
         }
     };
     let control = RunControl { progress: bar.as_ref().map(|_| &advance as &dyn Fn(u64)), stop: stop.as_deref() };
-    let outcome = run_scene(&mut engine, duration, record_every, &mut recorders, control)
-        .map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+    let outcome = sim.run(duration, record_every, &mut recorders, control).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
     drop(recorders);
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
     if let Some(rerun) = rerun {
         let failed = |e: nekton_rerun::RecorderError| (e.into(), EXIT_RUN_FAILED);
-        rerun.summary(&engine, &summary_table(outcome.summaries(), engine.time(), &references)).map_err(failed)?;
+        rerun.summary(&sim, &summary_table(outcome.summaries(), sim.time(), &references)).map_err(failed)?;
         rerun.close().map_err(failed)?;
     }
-    Ok((outcome, engine.time(), references))
+    Ok((outcome, sim.time(), references))
 }
 
 /// What a run reads (its scene) and writes (its recording, `--rrd`, and its CSV files, `--csv`, the

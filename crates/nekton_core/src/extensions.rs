@@ -88,6 +88,7 @@ impl Extensions {
         ext.add_hydro_system_for::<Drag, _>(hydro::compute_drag);
         ext.add_hydro_system_for::<AddedMass, _>(hydro::compute_added_mass);
         ext.add_hydro_system_for::<AppliedLoad, _>(hydro::compute_applied_loads);
+        ext.add_hydro_system_for::<crate::steering::HeldLoad, _>(crate::steering::compute_held_loads);
         ext.add_hydro_system_for::<TrailingEdge, _>(hydro::compute_trailing_edge);
         ext.add_hydro_system_for::<Fin, _>(hydro::compute_fins);
         ext.add_hydro_system_for::<EllipsoidFluidModel, _>(hydro::compute_ellipsoid_fluid);

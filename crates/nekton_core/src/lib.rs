@@ -20,6 +20,7 @@ mod prescribed;
 mod robot_wrench;
 mod schedule;
 mod spawn;
+mod steering;
 mod towing;
 mod validate;
 mod water;
@@ -40,6 +41,7 @@ pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSumm
 pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;
 pub use spawn::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use steering::{GaitParameter, HeldCommand, HeldLoad};
 pub use towing::{Carriage, CarriageGains, Towing, WaveJoint};
 pub use validate::{Problem, SpecError, SpecPlace, rules};
 pub use water::{SimClock, Water};

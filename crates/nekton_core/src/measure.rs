@@ -267,7 +267,7 @@ impl RobotMetrics {
 }
 
 /// A robot's summary after a run.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct RobotSummary {
     /// Robot name.
     pub name: String,
@@ -314,6 +314,14 @@ impl RobotMetrics {
     /// The summary after `time` seconds in `water`.
     #[must_use]
     pub fn summary(&self, robot: &Robot, time: f64, water: &Water) -> RobotSummary {
+        let mut summary = RobotSummary::default();
+        self.summary_into(robot, time, water, &mut summary);
+        summary
+    }
+
+    /// [`Self::summary`] into `out`, whose names keep their capacity: once they have held the
+    /// robot's names, it allocates nothing.
+    pub fn summary_into(&self, robot: &Robot, time: f64, water: &Water, out: &mut RobotSummary) {
         let distance = (self.position - self.start).dot(self.heading);
         let n = self.cycles.len();
         let (forward_speed, span, work, travelled, tow_impulse) = if n > 0 {
@@ -334,9 +342,11 @@ impl RobotMetrics {
         };
         let power = if span > 0.0 { work / span } else { 0.0 };
         let moving = forward_speed.abs() > 1e-9;
-        RobotSummary {
-            name: robot.name.clone(),
-            morphology: robot.morphology.clone(),
+        out.name.clone_from(&robot.name);
+        out.morphology.clone_from(&robot.morphology);
+        *out = RobotSummary {
+            name: std::mem::take(&mut out.name),
+            morphology: std::mem::take(&mut out.morphology),
             distance,
             forward_speed,
             cycles: n,
@@ -354,7 +364,7 @@ impl RobotMetrics {
             max_speed: self.max_speed,
             body_length: robot.body_length,
             tow_force: tow_impulse.map(|impulse| if span > 0.0 { impulse / span } else { 0.0 }),
-        }
+        };
     }
 }
 

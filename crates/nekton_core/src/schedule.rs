@@ -15,8 +15,9 @@ use crate::extensions::Extensions;
 use crate::forces::AddedMass;
 use crate::measure::JointMetrics;
 use crate::prescribed::PrescribedLink;
+use crate::steering::HeldCommand;
 use crate::towing::Carriage;
-use crate::{bridge, control, measure, prescribed};
+use crate::{bridge, control, measure, prescribed, steering};
 use bevy_ecs::prelude::{Component, IntoScheduleConfigs, Schedule, SystemSet, World};
 use bevy_ecs::schedule::{LogLevel, ScheduleBuildSettings, ScheduleLabel};
 use bevy_ecs::system::ScheduleSystem;
@@ -141,6 +142,7 @@ pub(crate) fn adder<M>(
 fn core_systems() -> Vec<(StepSet, Option<Needs>, AddSystems)> {
     use StepSet::{Actuate, Measure, Step, Sync};
     vec![
+        (Actuate, Some(has::<HeldCommand>), adder(steering::apply_held_commands)),
         (Actuate, None, adder(control::clear_wrenches)),
         (Actuate, Some(has::<JointServo>), adder(bridge::push_servos)),
         (Actuate, Some(has::<Carriage>), adder(bridge::push_carriages)),

@@ -1,4 +1,5 @@
-//! Running a Nekton scene in-process: [`run_scene`] steps an engine for a duration and hands the
+//! Running a Nekton scene in-process: [`Simulation`] is the engine handle for front ends (load
+//! with overrides, step, read into the caller's buffers, steer between steps, reset); [`run_scene`] steps an engine for a duration and hands the
 //! sampled steps to [`Recorder`]s; [`CsvRecorder`] writes the CSV time series, [`MemoryRecorder`]
 //! keeps them for a caller that reads results without files (sweeps, calibration), and the Rerun
 //! recorder of `nekton_rerun` implements the same trait.
@@ -20,6 +21,7 @@ mod memory;
 mod outputs;
 mod recorder;
 mod run;
+mod simulation;
 mod sweep;
 
 pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS, ReservedCsv};
@@ -27,6 +29,7 @@ pub use memory::{MemoryRecorder, MemorySample};
 pub use outputs::{OutputError, Outputs, Written};
 pub use recorder::{RecordError, Recorder, RunEvent};
 pub use run::{RunControl, RunError, RunOutcome, record_every, run_scene};
+pub use simulation::{JointId, LinkId, Perturbation, RobotId, RobotLayout, Simulation, SimulationError};
 pub use sweep::{
     MAX_SHARDS, MAX_SWEEP_POINTS, PointResult, PointSeries, Shard, SweepAxis, SweepError, describe, load_points,
     points, run_points,

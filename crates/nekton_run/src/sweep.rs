@@ -3,6 +3,7 @@
 //! (a world steps on one thread, so the points spread over the cores without oversubscribing
 //! them).
 
+use crate::Simulation;
 use nekton_core::RobotSummary;
 use nekton_scene::{Assignment, LoadedScene, Registry, SceneError, SceneSource, load_source_with};
 use rayon::prelude::*;
@@ -276,20 +277,16 @@ impl PointSeries {
     }
 }
 
-/// Runs one point's engine, with its time series if asked for.
-fn run_point(
-    index: usize,
-    scene: &LoadedScene,
-    engine: &mut nekton_core::Engine,
-    series: Option<&PointSeries>,
-) -> Result<crate::RunOutcome, String> {
+/// Runs one point's scene, with its time series if asked for.
+fn run_point(index: usize, sim: &mut Simulation, series: Option<&PointSeries>) -> Result<crate::RunOutcome, String> {
+    let duration = sim.scene().duration;
     let Some(series) = series else {
-        return crate::run_scene(engine, scene.duration, 1, &mut [], Default::default()).map_err(|e| e.to_string());
+        return sim.run(duration, 1, &mut [], Default::default()).map_err(|e| e.to_string());
     };
     let dir = series.dir.join(index.to_string());
-    let mut csv = crate::CsvRecorder::create(&dir, engine, series.forces).map_err(|e| e.to_string())?;
-    crate::run_scene(engine, scene.duration, series.every(scene), &mut [&mut csv], Default::default())
-        .map_err(|e| e.to_string())
+    let mut csv = crate::CsvRecorder::create(&dir, sim, series.forces).map_err(|e| e.to_string())?;
+    let every = series.every(sim.scene());
+    sim.run(duration, every, &mut [&mut csv], Default::default()).map_err(|e| e.to_string())
 }
 
 /// Runs every point's scene (each with its index among the sweep's points) for its duration, in
@@ -304,12 +301,12 @@ pub fn run_points(
         .par_iter()
         .map(|&(index, ref scene)| {
             let started = Instant::now();
-            let (summaries, failure) = match scene.build_engine() {
+            let (summaries, failure) = match Simulation::new(scene.clone()) {
                 Err(e) => (Vec::new(), Some(e.to_string())),
-                Ok(mut engine) => match run_point(index, scene, &mut engine, series) {
+                Ok(mut sim) => match run_point(index, &mut sim, series) {
                     Ok(crate::RunOutcome::Done(s) | crate::RunOutcome::Interrupted(s)) => (s, None),
                     Ok(crate::RunOutcome::Diverged(s, divergence)) => (s, Some(divergence.to_string())),
-                    Err(e) => (engine.summaries(), Some(e)),
+                    Err(e) => (sim.summaries(), Some(e)),
                 },
             };
             let result = PointResult { index, summaries, failure, wall_seconds: started.elapsed().as_secs_f64() };

@@ -2,8 +2,8 @@
 //! any folder) and the steps of running them.
 
 use crate::ValidateError;
-use nekton_core::Engine;
-use nekton_scene::{Assignment, LoadedScene, Registry, SceneSource, load_source_with};
+use nekton_run::Simulation;
+use nekton_scene::{Assignment, Registry, SceneSource};
 
 /// Every scene a case runs: its path in the repository and its text.
 const SCENES: [(&str, &str); 19] = [
@@ -33,27 +33,22 @@ pub(crate) fn load(
     registry: &Registry,
     path: &'static str,
     sets: &[(&str, String)],
-) -> Result<(LoadedScene, Engine), ValidateError> {
+) -> Result<Simulation, ValidateError> {
     let text = SCENES.iter().find(|(p, _)| *p == path).map(|(_, text)| *text).ok_or(ValidateError::NoScene { path })?;
     let assignments: Vec<Assignment> =
         sets.iter().map(|(p, v)| Assignment { path: (*p).to_owned(), value: v.clone() }).collect();
-    let scene = load_source_with(&SceneSource::new(path, text), registry, &assignments)
-        .map_err(|e| ValidateError::scene(path, &e))?;
-    let engine = scene.build_engine().map_err(|e| ValidateError::scene(path, &e))?;
-    Ok((scene, engine))
+    Simulation::from_source(&SceneSource::new(path, text), registry, &assignments)
+        .map_err(|e| ValidateError::scene(path, &e))
 }
 
 /// Steps `n` times; a divergence is the case's error.
-pub(crate) fn steps(engine: &mut Engine, n: u64, path: &'static str) -> Result<(), ValidateError> {
-    for _ in 0..n {
-        engine.step().map_err(|e| ValidateError::Diverged { path, message: e.to_string() })?;
-    }
-    Ok(())
+pub(crate) fn steps(sim: &mut Simulation, n: u64, path: &'static str) -> Result<(), ValidateError> {
+    sim.step(n).map_err(|e| ValidateError::Diverged { path, message: e.to_string() })
 }
 
 /// Runs a loaded scene for its duration.
-pub(crate) fn run_through(scene: &LoadedScene, engine: &mut Engine, path: &'static str) -> Result<(), ValidateError> {
-    steps(engine, (scene.duration / scene.settings.dt).round() as u64, path)
+pub(crate) fn run_through(sim: &mut Simulation, path: &'static str) -> Result<(), ValidateError> {
+    steps(sim, sim.scene_steps(), path)
 }
 
 /// A shipped scene with values set, run for its duration.
@@ -61,8 +56,8 @@ pub(crate) fn run_scene(
     registry: &Registry,
     path: &'static str,
     sets: &[(&str, String)],
-) -> Result<Engine, ValidateError> {
-    let (scene, mut engine) = load(registry, path, sets)?;
-    run_through(&scene, &mut engine, path)?;
-    Ok(engine)
+) -> Result<Simulation, ValidateError> {
+    let mut sim = load(registry, path, sets)?;
+    run_through(&mut sim, path)?;
+    Ok(sim)
 }

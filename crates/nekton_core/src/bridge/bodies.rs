@@ -297,7 +297,8 @@ impl PhysicsBridge {
             .ok_or_else(|| SpawnError::JointRejected { joint: name.to_owned() })
     }
 
-    /// Sets joints of a multibody in motion: each entry is a joint's child body, its free
+    /// Sets joints of a multibody in motion (or a one-link robot's body): each entry is a joint's
+    /// child body, its free
     /// coordinates (from the rest layout, where all are zero) and their rates, in rapier's order
     /// (linear before angular); the link bodies are moved to match (read them back with
     /// [`link_state`](Self::link_state)).
@@ -305,7 +306,15 @@ impl PhysicsBridge {
         let PhysicsWorld { bodies, multibody_joints, .. } = self.world_mut();
         let mut moved = Vec::new();
         for (handle, coordinates, rates) in joints {
-            let Some(link) = multibody_joints.rigid_body_link(*handle).copied() else { continue };
+            let Some(link) = multibody_joints.rigid_body_link(*handle).copied() else {
+                // A one-link robot is a single rigid body, not a multibody: its free joint's
+                // rates are its own velocity.
+                if let (Some(body), [vx, vy, vz, wx, wy, wz]) = (bodies.get_mut(*handle), rates.as_slice()) {
+                    body.set_linvel(Vec3::new(*vx as f32, *vy as f32, *vz as f32), true);
+                    body.set_angvel(Vec3::new(*wx as f32, *wy as f32, *wz as f32), true);
+                }
+                continue;
+            };
             let Some(multibody) = multibody_joints.get_multibody_mut(link.multibody) else { continue };
             let Some(dof) = multibody.link(link.id).map(|l| l.assembly_id()) else { continue };
             let displacement: Vec<f32> = coordinates.iter().map(|&q| q as f32).collect();

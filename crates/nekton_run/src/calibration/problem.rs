@@ -6,7 +6,7 @@ use super::cycles::CycleTarget;
 use super::objective::{Evaluation, Frame, Objective};
 use super::target::Target;
 use super::track::RunTrack;
-use crate::{RunControl, RunOutcome, run_scene};
+use crate::{RunControl, RunOutcome, Simulation};
 use nekton_scene::{Assignment, LoadedScene, Registry, SceneError, SceneSource, load_source_with};
 
 /// A value as RON text that reads back as the same `f64`, bit for bit.
@@ -119,11 +119,10 @@ impl Calibration<'_> {
     /// # Errors
     /// Why the point cannot be run: its scene does not load or build, or it diverges.
     pub fn track(&self, x: &[f64]) -> Result<RunTrack, String> {
-        let scene = self.scene(x).map_err(|e| e.to_string())?;
-        let mut engine = scene.build_engine().map_err(|e| e.to_string())?;
+        let mut sim = Simulation::new(self.scene(x).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
         let mut track = RunTrack::new(&self.robot);
-        let outcome = run_scene(&mut engine, self.needed(&scene), 1, &mut [&mut track], RunControl::default())
-            .map_err(|e| e.to_string())?;
+        let needed = self.needed(sim.scene());
+        let outcome = sim.run(needed, 1, &mut [&mut track], RunControl::default()).map_err(|e| e.to_string())?;
         match outcome {
             RunOutcome::Diverged(_, divergence) => Err(divergence.to_string()),
             RunOutcome::Done(_) | RunOutcome::Interrupted(_) => Ok(track),

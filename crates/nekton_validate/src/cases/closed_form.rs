@@ -26,7 +26,7 @@ fn joint_angle(e: &Engine, robot: &str) -> Result<f64, ValidateError> {
 /// A1: released spheres start with `a_z = (rho V - m) g / (m + m_a)`.
 pub(crate) fn a1(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a1_sphere_release.ron";
-    let (_, mut e) = load(registry, path, &[])?;
+    let mut e = load(registry, path, &[])?;
     let reports = e.link_reports();
     let mut checks = vec![Check::new(
         "A1",
@@ -54,7 +54,7 @@ pub(crate) fn a1(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
 /// A2: a sphere falling with quadratic drag follows the tanh law.
 pub(crate) fn a2(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a2_falling_sphere.ron";
-    let (_, mut e) = load(registry, path, &[])?;
+    let mut e = load(registry, path, &[])?;
     steps(&mut e, 242, path)?; // t = 0.242 s, within 0.1 ms of tau = 0.2421 s
     let s = state(&e, "sphere", "ball")?;
     Ok(vec![
@@ -77,7 +77,7 @@ pub(crate) fn a3(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
 /// check of its own, and the period and amplitudes of swings that did not happen are not numbers.
 pub(crate) fn a3_with(registry: &Registry, sets: &[(&str, String)]) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a3_pendulum.ron";
-    let (_, mut e) = load(registry, path, sets)?;
+    let mut e = load(registry, path, sets)?;
     // The hinge is the mount's anchor, 0.2 m from the bob along its pitched z axis; the angle is
     // from the vertical below it, positive on the side the bob is released from.
     let start = state(&e, "pendulum", "bob")?;
@@ -107,7 +107,7 @@ pub(crate) fn a3_with(registry: &Registry, sets: &[(&str, String)]) -> Result<Ve
 
 /// A4: Lamb's k-factors read off the matrices the engine built.
 pub(crate) fn a4(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
-    let (_, e) = load(registry, "scenes/a4_lamb_factors.ron", &[])?;
+    let e = load(registry, "scenes/a4_lamb_factors.ron", &[])?;
     let reports = e.link_reports();
     let mut checks = Vec::new();
     for (robot, a, k1, k2, kp) in [
@@ -133,7 +133,7 @@ pub(crate) fn a4(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
 
 /// A5: the spheroid's added-mass matrix by Lamb's factors and by the integrals.
 pub(crate) fn a5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
-    let (_, e) = load(registry, "scenes/a5_spheroid_added_mass.ron", &[])?;
+    let e = load(registry, "scenes/a5_spheroid_added_mass.ron", &[])?;
     let reports = e.link_reports();
     let mut checks = Vec::new();
     for (route, robot) in [("Lamb", "lamb"), ("integrals", "integrals")] {
@@ -154,7 +154,7 @@ pub(crate) fn a5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
 
 /// A6: the labriform robot's body on paper 002's basis (its Table II).
 pub(crate) fn a6(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
-    let (_, e) = load(registry, "scenes/a6_labriform_body.ron", &[])?;
+    let e = load(registry, "scenes/a6_labriform_body.ron", &[])?;
     let reports = e.link_reports();
     let body = report(&reports, "labriform")?;
     Ok(vec![
@@ -173,7 +173,7 @@ pub(crate) fn a7(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
 /// A7 on the shipped scene with values set; fewer than three swings fail, as in A3.
 pub(crate) fn a7_with(registry: &Registry, sets: &[(&str, String)]) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a7_cylinder_roll.ron";
-    let (_, mut e) = load(registry, path, sets)?;
+    let mut e = load(registry, path, sets)?;
     // The mount angle starts at its maximum (0) and swings to -10 deg; its maxima are a period apart.
     let mut maxima = Vec::new();
     let (mut before, mut now) = (f64::NEG_INFINITY, joint_angle(&e, "cylinder")?);
@@ -196,7 +196,7 @@ pub(crate) fn a7_with(registry: &Registry, sets: &[(&str, String)]) -> Result<Ve
 /// A8: a light plate accelerates with its added mass normal to it and without it in its plane.
 pub(crate) fn a8(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a8_light_plate.ron";
-    let (_, mut e) = load(registry, path, &[])?;
+    let mut e = load(registry, path, &[])?;
     let velocity = |e: &Engine| state(e, "plate", "fin").map(|s| s.linear_velocity.as_dvec3());
     steps(&mut e, 50, path)?;
     let v1 = velocity(&e)?;

@@ -45,7 +45,7 @@ fn water_work(
 /// A9, prescribed: one cycle of settling, then the means over three.
 fn prescribed(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a9_lighthill_towed.ron";
-    let (_, mut e) = load(registry, path, &[])?;
+    let mut e = load(registry, path, &[])?;
     let names: Vec<String> = e.link_reports().into_iter().map(|r| r.link).collect();
     let dt = e.dt();
     steps(&mut e, (PERIOD / dt).round() as u64, path)?;
@@ -72,7 +72,7 @@ fn prescribed(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
 /// carriage's lag behind its sway target and the summary's tow force.
 fn rig(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let path = "scenes/a9_lighthill_towed_rig.ron";
-    let (_, mut e) = load(registry, path, &[])?;
+    let mut e = load(registry, path, &[])?;
     let names: Vec<String> = (1..=40).map(|i| format!("l{i}")).collect();
     let dt = e.dt();
     steps(&mut e, (PERIOD / dt).round() as u64, path)?;

@@ -131,7 +131,7 @@ pub(crate) fn c2(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     // curve fitting's for every number of links. The wave is the scene's; the ratios are Table
     // 4's (1; 1:0.5; 1:0.75:0.5; 1:0.8:0.4:0.2) scaled to the scene's 0.2 m oscillating part.
     use nekton_core::gait::{Fitting, mean_errors};
-    let (_, engine) = load(registry, "scenes/p000_three_link_fish.ron", &[])?;
+    let engine = load(registry, "scenes/p000_three_link_fish.ron", &[])?;
     let Some(nekton_core::Gait::BodyWave { wave, .. }) = engine.gait("fish000") else {
         return Err(missing("fish000's body wave"));
     };
@@ -194,14 +194,14 @@ pub(crate) fn b5(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     // step; a jump would be tenths of a radian); the cost of transport of the cycles after 40 s
     // is below that of the cycles ending by 30 s.
     let path = "scenes/p003_combined.ron";
-    let (scene, mut engine) = load(registry, path, &[])?;
-    let dry_mass: f64 = scene.robots.first().map(|r| r.links.iter().map(|l| l.mass).sum()).unwrap_or(f64::NAN);
+    let mut engine = load(registry, path, &[])?;
+    let dry_mass: f64 = engine.scene().robots.first().map(|r| r.links.iter().map(|l| l.mass).sum()).unwrap_or(f64::NAN);
     let targets = |e: &Engine| -> Vec<f64> {
         e.robot_reports().first().map(|r| r.joints.iter().skip(1).map(|j| j.target.angle).collect()).unwrap_or_default()
     };
     let mut previous = targets(&engine);
     let mut largest: f64 = 0.0;
-    for _ in 0..(scene.duration / scene.settings.dt).round() as u64 {
+    for _ in 0..engine.scene_steps() {
         crate::run::steps(&mut engine, 1, path)?;
         let now = targets(&engine);
         largest = previous.iter().zip(&now).map(|(a, b)| (a - b).abs()).fold(largest, f64::max);

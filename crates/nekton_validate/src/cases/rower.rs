@@ -28,9 +28,9 @@ fn rowed(registry: &Registry, ratio: f64, cup: Option<&str>) -> Result<Rowed, Va
     let path = "scenes/p002_labriform_rower.ron";
     let mut sets = vec![("robots[rower].gait.ratio", format!("{ratio:?}"))];
     sets.extend(cup.map(|c| ("robots[rower].params.fin.cupped", c.to_owned())));
-    let (scene, mut engine) = load(registry, path, &sets)?;
+    let mut engine = load(registry, path, &sets)?;
     let mut speeds = Vec::new();
-    for _ in 0..(scene.duration / scene.settings.dt).round() as u64 {
+    for _ in 0..engine.scene_steps() {
         steps(&mut engine, 1, path)?;
         let body = engine.link_state("rower", "body").ok_or_else(|| missing("the rower's body"))?;
         speeds.push((engine.time(), f64::from(body.linear_velocity.length())));

@@ -198,8 +198,8 @@ const C6_MANOEUVRES: [Manoeuvre; 2] = [
 pub(crate) fn c6(registry: &Registry) -> Result<Vec<Check>, ValidateError> {
     let mut checks = Vec::new();
     for (path, kind, paper) in C6_MANOEUVRES {
-        let (scene, mut engine) = load(registry, path, &[])?;
-        run_through(&scene, &mut engine, path)?;
+        let mut engine = load(registry, path, &[])?;
+        run_through(&mut engine, path)?;
         let (_, cycles) = engine.cycles().into_iter().next().ok_or_else(|| missing("the manoeuvre's cycle"))?;
         let c = cycles.first().ok_or_else(|| missing("the manoeuvre's 4 s"))?;
         let ours = if kind == "pitch" {

@@ -1,0 +1,60 @@
+//! A seeded perturbation of the robots' starting state, for a reset that does not start every
+//! episode of a learning run from the same state (Gymnasium's `reset_noise_scale`).
+
+use super::SimulationError;
+use glam::{DQuat, DVec3};
+use nekton_core::{Mount, RobotSpec, rules};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// How far a reset moves each free or planar robot from the pose and velocity the scene gives:
+/// every component drawn uniformly from `-scale` to `scale`. A free robot moves on all three axes
+/// and turns about all three (a small rotation vector of those components); a planar robot
+/// moves in its plane and turns about its vertical. A robot on a mount, a carriage or a
+/// prescribed motion starts where the scene puts it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Perturbation {
+    /// Position, m (at most 10).
+    pub position: f64,
+    /// Orientation, rad (at most a quarter turn).
+    pub angle: f64,
+    /// Velocity, m/s (at most the engine's speed bound, 100).
+    pub velocity: f64,
+}
+
+impl Perturbation {
+    /// Every scale finite, not negative and within its bound.
+    pub(super) fn check(&self) -> Result<(), SimulationError> {
+        for (what, value, max, unit) in [
+            ("position", self.position, 10.0, "m"),
+            ("angle", self.angle, std::f64::consts::FRAC_PI_2, "rad"),
+            ("velocity", self.velocity, rules::MAX_SPEED, "m/s"),
+        ] {
+            rules::bounded_non_negative(value, max, unit)
+                .map_err(|problem| SimulationError::Value { what: format!("perturbation {what}"), problem })?;
+        }
+        Ok(())
+    }
+
+    /// Moves every free or planar robot's starting state, the draws made in scene order from one
+    /// generator seeded with `seed` (ChaCha8).
+    pub(super) fn apply(&self, seed: u64, robots: &mut [RobotSpec]) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut draw = |scale: f64| if scale > 0.0 { rng.gen_range(-scale..=scale) } else { 0.0 };
+        for robot in robots {
+            let (planar, free) = (matches!(robot.mount, Mount::Planar), matches!(robot.mount, Mount::Free));
+            if !(planar || free) {
+                continue;
+            }
+            let mut vector = |scale: f64| {
+                let v = DVec3::new(draw(scale), draw(scale), draw(scale));
+                if planar { DVec3::new(v.x, v.y, 0.0) } else { v }
+            };
+            let (position, turn, velocity) = (vector(self.position), vector(self.angle), vector(self.velocity));
+            robot.position += position;
+            let turn = if planar { DVec3::new(0.0, 0.0, turn.x) } else { turn };
+            robot.rotation = (DQuat::from_scaled_axis(turn) * robot.rotation).normalize();
+            robot.velocity += velocity;
+        }
+    }
+}
