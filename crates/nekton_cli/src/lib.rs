@@ -1,9 +1,11 @@
 //! Nekton's command line: `nekton run`, `check`, `inspect`, `sweep` (and `sweep merge`), `plot`,
 //! `optimise-links`, `validate`, `calibrate`.
 //!
-//! The binary is glue: [`main_with`] parses the arguments, runs the command, prints the error
-//! chain once and returns the documented exit code (0 done, 1 the run failed, 2 bad input or
-//! usage). A lab's own binary registers its morphologies and calls [`main_with`].
+//! The binary is glue: [`main_with`] parses the arguments and runs the command; every command
+//! returns `Result<(), CliError>`, and `main_with` prints the error chain once and returns the
+//! documented exit code (0 done, 1 the run failed, 2 bad input or usage, 130 interrupted). Each
+//! command is a module with its own clap arguments. A lab's own binary registers its
+//! morphologies and calls [`main_with`].
 
 #![allow(clippy::print_stdout)]
 
@@ -17,6 +19,7 @@ macro_rules! out {
 
 mod args;
 mod calibrate;
+mod error;
 mod inspect;
 mod links;
 mod plot;
@@ -25,9 +28,9 @@ mod series;
 mod slurm;
 mod sweep;
 mod validate;
-mod validate_figure;
 
 pub use args::{Cli, Command};
+pub use error::{CliError, EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_RUN_FAILED};
 pub use run::{VIEWING_HZ, published_speeds, summary_table};
 
 use clap::Parser;
@@ -40,18 +43,11 @@ pub const DEMO_SCENE: &str = include_str!("../../../scenes/p000_three_link_fish.
 /// The name the demo scene goes by in messages.
 pub const DEMO_SCENE_NAME: &str = "<demo: scenes/p000_three_link_fish.ron>";
 
-/// Exit code: bad input or usage.
-pub const EXIT_BAD_INPUT: u8 = 2;
-/// Exit code: the run failed (diverged).
-pub const EXIT_RUN_FAILED: u8 = 1;
-/// Exit code of a run stopped by Ctrl-C or SIGTERM (128 + SIGINT, as shells report it).
-pub const EXIT_INTERRUPTED: u8 = 130;
-
 /// Parses the process arguments and runs the command with the given morphologies.
 #[must_use]
 pub fn main_with(registry: Registry) -> ExitCode {
     let cli = Cli::parse();
-    match cli.command.unwrap_or_default() {
+    let ended = match cli.command.unwrap_or_default() {
         Command::Run(args) => run::command(&args, &registry),
         Command::Check(args) => inspect::check(&args, &registry),
         Command::Inspect(args) => inspect::inspect(&args, &registry),
@@ -65,7 +61,14 @@ pub fn main_with(registry: Registry) -> ExitCode {
             for (name, description) in registry.describe() {
                 out!("{name:<16} {description}");
             }
-            ExitCode::SUCCESS
+            Ok(())
+        }
+    };
+    match ended {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            error.report();
+            ExitCode::from(error.code())
         }
     }
 }
@@ -92,12 +95,4 @@ fn warn(warnings: &[impl std::fmt::Display], deny: bool) -> anyhow::Result<()> {
         anyhow::bail!("{} warning(s), refused by --deny-warnings", warnings.len());
     }
     Ok(())
-}
-
-/// Prints an error chain on stderr.
-fn report(error: &anyhow::Error) {
-    eprintln!("error: {error}");
-    for cause in error.chain().skip(1) {
-        eprintln!("  caused by: {cause}");
-    }
 }

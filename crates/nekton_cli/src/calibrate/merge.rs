@@ -177,15 +177,8 @@ fn merge(args: &MergeArgs) -> Result<String> {
 }
 
 /// `nekton calibrate merge`.
-pub(super) fn command(args: &MergeArgs) -> std::process::ExitCode {
-    match merge(args) {
-        Ok(said) => {
-            out!("{said}");
-            std::process::ExitCode::SUCCESS
-        }
-        Err(e) => {
-            crate::report(&e);
-            std::process::ExitCode::from(crate::EXIT_BAD_INPUT)
-        }
-    }
+pub(super) fn command(args: &MergeArgs) -> Result<(), crate::CliError> {
+    let said = merge(args)?;
+    out!("{said}");
+    Ok(())
 }

@@ -5,14 +5,16 @@
 //! `--budget` in all, each point's error appended to the journal; the fitted scene (the least
 //! error of all evaluations, so never worse than the start), the report and the figure come last.
 
+mod args;
 mod figure;
 mod journal;
 mod merge;
 mod report;
 mod slurm;
 
-use crate::args::{AlignArg, CalibrateAction, CalibrateArgs, CalibrateCommand, ObjectiveArg, OptimiserArg};
-use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report as print_error};
+pub use args::{AlignArg, CalibrateAction, CalibrateArgs, CalibrateCommand, ObjectiveArg, OptimiserArg};
+
+use crate::CliError;
 use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use journal::{FAILED, Journal};
@@ -20,7 +22,6 @@ use nekton_calibrate::{Bounds, GaSettings, Least, Member, Method, Settings, mini
 use nekton_run::calibration::{Alignment, Calibration, CycleTarget, Goal, Measure, Objective, Target, Term};
 use nekton_scene::{Registry, SceneSource, written_value};
 use std::io::IsTerminal;
-use std::process::ExitCode;
 use std::sync::Mutex;
 use std::time::Instant;
 
@@ -433,32 +434,23 @@ fn check_files(args: &CalibrateArgs) -> Result<(), nekton_run::OutputError> {
 }
 
 /// `nekton calibrate`: a calibration, its Slurm job (`--slurm`), or the merge of its restarts.
-pub(crate) fn command(command: &CalibrateCommand, registry: &Registry) -> ExitCode {
+pub(crate) fn command(command: &CalibrateCommand, registry: &Registry) -> Result<(), CliError> {
     match (&command.action, command.calibrate.slurm) {
         (Some(CalibrateAction::Merge(args)), _) => merge::command(args),
         (None, Some(restarts)) => {
             // Everything is read and checked here first: a job that would fail fails now.
-            let checked = prepare(&command.calibrate, registry)
-                .and_then(|_| check_files(&command.calibrate).map_err(anyhow::Error::from))
-                .and_then(|()| slurm::slurm(&command.calibrate, restarts));
-            match checked {
-                Ok(said) => {
-                    out!("{said}");
-                    ExitCode::SUCCESS
-                }
-                Err(e) => {
-                    print_error(&e);
-                    ExitCode::from(EXIT_BAD_INPUT)
-                }
-            }
+            prepare(&command.calibrate, registry)?;
+            check_files(&command.calibrate).map_err(CliError::bad_input)?;
+            out!("{}", slurm::slurm(&command.calibrate, restarts)?);
+            Ok(())
         }
         (None, None) => calibrate(&command.calibrate, registry),
     }
 }
 
 /// A calibration (or one restart of one).
-fn calibrate(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
-    let prepared = match prepare(args, registry).and_then(|p| {
+fn calibrate(args: &CalibrateArgs, registry: &Registry) -> Result<(), CliError> {
+    let (journal, prepared) = prepare(args, registry).and_then(|p| {
         check_files(args)?;
         // The folder is made and every file the end of the fit writes is checked before the
         // journal, the first file written, is opened: a fit whose scene, report, figure or result
@@ -474,14 +466,7 @@ fn calibrate(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
         let journal = Journal::open(args.out(), &key, &paths, &terms)?;
         outputs.keep();
         Ok((journal, p))
-    }) {
-        Ok(prepared) => prepared,
-        Err(e) => {
-            print_error(&e);
-            return ExitCode::from(EXIT_BAD_INPUT);
-        }
-    };
-    let (journal, prepared) = prepared;
+    })?;
     if journal.replayed > 0 {
         eprintln!(
             "resuming: {} evaluations replayed from {}",
@@ -489,21 +474,7 @@ fn calibrate(args: &CalibrateArgs, registry: &Registry) -> ExitCode {
             args.out().join(journal::JOURNAL).display()
         );
     }
-    let outcome = match fit(args, &prepared, &journal) {
-        Ok(outcome) => outcome,
-        Err(e) => {
-            print_error(&e);
-            return ExitCode::from(EXIT_RUN_FAILED);
-        }
-    };
-    match report::write(args, &prepared, &journal, &outcome) {
-        Ok(summary) => {
-            out!("{summary}");
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            print_error(&e);
-            ExitCode::from(EXIT_RUN_FAILED)
-        }
-    }
+    let outcome = fit(args, &prepared, &journal).map_err(CliError::run_failed)?;
+    out!("{}", report::write(args, &prepared, &journal, &outcome).map_err(CliError::run_failed)?);
+    Ok(())
 }

@@ -2,9 +2,9 @@
 //! where it came from), the report (`report.md`: the errors at the start and at the fit, the
 //! values, their spread and correlations over the best evaluations) and the figure (`fit.png`).
 
+use super::CalibrateArgs;
 use super::journal::{FAILED, Journal};
 use super::{Outcome, Prepared, figure};
-use crate::args::CalibrateArgs;
 use anyhow::{Context, Result, anyhow, bail};
 use nekton_run::calibration::{Evaluation, Goal, Measure, ron_number};
 use nekton_scene::{Assignment, assign, load_source_with};

@@ -2,8 +2,8 @@
 //! (`--shard I/N`, each from its own seed, into `DIR/shards/I`) and a merge job that keeps the best
 //! in `DIR`; with `--submit`, both submitted, the merge after every restart has ended.
 
+use super::CalibrateArgs;
 use super::report::RESULT;
-use crate::args::CalibrateArgs;
 use crate::slurm::{self, quoted};
 use anyhow::{Context, Result, bail};
 use clap::ValueEnum;

@@ -1,7 +1,7 @@
 //! Sweep files: a sweep's scene and values in RON, `(scene: "FILE", set: ["PATH=VALUES", ...],
 //! zip: false)`, so that a sweep is a file beside its scene rather than a command line to keep.
 
-use crate::args::SweepArgs;
+use super::SweepArgs;
 use anyhow::{Context, Result, anyhow};
 use nekton_scene::SceneSource;
 use ron::value::RawValue;

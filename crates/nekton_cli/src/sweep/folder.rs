@@ -2,7 +2,7 @@
 //! and its results (`results.csv`, `results.jsonl`), one row per point and robot, appended as
 //! each point finishes, so that a rerun resumes where it stopped.
 
-use crate::args::SweepArgs;
+use super::SweepArgs;
 use anyhow::{Context, Result, anyhow, bail};
 use nekton_run::{Outputs, PointResult, Shard};
 use nekton_scene::Assignment;

@@ -3,13 +3,12 @@
 //! its rows are in point order.
 
 use super::folder::{self, Record, Results};
+use crate::CliError;
 use crate::args::MergeArgs;
-use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Result, anyhow, bail};
 use nekton_run::{OutputError, Outputs, Written};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 /// One shard's folder, read.
 struct ShardFolder {
@@ -173,19 +172,12 @@ fn merge(args: &MergeArgs) -> Result<(usize, usize)> {
 }
 
 /// `nekton sweep merge`.
-pub(crate) fn command(args: &MergeArgs) -> ExitCode {
-    match merge(args) {
-        Ok((points, failed)) => {
-            out!(
-                "merged {} shards: {points} points, {failed} failed; results in {}",
-                args.dirs.len(),
-                args.out.join(folder::CSV).display()
-            );
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            report(&e);
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
-    }
+pub(crate) fn command(args: &MergeArgs) -> Result<(), CliError> {
+    let (points, failed) = merge(args)?;
+    out!(
+        "merged {} shards: {points} points, {failed} failed; results in {}",
+        args.dirs.len(),
+        args.out.join(folder::CSV).display()
+    );
+    Ok(())
 }

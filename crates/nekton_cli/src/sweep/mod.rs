@@ -2,16 +2,18 @@
 //! robot in `results.csv` and `results.jsonl` as each point finishes; a slice of the points
 //! (`--shard`), a Slurm job array of slices (`--slurm`), and the joining of slices (`merge`).
 
+mod args;
 mod file;
 mod folder;
 mod merge;
 mod slurm;
 
-use crate::args::{SweepAction, SweepArgs, SweepCommand};
-use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
+pub use args::{SweepAction, SweepArgs, SweepCommand};
+pub(crate) use folder::{cells, fnv1a};
+
+use crate::CliError;
 use anyhow::{Context, Result, anyhow};
 use folder::{Record, Results};
-pub(crate) use folder::{cells, fnv1a};
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_run::{
     CsvRecorder, OutputError, Outputs, PointResult, PointSeries, SweepAxis, Written, describe, load_points, points,
@@ -21,7 +23,6 @@ use nekton_scene::{Assignment, Registry, SceneSource};
 use std::collections::BTreeSet;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 use std::sync::Mutex;
 use std::time::Instant;
 
@@ -131,19 +132,11 @@ fn swept_paths(points: &[Vec<Assignment>]) -> Vec<String> {
 }
 
 /// `nekton sweep` and `nekton sweep merge`.
-pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> ExitCode {
-    let bad = |e: &anyhow::Error| {
-        report(e);
-        ExitCode::from(EXIT_BAD_INPUT)
-    };
+pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> Result<(), CliError> {
     if let Some(SweepAction::Merge(merge)) = &command.action {
         return merge::command(merge);
     }
-    let args = &command.sweep;
-    let prepared = match prepare(args, registry) {
-        Ok(prepared) => prepared,
-        Err(e) => return bad(&e),
-    };
+    let prepared = prepare(&command.sweep, registry)?;
     let args = &prepared.args;
     if args.dry_run {
         let held = (0..prepared.points.len()).filter(|&i| args.shard.is_none_or(|s| s.holds(i))).count();
@@ -152,11 +145,9 @@ pub(crate) fn command(command: &SweepCommand, registry: &Registry) -> ExitCode {
             prepared.scene.display(),
             prepared.points.len()
         );
-        return ExitCode::SUCCESS;
+        return Ok(());
     }
-    if let Err(e) = check_files(&prepared) {
-        return bad(&anyhow::Error::from(e));
-    }
+    check_files(&prepared).map_err(CliError::bad_input)?;
     if let Some(shards) = args.slurm {
         return slurm::command(args, shards, &prepared.scene, &prepared.out, prepared.points.len());
     }
@@ -197,16 +188,11 @@ fn open(
 }
 
 /// Runs the sweep's points (those of its shard) that its folder does not hold yet.
-fn run(args: &SweepArgs, prepared: Prepared) -> ExitCode {
+fn run(args: &SweepArgs, prepared: Prepared) -> Result<(), CliError> {
     let Prepared { out, points, scenes, record, series, .. } = prepared;
     let mine = |i: &usize| args.shard.is_none_or(|s| s.holds(*i));
-    let (results, done) = match open(&out, &record, &points, &scenes, series.as_ref(), mine) {
-        Ok((r, done)) => (Mutex::new(r), done),
-        Err(e) => {
-            report(&e);
-            return ExitCode::from(EXIT_BAD_INPUT);
-        }
-    };
+    let (results, done) = open(&out, &record, &points, &scenes, series.as_ref(), mine)?;
+    let results = Mutex::new(results);
     let held = (0..points.len()).filter(mine).count();
     if !done.is_empty() {
         eprintln!("resuming: {} of {held} points are done already", done.len());
@@ -245,8 +231,7 @@ fn run(args: &SweepArgs, prepared: Prepared) -> ExitCode {
     let all = run_points(&scenes, series.as_ref(), &done);
     bar.finish_and_clear();
     if let Ok(Some(e)) = write_error.into_inner() {
-        report(&anyhow!(e).context(format!("cannot write the results in {}", out.display())));
-        return ExitCode::from(EXIT_RUN_FAILED);
+        return Err(CliError::run_failed(anyhow!(e).context(format!("cannot write the results in {}", out.display()))));
     }
     let failed: Vec<&PointResult> = all.iter().filter(|r| r.failure.is_some()).collect();
     for r in &failed {
@@ -259,5 +244,5 @@ fn run(args: &SweepArgs, prepared: Prepared) -> ExitCode {
         started.elapsed().as_secs_f64(),
         out.join(folder::CSV).display()
     );
-    if failed.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(EXIT_RUN_FAILED) }
+    if failed.is_empty() { Ok(()) } else { Err(CliError::shown()) }
 }

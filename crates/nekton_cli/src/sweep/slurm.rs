@@ -4,14 +4,13 @@
 //! with a diverged point, which exits 1, does not hold the merge back; the merge itself refuses
 //! shards that lack points).
 
+use super::SweepArgs;
 use super::folder;
-use crate::args::SweepArgs;
+use crate::CliError;
 use crate::slurm::{self, quoted};
-use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, bail};
 use nekton_run::MAX_SHARDS;
 use std::path::Path;
-use std::process::ExitCode;
 
 /// The array script's file name.
 const SWEEP_SCRIPT: &str = "sweep.sbatch";
@@ -103,15 +102,14 @@ fn slurm(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usiz
 }
 
 /// `nekton sweep ... --slurm N`.
-pub(crate) fn command(args: &SweepArgs, shards: usize, scene: &Path, out: &Path, points: usize) -> ExitCode {
-    match slurm(args, shards, scene, out, points) {
-        Ok(said) => {
-            out!("{said}");
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            report(&e);
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
-    }
+pub(crate) fn command(
+    args: &SweepArgs,
+    shards: usize,
+    scene: &Path,
+    out: &Path,
+    points: usize,
+) -> Result<(), CliError> {
+    let said = slurm(args, shards, scene, out, points)?;
+    out!("{said}");
+    Ok(())
 }

@@ -1,7 +1,10 @@
 //! `nekton run`.
 
-use crate::args::RunArgs;
-use crate::{DEMO_SCENE, DEMO_SCENE_NAME, EXIT_BAD_INPUT, EXIT_INTERRUPTED, EXIT_RUN_FAILED, report};
+mod args;
+
+pub use args::RunArgs;
+
+use crate::{CliError, DEMO_SCENE, DEMO_SCENE_NAME, EXIT_INTERRUPTED};
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_core::{Engine, RobotSummary};
@@ -11,7 +14,6 @@ use nekton_run::{
 use nekton_scene::{LoadedScene, PublishedSpeed, Registry, SceneSource, load_scene_with};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
@@ -125,9 +127,8 @@ pub fn summary_table(summaries: &[RobotSummary], time: f64, references: &[(Strin
 /// What a run ended with: its outcome, the simulated time, and the robots' published speeds.
 type Ended = (RunOutcome, f64, Vec<(String, PublishedSpeed)>);
 
-fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error, u8)> {
-    let bad = |e: anyhow::Error| (e, EXIT_BAD_INPUT);
-    let mut scene = load(args, registry).map_err(bad)?;
+fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
+    let mut scene = load(args, registry).map_err(CliError::bad_input)?;
     let mut references = published_speeds(&scene);
     // A robot's published speed is for the scene as written: a run that sets any of the robot's
     // values (by name or by index) shows it without comparing.
@@ -141,15 +142,16 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
             .map(|a| a.path.clone());
     }
     scene.settings.threads = match args.threads {
-        Some(n) => {
-            nekton_core::rules::threads(n).map_err(|problem| bad(anyhow::anyhow!("--threads {n}: {problem}")))?
-        }
+        Some(n) => nekton_core::rules::threads(n)
+            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("--threads {n}: {problem}")))?,
         None if scene.robots.len() < MIN_ROBOTS_TO_SPLIT => 1,
         None => std::thread::available_parallelism().map_or(1, |n| n.get().min(nekton_core::rules::MAX_THREADS)),
     };
     let duration = match args.duration {
         Some(d) if !(d.is_finite() && d > 0.0) => {
-            return Err(bad(anyhow::anyhow!("--duration must be a positive number of seconds, got {d}")));
+            return Err(CliError::bad_input(anyhow::anyhow!(
+                "--duration must be a positive number of seconds, got {d}"
+            )));
         }
         Some(d) => d,
         None => scene.duration,
@@ -157,21 +159,21 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
     let dt = scene.settings.dt;
     if let Some(hz) = args.record_hz {
         nekton_core::rules::record_rate(hz, dt)
-            .map_err(|problem| bad(anyhow::anyhow!("--record-hz {hz}: {problem}")))?;
+            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("--record-hz {hz}: {problem}")))?;
     }
     // The viewer's default rate, at most one sample a step.
     let record_hz = args.record_hz.or(scene.record_hz).or_else(|| args.sink().map(|_| VIEWING_HZ.min(1.0 / dt)));
     if args.duration.is_some() {
         nekton_core::rules::run_steps(duration, dt)
-            .map_err(|problem| bad(anyhow::anyhow!("--duration {duration}: {problem}")))?;
+            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("--duration {duration}: {problem}")))?;
     }
     let record_every = record_every(record_hz, dt);
     if args.csv.is_some() || args.sink().is_some() {
         let steps = (duration / dt).round() as u64;
         nekton_core::rules::recorded_samples(steps, record_every)
-            .map_err(|problem| bad(anyhow::anyhow!("recording {duration} s: {problem}")))?;
+            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("recording {duration} s: {problem}")))?;
     }
-    let mut sim = Simulation::new(scene).map_err(|e| bad(e.into()))?;
+    let mut sim = Simulation::new(scene).map_err(CliError::bad_input)?;
     let scene = sim.scene();
     let sink = args.sink();
     let mut warnings: Vec<String> = scene.warnings.iter().map(ToString::to_string).collect();
@@ -181,38 +183,37 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
             warnings.push(format!("--record-hz {hz}: {}", nekton_scene::NOTHING_RECORDED));
         }
     }
-    crate::warn(&warnings, args.deny_warnings).map_err(bad)?;
-    check_files(args, &sim).map_err(|e| bad(e.into()))?;
+    crate::warn(&warnings, args.deny_warnings).map_err(CliError::bad_input)?;
+    check_files(args, &sim).map_err(CliError::bad_input)?;
     // Every output is made before any is written; until `keep`, a refusal removes what was made.
     // The viewer is opened before the CSV files are started, so that a viewer that cannot be
     // opened leaves every existing file as it was.
     let mut outputs = Outputs::new();
     if let Some(sink) = &sink {
-        sink.reserve(&mut outputs).map_err(|e| bad(e.into()))?;
+        sink.reserve(&mut outputs).map_err(CliError::bad_input)?;
     }
     let csv = match &args.csv {
-        Some(dir) => Some(CsvRecorder::reserve(&mut outputs, dir, &sim, args.forces).map_err(|e| bad(e.into()))?),
+        Some(dir) => Some(CsvRecorder::reserve(&mut outputs, dir, &sim, args.forces).map_err(CliError::bad_input)?),
         None => None,
     };
     let mut rerun = match sink {
         Some(sink) => {
             let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
-            let stream = sink.open(&name).map_err(|e| (e.into(), EXIT_BAD_INPUT))?;
-            let mut recorder =
-                nekton_rerun::RerunRecorder::new(stream, &sim, &name).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+            let stream = sink.open(&name).map_err(CliError::bad_input)?;
+            let mut recorder = nekton_rerun::RerunRecorder::new(stream, &sim, &name).map_err(CliError::run_failed)?;
             if let Some(robot) = &args.follow {
-                recorder.follow(robot).map_err(|e| bad(e.into()))?;
+                recorder.follow(robot).map_err(CliError::bad_input)?;
             }
             let run = format!(
                 "Run for {duration} s at dt = {dt} s, sampled every {record_every} steps{}.",
                 if args.duration.is_some() { " (--duration)" } else { "" }
             );
-            recorder.scene_source(&name, &scene.source.text, &run).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+            recorder.scene_source(&name, &scene.source.text, &run).map_err(CliError::run_failed)?;
             Some(recorder)
         }
         None => None,
     };
-    let mut csv = csv.map(|reserved| reserved.open(&sim)).transpose().map_err(|e| bad(e.into()))?;
+    let mut csv = csv.map(|reserved| reserved.open(&sim)).transpose().map_err(CliError::bad_input)?;
     outputs.keep();
     let steps = (duration / dt).round() as u64;
     let bar = (!args.quiet && std::io::stderr().is_terminal() && steps > 2000).then(|| {
@@ -237,13 +238,13 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, (anyhow::Error,
         }
     };
     let control = RunControl { progress: bar.as_ref().map(|_| &advance as &dyn Fn(u64)), stop: stop.as_deref() };
-    let outcome = sim.run(duration, record_every, &mut recorders, control).map_err(|e| (e.into(), EXIT_RUN_FAILED))?;
+    let outcome = sim.run(duration, record_every, &mut recorders, control).map_err(CliError::run_failed)?;
     drop(recorders);
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
     if let Some(rerun) = rerun {
-        let failed = |e: nekton_rerun::RecorderError| (e.into(), EXIT_RUN_FAILED);
+        let failed = CliError::run_failed;
         rerun.summary(&sim, &summary_table(outcome.summaries(), sim.time(), &references)).map_err(failed)?;
         rerun.close().map_err(failed)?;
     }
@@ -264,27 +265,21 @@ fn check_files(args: &RunArgs, engine: &Engine) -> Result<(), OutputError> {
     Outputs::check_apart(&written, &inputs)
 }
 
-/// `nekton run`: exit 0 when done, 1 when the run diverged, 2 on bad input, 130 when interrupted.
-pub(crate) fn command(args: &RunArgs, registry: &Registry) -> ExitCode {
-    match execute(args, registry) {
-        Ok((RunOutcome::Done(summaries), time, references)) => {
-            print_summary(&summaries, time, &references);
+/// `nekton run`: exit 0 when done, 1 when the run diverged, 2 on bad input, 130 when interrupted;
+/// the summary is printed however the run ended.
+pub(crate) fn command(args: &RunArgs, registry: &Registry) -> Result<(), CliError> {
+    let (outcome, time, references) = execute(args, registry)?;
+    print_summary(outcome.summaries(), time, &references);
+    match outcome {
+        RunOutcome::Done(_) => {
             print_written(args);
-            ExitCode::SUCCESS
+            Ok(())
         }
-        Ok((RunOutcome::Diverged(summaries, divergence), time, references)) => {
-            print_summary(&summaries, time, &references);
-            report(&anyhow::Error::new(divergence).context(format!("the run stopped{}", kept(args))));
-            ExitCode::from(EXIT_RUN_FAILED)
+        RunOutcome::Diverged(_, divergence) => {
+            Err(CliError::run_failed(anyhow::Error::new(divergence).context(format!("the run stopped{}", kept(args)))))
         }
-        Ok((RunOutcome::Interrupted(summaries), time, references)) => {
-            print_summary(&summaries, time, &references);
-            report(&anyhow::anyhow!("interrupted at t = {time:.3} s{}", kept(args)));
-            ExitCode::from(EXIT_INTERRUPTED)
-        }
-        Err((error, code)) => {
-            report(&error);
-            ExitCode::from(code)
+        RunOutcome::Interrupted(_) => {
+            Err(CliError::interrupted(anyhow::anyhow!("interrupted at t = {time:.3} s{}", kept(args))))
         }
     }
 }

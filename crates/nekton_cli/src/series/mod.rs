@@ -2,16 +2,18 @@
 //! line per file and column: a robot's pitching moment by force model from `<robot>_moments.csv`,
 //! a joint's torque from `<robot>_joints.csv`, two runs' speeds on the same axes.
 
-use crate::args::SeriesArgs;
+mod args;
+
+pub use args::SeriesArgs;
+
+use crate::CliError;
 use crate::plot::{drawn_by, framed, legend_at, range, register_font};
 use crate::sweep::cells;
-use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
 use nekton_run::{Outputs, Written};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 /// Most files on one figure.
 pub(crate) const MAX_FILES: usize = 8;
@@ -224,15 +226,8 @@ fn series(args: &SeriesArgs) -> Result<(PathBuf, PathBuf)> {
 }
 
 /// `nekton series`.
-pub(crate) fn command(args: &SeriesArgs) -> ExitCode {
-    match series(args) {
-        Ok((png, svg)) => {
-            out!("wrote {} and {}", png.display(), svg.display());
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            report(&e);
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
-    }
+pub(crate) fn command(args: &SeriesArgs) -> Result<(), CliError> {
+    let (png, svg) = series(args)?;
+    out!("wrote {} and {}", png.display(), svg.display());
+    Ok(())
 }

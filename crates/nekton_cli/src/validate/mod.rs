@@ -1,8 +1,12 @@
 //! `nekton validate`: every validation case the engine runs, in parallel, as a Markdown report
 //! (with, in a folder, the figure of every check's error against its band).
 
-use crate::args::ValidateArgs;
-use crate::{EXIT_BAD_INPUT, EXIT_RUN_FAILED, report};
+mod args;
+mod figure;
+
+pub use args::ValidateArgs;
+
+use crate::CliError;
 use anyhow::{Context, anyhow};
 use indicatif::{ProgressBar, ProgressStyle};
 use nekton_run::Outputs;
@@ -10,7 +14,6 @@ use nekton_scene::Registry;
 use nekton_validate::{Case, Check, ValidateError, cases, markdown};
 use rayon::prelude::*;
 use std::io::IsTerminal;
-use std::process::ExitCode;
 use std::time::Instant;
 
 /// The report's file name, in `--out`.
@@ -35,22 +38,22 @@ fn finished(case: &Case, result: &Result<Vec<Check>, ValidateError>, seconds: f6
 }
 
 /// `nekton validate`.
-pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
+pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> Result<(), CliError> {
     let all = cases();
     let unknown: Vec<&String> =
         args.cases.iter().filter(|id| !all.iter().any(|c| c.each_id().any(|i| i == id.as_str()))).collect();
     if !unknown.is_empty() {
         let ids: Vec<&str> = all.iter().flat_map(Case::each_id).collect();
-        report(&anyhow!("--cases: no case {:?}; the cases are {}", unknown, ids.join(", ")));
-        return ExitCode::from(EXIT_BAD_INPUT);
+        return Err(CliError::bad_input(anyhow!("--cases: no case {:?}; the cases are {}", unknown, ids.join(", "))));
     }
     // The report's folder and files are checked before the cases run (they are written at the end).
-    let report_files = args.out.as_ref().map(|dir| (dir.join(REPORT), dir.join(crate::validate_figure::FIGURE)));
+    let report_files = args.out.as_ref().map(|dir| (dir.join(REPORT), dir.join(figure::FIGURE)));
     if let (Some(dir), Some((path, figure))) = (&args.out, &report_files)
         && let Err(e) = Outputs::check_file(path).and_then(|()| Outputs::check_file(figure))
     {
-        report(&anyhow::Error::new(e).context(format!("--out {}: the report cannot be written there", dir.display())));
-        return ExitCode::from(EXIT_BAD_INPUT);
+        return Err(CliError::bad_input(
+            anyhow::Error::new(e).context(format!("--out {}: the report cannot be written there", dir.display())),
+        ));
     }
     let chosen: Vec<&Case> = all
         .iter()
@@ -84,7 +87,7 @@ pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
             let checks: Vec<&Check> = results.iter().filter_map(|(_, r)| r.as_ref().ok()).flatten().collect();
             text.push_str(&format!(
                 "\n## Every check against its band\n\n![each check's error in units of its band]({})\n",
-                crate::validate_figure::FIGURE
+                figure::FIGURE
             ));
             // Both files are made before either is written; until `keep`, a refusal removes them.
             let mut outputs = Outputs::new();
@@ -92,13 +95,10 @@ pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
                 .file(path)
                 .and_then(|()| outputs.file(figure))
                 .map_err(anyhow::Error::from)
-                .and_then(|()| crate::validate_figure::draw(&checks, figure))
+                .and_then(|()| figure::draw(&checks, figure))
                 .and_then(|()| std::fs::write(path, &text).map_err(anyhow::Error::from))
                 .with_context(|| format!("cannot write {}", path.display()));
-            if let Err(e) = written {
-                report(&e);
-                return ExitCode::from(EXIT_BAD_INPUT);
-            }
+            written?;
             outputs.keep();
             out!("{}", text.lines().nth(2).unwrap_or_default());
             out!("report in {}", path.display());
@@ -107,5 +107,5 @@ pub(crate) fn command(args: &ValidateArgs, registry: &Registry) -> ExitCode {
     }
     let failed =
         results.iter().any(|(_, r)| r.as_ref().map_or(true, |checks| checks.iter().any(|k| k.passed() == Some(false))));
-    if failed { ExitCode::from(EXIT_RUN_FAILED) } else { ExitCode::SUCCESS }
+    if failed { Err(CliError::shown()) } else { Ok(()) }
 }

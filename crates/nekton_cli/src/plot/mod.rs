@@ -2,9 +2,12 @@
 //! (and per value of a second swept value). The text is drawn with DejaVu Sans, built into the
 //! binary (`assets/`, its licence beside it), so that a figure renders on a machine without fonts.
 
-use crate::args::PlotArgs;
+mod args;
+
+pub use args::PlotArgs;
+
+use crate::CliError;
 use crate::sweep::cells;
-use crate::{EXIT_BAD_INPUT, report};
 use anyhow::{Context, Result, anyhow, bail};
 use nekton_run::{Outputs, Written};
 use plotters::coord::Shift;
@@ -13,10 +16,9 @@ use plotters::element::ErrorBar;
 use plotters::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 /// The font every figure's text is drawn in.
-const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 /// The metric columns of a sweep's results, with how the axis is labelled.
 const METRICS: [(&str, &str); 10] = [
@@ -433,17 +435,10 @@ fn plot(args: &PlotArgs) -> Result<(PathBuf, PathBuf)> {
 }
 
 /// `nekton plot`.
-pub(crate) fn command(args: &PlotArgs) -> ExitCode {
-    match plot(args) {
-        Ok((png, svg)) => {
-            out!("wrote {} and {}", shown(&png), shown(&svg));
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            report(&e);
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
-    }
+pub(crate) fn command(args: &PlotArgs) -> Result<(), CliError> {
+    let (png, svg) = plot(args)?;
+    out!("wrote {} and {}", shown(&png), shown(&svg));
+    Ok(())
 }
 
 fn shown(path: &Path) -> String {

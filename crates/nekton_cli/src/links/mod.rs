@@ -1,13 +1,15 @@
 //! `nekton optimise-links`: the link-length ratio that fits a robot's body wave best, for each
 //! number of links asked for, in paper 000's Table 4 layout, beside the robot's own lengths.
 
-use crate::args::{ErrorArg, FittingArg, LinksArgs};
-use crate::{EXIT_BAD_INPUT, report};
+mod args;
+
+pub use args::{ErrorArg, FittingArg, LinksArgs};
+
+use crate::CliError;
 use anyhow::{Result, anyhow, bail};
 use nekton_core::Gait;
 use nekton_core::gait::{BodyWave, Fitting, LinkError, LinkOrder, errors_of, optimise_lengths};
 use nekton_scene::{Registry, load_scene_with};
-use std::process::ExitCode;
 
 /// Most rows one command prints.
 const MAX_ROWS: usize = 12;
@@ -111,17 +113,10 @@ fn optimise(args: &LinksArgs, registry: &Registry) -> Result<Vec<String>> {
 }
 
 /// `nekton optimise-links`.
-pub(crate) fn command(args: &LinksArgs, registry: &Registry) -> ExitCode {
-    match optimise(args, registry) {
-        Ok(lines) => {
-            for line in lines {
-                out!("{line}");
-            }
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            report(&e);
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
+pub(crate) fn command(args: &LinksArgs, registry: &Registry) -> Result<(), CliError> {
+    let lines = optimise(args, registry)?;
+    for line in lines {
+        out!("{line}");
     }
+    Ok(())
 }

@@ -1,44 +1,38 @@
 //! `nekton check` and `nekton inspect`.
 
-use crate::args::SceneArg;
-use crate::{EXIT_BAD_INPUT, report};
+mod args;
+
+pub use args::SceneArg;
+
+use crate::CliError;
 use nekton_core::{ForceModels, LinkReport, Parameter, ParameterValue};
 use nekton_hydro::Shape;
 use nekton_scene::{LoadedScene, Registry, load_scene_with};
-use std::process::ExitCode;
 
 fn load_and_build(
     args: &SceneArg,
     registry: &Registry,
-) -> Result<(LoadedScene, Vec<LinkReport>, ForceModels), ExitCode> {
-    let fail = |e: anyhow::Error| {
-        report(&e);
-        ExitCode::from(EXIT_BAD_INPUT)
-    };
-    let scene = load_scene_with(&args.scene.to_string_lossy(), registry, &args.set).map_err(|e| fail(e.into()))?;
-    let engine = scene.build_engine().map_err(|e| fail(e.into()))?;
-    crate::warn(&scene.warnings, args.deny_warnings).map_err(fail)?;
+) -> Result<(LoadedScene, Vec<LinkReport>, ForceModels), CliError> {
+    let scene = load_scene_with(&args.scene.to_string_lossy(), registry, &args.set).map_err(CliError::bad_input)?;
+    let engine = scene.build_engine().map_err(CliError::bad_input)?;
+    crate::warn(&scene.warnings, args.deny_warnings)?;
     let reports = engine.link_reports();
     Ok((scene, reports, engine.force_models().clone()))
 }
 
 /// `nekton check`: the scene loads and every robot builds.
-pub(crate) fn check(args: &SceneArg, registry: &Registry) -> ExitCode {
-    match load_and_build(args, registry) {
-        Ok((scene, links, _)) => {
-            out!(
-                "{}: valid (scene version {}, {} robots, {} links, dt {} s, duration {} s)",
-                args.scene.display(),
-                nekton_scene::SCHEMA_VERSION,
-                scene.robots.len(),
-                links.len(),
-                scene.settings.dt,
-                scene.duration
-            );
-            ExitCode::SUCCESS
-        }
-        Err(code) => code,
-    }
+pub(crate) fn check(args: &SceneArg, registry: &Registry) -> Result<(), CliError> {
+    let (scene, links, _) = load_and_build(args, registry)?;
+    out!(
+        "{}: valid (scene version {}, {} robots, {} links, dt {} s, duration {} s)",
+        args.scene.display(),
+        nekton_scene::SCHEMA_VERSION,
+        scene.robots.len(),
+        links.len(),
+        scene.settings.dt,
+        scene.duration
+    );
+    Ok(())
 }
 
 fn shape_text(shape: &Shape) -> String {
@@ -70,11 +64,8 @@ fn triple(v: glam::DVec3) -> String {
 }
 
 /// `nekton inspect`: per link, what the engine built.
-pub(crate) fn inspect(args: &SceneArg, registry: &Registry) -> ExitCode {
-    let (scene, links, table) = match load_and_build(args, registry) {
-        Ok(ok) => ok,
-        Err(code) => return code,
-    };
+pub(crate) fn inspect(args: &SceneArg, registry: &Registry) -> Result<(), CliError> {
+    let (scene, links, table) = load_and_build(args, registry)?;
     out!(
         "scene {} : water density {} kg/m^3, viscosity {} Pa s",
         args.scene.display(),
@@ -124,5 +115,5 @@ pub(crate) fn inspect(args: &SceneArg, registry: &Registry) -> ExitCode {
             }
         }
     }
-    ExitCode::SUCCESS
+    Ok(())
 }
