@@ -26,6 +26,7 @@ mod geometry;
 mod ideal_fluid;
 mod initial_velocity;
 mod limits;
+mod linear_damping;
 mod metrics;
 mod mixed_pool;
 mod moments;

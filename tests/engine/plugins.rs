@@ -202,7 +202,9 @@ fn an_attach_entry_names_a_registered_model_and_existing_links() {
     };
     let unknown = error(&with(r#"(model: "tether", links: ["tip"])"#));
     assert!(
-        unknown.contains("robots[arm].attach[0]: no force model `tether` to attach; registered: nudge (a plugin's"),
+        unknown.contains(
+            "robots[arm].attach[0]: no force model `tether` to attach; registered: linear_damping, nudge (a plugin's"
+        ),
         "{unknown}"
     );
     let no_link = error(&with(r#"(model: "nudge", links: ["tail"], params: (force: (0.0, 0.1, 0.0)))"#));

@@ -1,8 +1,6 @@
 //! The README and the reference document what the engine has: the reference's table of force
 //! models is the engine's, and the README's quick start prints what it shows.
 
-use nekton::core::Extensions;
-
 /// The rows of the reference's force-model table: (name, colour, drawn at first, description).
 fn reference_force_models() -> Vec<(String, [u8; 3], bool, String)> {
     let readme = std::fs::read_to_string(crate::support::root().join("docs/reference.md")).expect("docs/reference.md");
@@ -33,7 +31,9 @@ fn reference_force_models() -> Vec<(String, [u8; 3], bool, String)> {
 
 #[test]
 fn the_reference_lists_the_force_model_table() {
-    let engine: Vec<(String, [u8; 3], bool, String)> = Extensions::new()
+    // The engine's table as a scene sees it: the core's models and the built-in attached ones.
+    let engine: Vec<(String, [u8; 3], bool, String)> = nekton::scene::Registry::with_builtins()
+        .extensions()
         .models()
         .iter()
         .map(|(_, m)| (m.name.clone(), m.color, m.shown, m.description.clone()))

@@ -85,7 +85,7 @@ fn a_held_load_accelerates_a_free_ball_with_its_added_mass() {
     assert!((f64::from(state.linear_velocity.x) - 0.05).abs() < 1e-5, "{state:?}");
     assert!((f64::from(state.position.x - start.x) - 0.0125).abs() < 1e-5, "{state:?}");
     // The wrench read back: the held load in the `applied` entry, everything else zero.
-    let models: Vec<String> = sim.force_models().map(str::to_owned).collect();
+    let models: Vec<String> = sim.force_model_names().map(str::to_owned).collect();
     let mut wrenches = vec![Wrench::ZERO; models.len()];
     sim.read_wrenches(ball, &mut wrenches).unwrap();
     let applied = models.iter().position(|m| m == "applied").expect("an applied model");

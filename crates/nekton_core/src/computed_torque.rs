@@ -17,8 +17,8 @@
 //! carriage is taken as held on its path (the carriage keeps its speed constant).
 
 use crate::components::{Joint, JointKind, JointServo, JointTarget, Link, LinkState};
+use crate::forces::models::body_velocity;
 use crate::forces::{AddedMass, ForceModelId, LinkWrench};
-use crate::hydro_systems::body_velocity;
 use crate::water::{SimClock, Water};
 use bevy_ecs::prelude::{Component, Entity, Query, Res};
 use glam::{DMat3, DVec3};

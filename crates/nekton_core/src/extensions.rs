@@ -7,14 +7,12 @@
 //! (each gets its own copy of every system).
 
 use crate::components::{Link, LinkState};
+use crate::control;
 use crate::control::Deployable;
-use crate::forces::{
-    AddedMass, AppliedLoad, Buoyancy, Drag, EllipsoidFluidModel, Fin, ForceModelId, ForceModelInfo, ForceModels,
-    LinkWrench, TableError, TrailingEdge, builtin_models,
-};
+use crate::forces::models::body_velocity;
+use crate::forces::{ForceModelId, ForceModelInfo, ForceModels, LinkWrench, TableError};
 use crate::schedule::{AddSystems, Needs, Slot, StepSchedule, adder, has};
 use crate::water::{SimClock, Water};
-use crate::{control, hydro_systems as hydro};
 use bevy_ecs::prelude::{Component, IntoScheduleConfigs, Query, Res};
 use bevy_ecs::system::ScheduleSystem;
 use nekton_hydro::{BodyVelocity, Wrench};
@@ -73,25 +71,13 @@ impl Extensions {
     #[must_use]
     pub fn new() -> Self {
         let mut ext = Self { models: ForceModels::default(), control: Vec::new(), hydro: Vec::new() };
-        for info in builtin_models() {
-            ext.add_force_model(info).expect("the built-in models have valid, distinct names");
-        }
-        debug_assert_eq!(ext.models.find("fluid"), Some(ForceModelId::FLUID));
+        crate::forces::register_builtins(&mut ext);
         ext.add_control_system_for::<control::RobotGait, _>(control::drive_gaits);
         ext.add_control_system_for::<control::Deployment, _>(control::deploy_links);
         ext.add_control_system_for::<crate::towing::Towing, _>(crate::towing::drive_towing);
         ext.add_control_system_for::<crate::computed_torque::ComputedTorque, _>(
             crate::computed_torque::compute_feed_forward,
         );
-        ext.add_hydro_system(hydro::compute_weight);
-        ext.add_hydro_system_for::<Buoyancy, _>(hydro::compute_buoyancy);
-        ext.add_hydro_system_for::<Drag, _>(hydro::compute_drag);
-        ext.add_hydro_system_for::<AddedMass, _>(hydro::compute_added_mass);
-        ext.add_hydro_system_for::<AppliedLoad, _>(hydro::compute_applied_loads);
-        ext.add_hydro_system_for::<crate::steering::HeldLoad, _>(crate::steering::compute_held_loads);
-        ext.add_hydro_system_for::<TrailingEdge, _>(hydro::compute_trailing_edge);
-        ext.add_hydro_system_for::<Fin, _>(hydro::compute_fins);
-        ext.add_hydro_system_for::<EllipsoidFluidModel, _>(hydro::compute_ellipsoid_fluid);
         ext
     }
 
@@ -167,7 +153,7 @@ impl Extensions {
                     let context = LinkContext {
                         link,
                         state,
-                        velocity: hydro::body_velocity(state, &water),
+                        velocity: body_velocity(state, &water),
                         water: &water,
                         time: clock.time(),
                         dt: clock.dt,

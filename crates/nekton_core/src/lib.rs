@@ -14,7 +14,6 @@ mod engine;
 mod error;
 mod extensions;
 mod forces;
-mod hydro_systems;
 mod measure;
 mod prescribed;
 mod robot_wrench;
@@ -34,14 +33,14 @@ pub use error::{Divergence, DivergenceReason, EngineError, SpawnError};
 pub use extensions::{Extensions, LinkContext, LinkForce};
 pub use forces::{
     AddedMass, AppliedLoad, Buoyancy, Drag, DragLaw, EllipsoidFluidModel, ExtraForce, Fin, ForceModelId,
-    ForceModelInfo, ForceModels, LinkModels, LinkWrench, MAX_FORCE_MODELS, ModelParameters, Parameter, ParameterReader,
-    ParameterValue, TableError, TrailingEdge,
+    ForceModelInfo, ForceModels, HeldLoad, LinkModels, LinkWrench, MAX_FORCE_MODELS, ModelParameters, Parameter,
+    ParameterReader, ParameterValue, TableError, TrailingEdge,
 };
 pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSummary};
 pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;
 pub use spawn::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
-pub use steering::{GaitParameter, HeldCommand, HeldLoad};
+pub use steering::{GaitParameter, HeldCommand};
 pub use towing::{Carriage, CarriageGains, Towing, WaveJoint};
 pub use validate::{Problem, SpecError, SpecPlace, rules};
 pub use water::{SimClock, Water};

@@ -1,18 +1,15 @@
 //! What a front end (a script, a learning loop, a GUI) holds on a robot between steps: a joint's
-//! target or feed-forward torque in place of what the gait and the controllers ask, and a load
-//! on a link. Each is a component the front end inserts; a system applies it every step until
-//! the front end takes it away.
+//! target or feed-forward torque in place of what the gait and the controllers ask (a component
+//! the front end inserts, applied every step until it takes it away; a held load is the applied
+//! model's, `forces/models/applied.rs`), and a gait's parameters. A held load is the applied model's (`forces/models/applied.rs`).
 
 use crate::components::{JointTarget, Robot};
 use crate::control::{Gait, RobotGait};
 use crate::engine::Engine;
-use crate::forces::{ForceModelId, LinkWrench};
 use crate::measure::{RobotMetrics, RobotSummary};
 use crate::validate::{Problem, rules};
 use crate::water::Water;
 use bevy_ecs::prelude::{Component, Entity, Query};
-use glam::DVec3;
-use nekton_hydro::Wrench;
 
 /// A command held on a servoed joint (on the joint's entity): it replaces the target angle and
 /// rate, the feed-forward torque, or both, that the gait and the controllers wrote for this
@@ -27,16 +24,6 @@ pub struct HeldCommand {
     pub torque: Option<f64>,
 }
 
-/// A load held on a link (on the link's entity): a force and a torque, world frame, at the
-/// centre of mass, added every step to the link's `applied` entry, after the scene's own loads.
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
-pub struct HeldLoad {
-    /// Force, N.
-    pub force: DVec3,
-    /// Torque, N m.
-    pub torque: DVec3,
-}
-
 /// Actuate, first: every held command over what the gait and the controllers wrote.
 pub(crate) fn apply_held_commands(mut joints: Query<(&HeldCommand, &mut JointTarget)>) {
     for (held, mut target) in &mut joints {
@@ -47,13 +34,6 @@ pub(crate) fn apply_held_commands(mut joints: Query<(&HeldCommand, &mut JointTar
         if let Some(torque) = held.torque {
             target.torque = torque;
         }
-    }
-}
-
-/// Hydro, after the scene's loads: every held load.
-pub fn compute_held_loads(mut links: Query<(&HeldLoad, &mut LinkWrench)>) {
-    for (held, mut wrench) in &mut links {
-        wrench.add(ForceModelId::APPLIED, Wrench::new(held.force, held.torque));
     }
 }
 

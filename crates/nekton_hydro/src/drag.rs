@@ -99,6 +99,16 @@ pub fn stokes_wrench(viscosity: f64, radius: f64, v: &BodyVelocity) -> Wrench {
     Wrench::new(-6.0 * PI * viscosity * radius * v.linear, -8.0 * PI * viscosity * radius.powi(3) * v.angular)
 }
 
+/// Linear damping, diagonal in the body frame: `F = -D_v v`, `T = -D_w omega`, with `D_v`
+/// (N s/m) and `D_w` (N m s/rad) the diagonals of the linear part `D` of an underwater vehicle's
+/// damping matrix `D(nu) = D + D_n(nu)` (Fossen, *Handbook of Marine Craft Hydrodynamics and
+/// Motion Control*, 2011, chapter 6, viscous damping): the skin friction and the low-speed terms
+/// a vehicle's identification gives. `docs/physics.md` section 1.7.
+#[must_use]
+pub fn linear_damping_wrench(linear: DVec3, angular: DVec3, v: &BodyVelocity) -> Wrench {
+    Wrench::new(-linear * v.linear, -angular * v.angular)
+}
+
 /// One strip of a body cut into strips (`docs/physics.md` section 1, "Strips"): its centre in the body
 /// frame and its per-axis coefficients `k_i = 1/2 rho C_D,i A_i` (kg/m).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -207,6 +217,18 @@ mod tests {
         let w = stokes_wrench(1e-3, 1e-3, &moving(DVec3::new(1e-3, 0.0, 0.0), DVec3::new(0.0, 0.0, 1.0)));
         assert!((w.force.x + 1.884_956e-8).abs() < 1e-13);
         assert!((w.torque.z + 8.0 * PI * 1e-12).abs() < 1e-20);
+    }
+
+    #[test]
+    fn linear_damping_opposes_each_body_axis_on_its_own() {
+        // D_v = (1, 2, 3) N s/m at v = (0.5, -1, 2) m/s: F = (-0.5, 2, -6) N; D_w = (0, 0, 4) at
+        // omega = (1, 1, -0.25) rad/s: T = (0, 0, 1) N m.
+        let w = linear_damping_wrench(
+            DVec3::new(1.0, 2.0, 3.0),
+            DVec3::new(0.0, 0.0, 4.0),
+            &moving(DVec3::new(0.5, -1.0, 2.0), DVec3::new(1.0, 1.0, -0.25)),
+        );
+        assert_eq!((w.force, w.torque), (DVec3::new(-0.5, 2.0, -6.0), DVec3::new(0.0, 0.0, 1.0)));
     }
 
     #[test]

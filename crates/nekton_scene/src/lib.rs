@@ -19,6 +19,7 @@ mod edits;
 mod error;
 mod gait;
 mod located;
+mod models;
 mod morphology;
 pub mod prelude;
 mod reference;

@@ -73,7 +73,8 @@ impl Default for Registry {
 }
 
 impl Registry {
-    /// The built-ins: the `chain` morphology, the built-in force models and gaits.
+    /// The built-ins: the `chain` morphology, the built-in force models and gaits, and the
+    /// built-in models a scene attaches to any link (`attach:`), registered as a plugin's are.
     #[must_use]
     pub fn with_builtins() -> Self {
         let mut registry = Self {
@@ -85,6 +86,10 @@ impl Registry {
         };
         let chain = crate::chain::Chain;
         registry.morphologies.insert(chain.name().to_owned(), Box::new(chain));
+        use crate::models::linear_damping;
+        registry
+            .add_link_force_model(linear_damping::info(), linear_damping::force, linear_damping::Attachment)
+            .expect("the built-in attached models have valid, distinct names");
         registry
     }
 

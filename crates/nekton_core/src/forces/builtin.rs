@@ -1,172 +1,116 @@
-//! The built-in force models' table entries and what `nekton inspect` shows of each.
-//!
-//! They register, in this order, through the same [`Extensions`](crate::Extensions) API a plugin
-//! uses, so that their ids are the constants of [`ForceModelId`].
+//! The built-in force models in the order their wrenches are summed on a link, each registered
+//! through the same [`Extensions`] calls a plugin makes. [`BUILTINS`] is the one place that order
+//! is written: a model's id is its place there ([`ForceModelId::builtin`](super::ForceModelId)
+//! finds it by name at compile time), its Hydro systems run in that order, and the spawner
+//! attaches the models to a link in that order. Adding a built-in model is a module under
+//! `models/` and one line here.
 
-use super::components::{AddedMass, AppliedLoad, Drag, DragLaw, EllipsoidFluidModel, Fin, TrailingEdge};
-use super::table::{ForceModelInfo, ModelParameters, Parameter};
-use crate::components::JointServo;
-use crate::prescribed::PrescribedLink;
-use bevy_ecs::world::EntityRef;
-use nekton_hydro::fin::CoefficientLaw;
+use super::models::{actuator, added_mass, applied, buoyancy, drag, fin, fluid, reactive, weight};
+use super::table::ForceModelInfo;
+use crate::extensions::Extensions;
+use crate::spawn::LinkSpec;
+use bevy_ecs::prelude::EntityWorldMut;
+use glam::DVec3;
 
-/// The built-in models, in id order ([`ForceModelId::WEIGHT`](super::ForceModelId::WEIGHT) first).
-pub(crate) fn builtin_models() -> [ForceModelInfo; 10] {
-    [
-        // Weight and buoyancy read the link's mass, volume and centre of buoyancy, which `inspect`
-        // shows with the link's mass properties.
-        ForceModelInfo::new("weight", [150, 150, 150], false, "weight m g at the centre of mass, on the true mass"),
-        ForceModelInfo::new("buoyancy", [120, 190, 255], false, "buoyancy rho V g, upward, at the centre of buoyancy"),
-        ForceModelInfo::new(
+/// What a built-in model is put on a link from: the link's spec and the robot's loads on it
+/// (force, torque, start, end).
+pub(crate) struct LinkInput<'a> {
+    /// The link's spec.
+    pub spec: &'a LinkSpec,
+    /// The robot's prescribed loads on this link.
+    pub loads: &'a [(DVec3, DVec3, f64, f64)],
+}
+
+/// One built-in model: everything the engine knows of it, from its module.
+pub(crate) struct Builtin {
+    /// Its name in the table (its row's `name`).
+    pub name: &'static str,
+    /// Its table row: colour, shown, description, what `inspect` reads of it.
+    pub info: fn() -> ForceModelInfo,
+    /// Adds its systems to the Hydro set (none when its wrench is added outside it: the servos',
+    /// the bridge's implicit added mass, a second row of one system).
+    pub systems: fn(&mut Extensions),
+    /// Puts it on a link whose spec asks for it (inserting its components) and says whether it
+    /// acts on the link (the link's [`LinkModels`](super::LinkModels) then list it).
+    pub attach: fn(&LinkInput<'_>, &mut EntityWorldMut<'_>) -> bool,
+}
+
+/// The built-in models, in summation order (`docs/physics.md`, "Summation order").
+pub(crate) const BUILTINS: [Builtin; 10] = [
+    weight::MODEL,
+    buoyancy::MODEL,
+    drag::MODEL,
+    added_mass::MODEL,
+    actuator::MODEL,
+    applied::MODEL,
+    reactive::MODEL,
+    fin::LIFT,
+    fin::DRAG,
+    fluid::MODEL,
+];
+
+/// Registers every built-in model, its table row and its systems, in [`BUILTINS`]' order.
+pub(crate) fn register_builtins(ext: &mut Extensions) {
+    for model in &BUILTINS {
+        let id = ext.add_force_model((model.info)()).expect("the built-in models have valid, distinct names");
+        debug_assert_eq!(ext.models().info(id).name, model.name, "a built-in's row is named as its entry");
+        (model.systems)(ext);
+    }
+}
+
+/// Whether two names are the same (a `const fn`, for the ids found at compile time).
+pub(super) const fn same_name(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::extensions::Extensions;
+    use crate::forces::ForceModelId;
+
+    #[test]
+    fn the_built_ins_register_in_the_documented_summation_order() {
+        // docs/physics.md, "One step": the summation order.
+        let ext = Extensions::new();
+        let names: Vec<&str> = ext.models().iter().map(|(_, m)| m.name.as_str()).collect();
+        let order = [
+            "weight",
+            "buoyancy",
             "drag",
-            [230, 60, 50],
-            true,
-            "drag laws: per-axis quadratic, lumped, slender-link, strips, Stokes",
-        )
-        .with_parameters_of::<Drag>(),
-        ForceModelInfo::new(
             "added_mass",
-            [170, 90, 230],
-            true,
-            "Kirchhoff's added-mass force: the anisotropic rest implicit in joint space in impulse form, the Munk moment explicit",
-        )
-        .with_parameter_reader(added_mass_application),
-        ForceModelInfo::new("actuator", [90, 90, 110], true, "servo torques on a joint's child and parent links")
-            .with_parameters_of::<JointServo>(),
-        ForceModelInfo::new("applied", [0, 190, 190], true, "prescribed external loads, on between two times")
-            .with_parameters_of::<AppliedLoad>(),
-        ForceModelInfo::new("reactive", [255, 150, 30], true, "Lighthill's trailing-edge force at the body's tip")
-            .with_parameters_of::<TrailingEdge>(),
-        ForceModelInfo::new("lift", [40, 200, 70], true, "blade-element fin: the lift of every strip")
-            .with_parameters_of::<Fin>(),
-        ForceModelInfo::new("fin_drag", [255, 120, 200], true, "blade-element fin: the drag of every strip"),
-        ForceModelInfo::new(
+            "actuator",
+            "applied",
+            "reactive",
+            "lift",
+            "fin_drag",
             "fluid",
-            [240, 220, 40],
-            true,
-            "MuJoCo's ellipsoid fluid model: drag, Kutta and Magnus lift, viscous and added-mass velocity terms",
-        )
-        .with_parameters_of::<EllipsoidFluidModel>(),
-    ]
-}
-
-impl ModelParameters for Drag {
-    fn parameters(&self) -> Vec<Parameter> {
-        let mut out = Vec::new();
-        for law in &self.laws {
-            match law {
-                DragLaw::Quadratic(q) => {
-                    out.push(Parameter::vector("quadratic k", q.linear, "kg/m"));
-                    out.push(Parameter::vector("quadratic angular", q.angular, "kg m^2"));
-                }
-                DragLaw::Slender(s) => {
-                    out.push(Parameter::number("slender c_t", s.tangential, "kg/m"));
-                    out.push(Parameter::number("slender c_n,y", s.normal.0, "kg/m"));
-                    out.push(Parameter::number("slender c_n,z", s.normal.1, "kg/m"));
-                }
-                DragLaw::Strips(strips) => out.push(Parameter::number("strips", strips.len() as f64, "")),
-                DragLaw::Stokes(r) => out.push(Parameter::number("Stokes radius", *r, "m")),
-            }
+        ];
+        assert_eq!(names, order);
+        let ids = [
+            ForceModelId::WEIGHT,
+            ForceModelId::BUOYANCY,
+            ForceModelId::DRAG,
+            ForceModelId::ADDED_MASS,
+            ForceModelId::ACTUATOR,
+            ForceModelId::APPLIED,
+            ForceModelId::REACTIVE,
+            ForceModelId::LIFT,
+            ForceModelId::FIN_DRAG,
+            ForceModelId::FLUID,
+        ];
+        for (name, id) in order.iter().zip(ids) {
+            assert_eq!(ext.models().find(name), Some(id), "{name}");
         }
-        out.push(Parameter::text("implicit factor", if self.implicit { "on" } else { "off" }));
-        out
-    }
-}
-
-/// How the engine applies a link's added mass (its matrices are among the link's mass
-/// properties in `inspect`).
-fn added_mass_application(entity: &EntityRef<'_>) -> Vec<Parameter> {
-    let Some(added) = entity.get::<AddedMass>() else { return Vec::new() };
-    let how = if entity.contains::<PrescribedLink>() {
-        "the whole Kirchhoff force, from the prescribed motion"
-    } else if added.matrices.rest() == nekton_hydro::AddedMassMatrices::ZERO {
-        "isotropic: all of it in rapier's mass properties"
-    } else {
-        "isotropic part in rapier's mass properties, anisotropic rest (and force-moment coupling) implicit in joint space (impulse form), Munk moment explicit"
-    };
-    vec![Parameter::text("applied as", how)]
-}
-
-impl ModelParameters for JointServo {
-    fn parameters(&self) -> Vec<Parameter> {
-        let g = self.0;
-        vec![
-            Parameter::number("stiffness", g.stiffness, "N m/rad"),
-            Parameter::number("damping", g.damping, "N m s/rad"),
-            Parameter::number("max torque", g.max_torque, "N m"),
-            Parameter::number("integral", g.integral, "N m/(rad s)"),
-            match g.no_load_speed {
-                Some(speed) => Parameter::number("no-load speed", speed, "rad/s"),
-                None => Parameter::text("no-load speed", "none (torque limit only)"),
-            },
-            Parameter::number("rotor inertia", g.rotor_inertia, "kg m^2"),
-            Parameter::number("deadband", g.deadband, "rad"),
-        ]
-    }
-}
-
-impl ModelParameters for AppliedLoad {
-    fn parameters(&self) -> Vec<Parameter> {
-        self.loads
-            .iter()
-            .flat_map(|(force, torque, start, end)| {
-                [
-                    Parameter::vector(format!("force from {start} s to {end} s, world frame"), *force, "N"),
-                    Parameter::vector(format!("torque from {start} s to {end} s, world frame"), *torque, "N m"),
-                ]
-            })
-            .collect()
-    }
-}
-
-impl ModelParameters for TrailingEdge {
-    fn parameters(&self) -> Vec<Parameter> {
-        vec![
-            Parameter::number("added mass per length m", self.added_mass_per_length, "kg/m"),
-            Parameter::vector("tip", self.tip, "m"),
-        ]
-    }
-}
-
-/// A fin law as the model table names it.
-fn law_name(law: &CoefficientLaw) -> String {
-    match law {
-        CoefficientLaw::FlatPlate { cn_max, cd0 } => format!("flat plate, C_N,max = {cn_max}, C_D0 = {cd0}"),
-        CoefficientLaw::ThinAirfoil { aspect_ratio, .. } => format!("thin airfoil, AR = {aspect_ratio}"),
-        CoefficientLaw::Labriform => "labriform (Deng's normal/tangential fit)".to_owned(),
-        CoefficientLaw::LabriformAsPrinted => "labriform as printed (paper 002, eq. 21)".to_owned(),
-        CoefficientLaw::Table(rows) => format!("table of {} rows", rows.len()),
-        CoefficientLaw::Sided { front, back } => {
-            format!("front face: {}; back face: {}", law_name(front), law_name(back))
-        }
-        CoefficientLaw::Scaled { law, factor } => format!("{factor} x {}", law_name(law)),
-    }
-}
-
-impl ModelParameters for Fin {
-    fn parameters(&self) -> Vec<Parameter> {
-        let fin = &self.0;
-        let law = law_name(&fin.law);
-        vec![
-            Parameter::text("law", law),
-            Parameter::number("strips", fin.strips.len() as f64, ""),
-            Parameter::number("area", fin.strips.iter().map(|s| s.area).sum(), "m^2"),
-            Parameter::vector("normal", fin.normal, ""),
-            Parameter::vector("span axis", fin.span_axis, ""),
-        ]
-    }
-}
-
-impl ModelParameters for EllipsoidFluidModel {
-    fn parameters(&self) -> Vec<Parameter> {
-        let f = &self.0;
-        vec![
-            Parameter::vector("semi-axes", f.semi_axes(), "m"),
-            Parameter::number("blunt", f.blunt, ""),
-            Parameter::number("slender", f.slender, ""),
-            Parameter::number("angular", f.angular, ""),
-            Parameter::number("kutta", f.kutta, ""),
-            Parameter::number("magnus", f.magnus, ""),
-        ]
     }
 }

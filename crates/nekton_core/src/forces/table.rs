@@ -1,38 +1,55 @@
 //! The table of force models: one entry per model, from which the per-link wrench breakdown,
 //! `nekton inspect`, the Rerun arrows and the per-model force CSV all derive.
 
+use super::builtin::{BUILTINS, same_name};
+use super::models;
 use bevy_ecs::prelude::Resource;
 use bevy_ecs::world::EntityRef;
 use glam::DVec3;
 use thiserror::Error;
 
 /// A force model's index in the [`ForceModels`] table (its place in every link's
-/// [`LinkWrench`](crate::LinkWrench)). The built-in models have fixed ids, the constants below,
-/// in the order they are registered; a plugin's model gets the next free id when it registers.
+/// [`LinkWrench`](crate::LinkWrench)). A built-in model's id is its place in the list of built-ins
+/// (`forces/builtin.rs`), found by its name at compile time: the constants below name the
+/// built-ins the engine's own systems add to outside their models' modules, and the tests; a
+/// plugin's model gets the next free id when it registers.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ForceModelId(pub(crate) u16);
 
 impl ForceModelId {
     /// Weight `m g` at the centre of mass.
-    pub const WEIGHT: Self = Self(0);
+    pub const WEIGHT: Self = Self::builtin(models::weight::NAME);
     /// Buoyancy at the centre of buoyancy.
-    pub const BUOYANCY: Self = Self(1);
+    pub const BUOYANCY: Self = Self::builtin(models::buoyancy::NAME);
     /// Every drag law of a link.
-    pub const DRAG: Self = Self(2);
+    pub const DRAG: Self = Self::builtin(models::drag::NAME);
     /// Kirchhoff's added-mass force.
-    pub const ADDED_MASS: Self = Self(3);
+    pub const ADDED_MASS: Self = Self::builtin(models::added_mass::NAME);
     /// Servo torques.
-    pub const ACTUATOR: Self = Self(4);
+    pub const ACTUATOR: Self = Self::builtin(models::actuator::NAME);
     /// Prescribed external loads.
-    pub const APPLIED: Self = Self(5);
+    pub const APPLIED: Self = Self::builtin(models::applied::NAME);
     /// Lighthill's trailing-edge force.
-    pub const REACTIVE: Self = Self(6);
+    pub const REACTIVE: Self = Self::builtin(models::reactive::NAME);
     /// Blade-element fins: the lift of every strip.
-    pub const LIFT: Self = Self(7);
+    pub const LIFT: Self = Self::builtin(models::fin::LIFT_NAME);
     /// Blade-element fins: the drag of every strip.
-    pub const FIN_DRAG: Self = Self(8);
+    pub const FIN_DRAG: Self = Self::builtin(models::fin::DRAG_NAME);
     /// MuJoCo's ellipsoid fluid model.
-    pub const FLUID: Self = Self(9);
+    pub const FLUID: Self = Self::builtin(models::fluid::NAME);
+
+    /// The id of the built-in model named `name`: its place in the list of built-ins (a name
+    /// that is not there does not compile).
+    const fn builtin(name: &str) -> Self {
+        let mut i = 0;
+        while i < BUILTINS.len() {
+            if same_name(BUILTINS[i].name, name) {
+                return Self(i as u16);
+            }
+            i += 1;
+        }
+        panic!("not a built-in force model")
+    }
 
     /// The index into a link's per-model entries.
     #[must_use]

@@ -13,10 +13,7 @@ use crate::bridge::{BodySpec, LinkBody, PhysicsBridge, PoolSpec};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 use crate::control::{Deployable, Deployment, Gait, Retractable, RobotGait};
 use crate::error::SpawnError;
-use crate::forces::{
-    AddedMass, AppliedLoad, Buoyancy, Drag, EllipsoidFluidModel, Fin, ForceModelId, ForceModels, LinkModels,
-    LinkWrench, TrailingEdge,
-};
+use crate::forces::{AddedMass, BUILTINS, ForceModelId, ForceModels, LinkInput, LinkModels, LinkWrench};
 use crate::measure::{JointMetrics, MetricSpec, RobotMetrics};
 use crate::prescribed::{PrescribedLink, PrescribedMotion};
 use bevy_ecs::prelude::{Entity, EntityWorldMut, World};
@@ -25,66 +22,22 @@ use layout::{
     Pose, body_length, expand_two_axis_joints, fill_body_wave_lengths, front_along, rest_poses, servo_spacing,
     spine_servos,
 };
-use nekton_hydro::AddedMassMatrices;
 
 /// Inserts the components of the link's force models on its entity, with the list of the models
-/// attached ([`LinkModels`]): weight always, and every other built-in model the spec asks for.
+/// attached ([`LinkModels`]): every built-in model the spec asks for, in the built-ins' order
+/// (weight on every link), then the plugins' models of the spec.
 fn attach_force_models(
     entity: &mut EntityWorldMut<'_>,
     link: &LinkSpec,
-    loads: Vec<(DVec3, DVec3, f64, f64)>,
+    loads: &[(DVec3, DVec3, f64, f64)],
     extras: &[ForceModelId],
 ) {
     let mut models = LinkModels::default();
-    models.attach(ForceModelId::WEIGHT);
-    if link.volume > 0.0 {
-        entity.insert(Buoyancy { volume: link.volume, centre_offset: link.buoyancy_offset });
-        models.attach(ForceModelId::BUOYANCY);
-    }
-    if !link.drag.is_empty() {
-        entity.insert(Drag {
-            laws: link.drag.clone(),
-            effective_mass: DVec3::splat(link.mass) + link.added_mass.translational,
-            implicit: link.implicit_drag,
-        });
-        models.attach(ForceModelId::DRAG);
-    }
-    let form = match link.added_mass_form {
-        nekton_hydro::AddedMassForm::Kirchhoff => "",
-        nekton_hydro::AddedMassForm::Acceleration => "; acting in the acceleration form (no Munk moment)",
-    };
-    if let Some((retracted, retracted_basis)) = &link.retracted_added_mass {
-        let basis = format!("deployed: {}; retracted: {retracted_basis}{form}", link.added_mass_basis);
-        entity.insert((
-            AddedMass { matrices: link.added_mass, basis, form: link.added_mass_form },
-            Retractable { retracted: *retracted, deployed: link.added_mass },
-        ));
-        models.attach(ForceModelId::ADDED_MASS);
-    } else if link.added_mass != AddedMassMatrices::ZERO {
-        entity.insert(AddedMass {
-            matrices: link.added_mass,
-            basis: format!("{}{form}", link.added_mass_basis),
-            form: link.added_mass_form,
-        });
-        models.attach(ForceModelId::ADDED_MASS);
-    }
-    if !loads.is_empty() {
-        entity.insert(AppliedLoad { loads });
-        models.attach(ForceModelId::APPLIED);
-    }
-    if let Some(m) = link.trailing_edge {
-        entity
-            .insert(TrailingEdge { added_mass_per_length: m, tip: DVec3::new(-link.shape.half_extents().x, 0.0, 0.0) });
-        models.attach(ForceModelId::REACTIVE);
-    }
-    if let Some(fin) = &link.fin {
-        entity.insert(Fin(fin.clone()));
-        models.attach(ForceModelId::LIFT);
-        models.attach(ForceModelId::FIN_DRAG);
-    }
-    if let Some(fluid) = link.fluid {
-        entity.insert(EllipsoidFluidModel(fluid));
-        models.attach(ForceModelId::FLUID);
+    let input = LinkInput { spec: link, loads };
+    for (id, model) in (0..).map(ForceModelId).zip(&BUILTINS) {
+        if (model.attach)(&input, entity) {
+            models.attach(id);
+        }
     }
     for (extra, &id) in link.extra_forces.iter().zip(extras) {
         extra.insert(entity);
@@ -269,7 +222,7 @@ fn spawn_links(
         ));
         let loads: Vec<_> =
             spec.loads.iter().filter(|l| l.link == index).map(|l| (l.force, l.torque, l.start, l.end)).collect();
-        attach_force_models(&mut entity, link, loads, extras.get(index).map_or(&[], Vec::as_slice));
+        attach_force_models(&mut entity, link, &loads, extras.get(index).map_or(&[], Vec::as_slice));
         if let Some((xi, _)) = on_motion {
             entity.insert(PrescribedLink { xi });
         }

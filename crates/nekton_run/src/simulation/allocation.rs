@@ -57,7 +57,7 @@ fn steered() -> Simulation {
 fn the_handles_step_and_reads_allocate_nothing_of_their_own() {
     let (mut handle, mut twin) = (steered(), steered());
     let eel = handle.robot("eel").expect("the eel");
-    let models = handle.force_models().count();
+    let models = handle.force_model_names().count();
     let (mut roots, mut links, mut joints) =
         ([LinkState::default()], [LinkState::default(); 3], [JointState::default(); 2]);
     let mut wrenches = vec![Wrench::ZERO; 3 * models];

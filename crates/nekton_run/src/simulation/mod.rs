@@ -205,7 +205,7 @@ impl Simulation {
     }
 
     /// The names of the force models, in the order [`Self::read_wrenches`] gives each link's.
-    pub fn force_models(&self) -> impl Iterator<Item = &str> {
+    pub fn force_model_names(&self) -> impl Iterator<Item = &str> {
         self.engine.force_models().iter().map(|(_, info)| info.name.as_str())
     }
 
@@ -252,7 +252,7 @@ impl Simulation {
     }
 
     /// One robot's wrenches of the last step, link by link and on each link model by model in
-    /// the order of [`Self::force_models`] (world frame, about the link's centre of mass), into
+    /// the order of [`Self::force_model_names`] (world frame, about the link's centre of mass), into
     /// `out` (links x models entries).
     ///
     /// # Errors
