@@ -6,7 +6,7 @@ use super::CalibrateArgs;
 use super::journal::{FAILED, Journal};
 use super::{Outcome, Prepared, figure};
 use anyhow::{Context, Result, anyhow, bail};
-use nekton_run::calibration::{Evaluation, Goal, Measure, ron_number};
+use nekton_run::calibration::{Evaluation, Goal, Measure, RunTrack, ron_number};
 use nekton_scene::{Assignment, assign, load_source_with};
 use std::fmt::Write as _;
 
@@ -135,10 +135,60 @@ pub(super) fn write(
     let run = |x: &[f64], what: &str| problem.evaluate(x).map_err(|e| anyhow!("the {what} point does not run: {e}"));
     let (at_start, start_track) = run(&start, "start")?;
     let (at_fit, fit_track) = run(&outcome.x, "fitted")?;
+    let fitted_path = write_fitted_scene(args, prepared, outcome, &at_fit)?;
+
+    // The report.
+    let spread = spread(journal, prepared.fitted.len());
+    let mut md = String::new();
+    let _ = writeln!(md, "# Calibration of {}\n", problem.source.path);
+    let _ = writeln!(md, "Written by `{}`.\n", std::env::args().collect::<Vec<_>>().join(" "));
+    let length = target_lines(&mut md, prepared, (&start_track, &fit_track));
+    fit_lines(&mut md, args, (prepared, journal, outcome), (&at_start, &at_fit), length);
+    values_table(&mut md, prepared, outcome, &spread);
+    if !outcome.front.is_empty() {
+        let front_path = write_front(args, prepared, &outcome.front)?;
+        let _ = writeln!(
+            md,
+            "\nPareto front of the terms (NSGA-II): {} members in `{}`; the fitted scene takes the one of least weighted sum.",
+            outcome.front.len(),
+            front_path.display()
+        );
+    }
+    write_result(args, prepared, outcome, at_fit.total)?;
+    let report_path = args.out().join("report.md");
+    std::fs::write(&report_path, &md).with_context(|| format!("cannot write {}", report_path.display()))?;
+
+    let figure_path = args.out().join("fit.png");
+    figure::draw(&figure_path, problem, (&at_start, &start_track), (&at_fit, &fit_track))?;
+
+    let mut summary = format!(
+        "fitted in {} evaluations ({:.1} s): error {:.4e} -> {:.4e}",
+        outcome.evaluations, outcome.seconds, at_start.total, at_fit.total
+    );
+    for (f, v) in prepared.fitted.iter().zip(&outcome.x) {
+        let _ = write!(summary, "\n  {} = {} (from {})", f.path, ron_number(*v), f.start);
+    }
+    let _ = write!(
+        summary,
+        "\n{} (fitted scene), {} (report), {} (figure)",
+        fitted_path.display(),
+        report_path.display(),
+        figure_path.display()
+    );
+    Ok(summary)
+}
+
+/// The scene with the fitted values, each commented with the fit, read back and written to
+/// `fitted.ron` in the folder; its path.
+fn write_fitted_scene(
+    args: &CalibrateArgs,
+    prepared: &Prepared<'_>,
+    outcome: &Outcome,
+    at_fit: &Evaluation,
+) -> Result<std::path::PathBuf> {
+    let problem = &prepared.problem;
     let measure = measure_name(&problem.goal);
     let target_name = problem.goal.target_path().replace("*/", "* /");
-
-    // The fitted scene.
     let assignments: Vec<Assignment> = prepared
         .fitted
         .iter()
@@ -161,13 +211,14 @@ pub(super) fn write(
     std::fs::write(&fitted_path, &fitted_source.text)
         .with_context(|| format!("cannot write {}", fitted_path.display()))?;
 
-    // The report.
-    let n = prepared.fitted.len();
-    let spread = spread(journal, n);
-    let mut md = String::new();
-    let _ = writeln!(md, "# Calibration of {}\n", problem.source.path);
-    let _ = writeln!(md, "Written by `{}`.\n", std::env::args().collect::<Vec<_>>().join(" "));
-    let length = match &problem.goal {
+    Ok(fitted_path)
+}
+
+/// The report's lines on the target (for a table of cycles, each metric per cycle: the table's,
+/// the start's and the fit's); the target's path length (0 for cycles).
+fn target_lines(md: &mut String, prepared: &Prepared<'_>, (start_track, fit_track): (&RunTrack, &RunTrack)) -> f64 {
+    let problem = &prepared.problem;
+    match &problem.goal {
         Goal::Trajectory { target, .. } => {
             let length = target.path_length();
             let (first, last) = (target.times[0], target.times[target.times.len() - 1]);
@@ -214,7 +265,20 @@ pub(super) fn write(
             }
             0.0
         }
-    };
+    }
+}
+
+/// The report's lines on the objective, the optimiser and the errors at the start and the fit
+/// (with the position error against the path `length`, and what was aligned).
+fn fit_lines(
+    md: &mut String,
+    args: &CalibrateArgs,
+    (prepared, journal, outcome): (&Prepared<'_>, &Journal, &Outcome),
+    (at_start, at_fit): (&Evaluation, &Evaluation),
+    length: f64,
+) {
+    let problem = &prepared.problem;
+    let measure = measure_name(&problem.goal);
     let _ = writeln!(md, "- objective: {measure}, the weighted sum of its terms");
     let _ = writeln!(
         md,
@@ -228,8 +292,8 @@ pub(super) fn write(
         outcome.seconds,
         rayon::current_num_threads()
     );
-    let _ = writeln!(md, "- error at the start: {:.6e} ({})", at_start.total, terms(prepared, &at_start));
-    let _ = writeln!(md, "- error at the fit: {:.6e} ({})", at_fit.total, terms(prepared, &at_fit));
+    let _ = writeln!(md, "- error at the start: {:.6e} ({})", at_start.total, terms(prepared, at_start));
+    let _ = writeln!(md, "- error at the fit: {:.6e} ({})", at_fit.total, terms(prepared, at_fit));
     let alignment = match &problem.goal {
         Goal::Trajectory { objective, .. } => objective.alignment,
         Goal::Cycles { .. } => Default::default(),
@@ -254,6 +318,12 @@ pub(super) fn write(
             f.yaw_deg, f.shift[0], f.shift[1], f.shift[2]
         );
     }
+}
+
+/// The table of the fitted values (start, fit, bounds, their spread over the best evaluations)
+/// and, for more than one, their correlations.
+fn values_table(md: &mut String, prepared: &Prepared<'_>, outcome: &Outcome, spread: &Spread) {
+    let n = prepared.fitted.len();
     let _ = writeln!(
         md,
         "\n| value | start | fitted | bounds | mean over the {} best | deviation |\n|---|---|---|---|---|---|",
@@ -286,35 +356,4 @@ pub(super) fn write(
             let _ = writeln!(md, "| {} `{}` | {} |", i + 1, prepared.fitted[i].path, cells.join(" | "));
         }
     }
-    if !outcome.front.is_empty() {
-        let front_path = write_front(args, prepared, &outcome.front)?;
-        let _ = writeln!(
-            md,
-            "\nPareto front of the terms (NSGA-II): {} members in `{}`; the fitted scene takes the one of least weighted sum.",
-            outcome.front.len(),
-            front_path.display()
-        );
-    }
-    write_result(args, prepared, outcome, at_fit.total)?;
-    let report_path = args.out().join("report.md");
-    std::fs::write(&report_path, &md).with_context(|| format!("cannot write {}", report_path.display()))?;
-
-    let figure_path = args.out().join("fit.png");
-    figure::draw(&figure_path, problem, (&at_start, &start_track), (&at_fit, &fit_track))?;
-
-    let mut summary = format!(
-        "fitted in {} evaluations ({:.1} s): error {:.4e} -> {:.4e}",
-        outcome.evaluations, outcome.seconds, at_start.total, at_fit.total
-    );
-    for (f, v) in prepared.fitted.iter().zip(&outcome.x) {
-        let _ = write!(summary, "\n  {} = {} (from {})", f.path, ron_number(*v), f.start);
-    }
-    let _ = write!(
-        summary,
-        "\n{} (fitted scene), {} (report), {} (figure)",
-        fitted_path.display(),
-        report_path.display(),
-        figure_path.display()
-    );
-    Ok(summary)
 }

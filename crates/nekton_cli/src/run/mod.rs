@@ -129,61 +129,11 @@ type Ended = (RunOutcome, f64, Vec<(String, PublishedSpeed)>);
 
 fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
     let mut scene = load(args, registry).map_err(CliError::bad_input)?;
-    let mut references = published_speeds(&scene);
-    // A robot's published speed is for the scene as written: a run that sets any of the robot's
-    // values (by name or by index) shows it without comparing.
-    for (robot, reference) in &mut references {
-        let index = scene.robots.iter().position(|r| &r.name == robot);
-        let prefixes = [Some(format!("robots[{robot}]")), index.map(|i| format!("robots[{i}]"))];
-        reference.changed = args
-            .set
-            .iter()
-            .find(|a| prefixes.iter().flatten().any(|p| a.path.starts_with(p.as_str())))
-            .map(|a| a.path.clone());
-    }
-    scene.settings.threads = match args.threads {
-        Some(n) => nekton_core::rules::threads(n)
-            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("--threads {n}: {problem}")))?,
-        None if scene.robots.len() < MIN_ROBOTS_TO_SPLIT => 1,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get().min(nekton_core::rules::MAX_THREADS)),
-    };
-    let duration = match args.duration {
-        Some(d) if !(d.is_finite() && d > 0.0) => {
-            return Err(CliError::bad_input(anyhow::anyhow!(
-                "--duration must be a positive number of seconds, got {d}"
-            )));
-        }
-        Some(d) => d,
-        None => scene.duration,
-    };
-    let dt = scene.settings.dt;
-    if let Some(hz) = args.record_hz {
-        nekton_core::rules::record_rate(hz, dt)
-            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("--record-hz {hz}: {problem}")))?;
-    }
-    // The viewer's default rate, at most one sample a step.
-    let record_hz = args.record_hz.or(scene.record_hz).or_else(|| args.sink().map(|_| VIEWING_HZ.min(1.0 / dt)));
-    if args.duration.is_some() {
-        nekton_core::rules::run_steps(duration, dt)
-            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("--duration {duration}: {problem}")))?;
-    }
-    let record_every = record_every(record_hz, dt);
-    if args.csv.is_some() || args.sink().is_some() {
-        let steps = (duration / dt).round() as u64;
-        nekton_core::rules::recorded_samples(steps, record_every)
-            .map_err(|problem| CliError::bad_input(anyhow::anyhow!("recording {duration} s: {problem}")))?;
-    }
+    let references = references_as_run(args, &scene);
+    let timing = timing(args, &mut scene)?;
     let mut sim = Simulation::new(scene).map_err(CliError::bad_input)?;
-    let scene = sim.scene();
     let sink = args.sink();
-    let mut warnings: Vec<String> = scene.warnings.iter().map(ToString::to_string).collect();
-    if args.csv.is_none() && sink.is_none() {
-        warnings.extend(scene.unused_recording_rate().map(|w| w.to_string()));
-        if let Some(hz) = args.record_hz {
-            warnings.push(format!("--record-hz {hz}: {}", nekton_scene::NOTHING_RECORDED));
-        }
-    }
-    crate::warn(&warnings, args.deny_warnings).map_err(CliError::bad_input)?;
+    warn(args, sim.scene(), sink.is_some())?;
     check_files(args, &sim).map_err(CliError::bad_input)?;
     // Every output is made before any is written; until `keep`, a refusal removes what was made.
     // The viewer is opened before the CSV files are started, so that a viewer that cannot be
@@ -197,33 +147,12 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
         None => None,
     };
     let mut rerun = match sink {
-        Some(sink) => {
-            let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
-            let stream = sink.open(&name).map_err(CliError::bad_input)?;
-            let mut recorder = nekton_rerun::RerunRecorder::new(stream, &sim, &name).map_err(CliError::run_failed)?;
-            if let Some(robot) = &args.follow {
-                recorder.follow(robot).map_err(CliError::bad_input)?;
-            }
-            let run = format!(
-                "Run for {duration} s at dt = {dt} s, sampled every {record_every} steps{}.",
-                if args.duration.is_some() { " (--duration)" } else { "" }
-            );
-            recorder.scene_source(&name, &scene.source.text, &run).map_err(CliError::run_failed)?;
-            Some(recorder)
-        }
+        Some(sink) => Some(open_viewer(args, sink, &sim, &timing)?),
         None => None,
     };
     let mut csv = csv.map(|reserved| reserved.open(&sim)).transpose().map_err(CliError::bad_input)?;
     outputs.keep();
-    let steps = (duration / dt).round() as u64;
-    let bar = (!args.quiet && std::io::stderr().is_terminal() && steps > 2000).then(|| {
-        let bar = ProgressBar::new(steps);
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {elapsed} elapsed, {eta} left")
-                .expect("the template is valid"),
-        );
-        bar
-    });
+    let bar = progress_bar(args, (timing.duration / timing.dt).round() as u64);
     let mut recorders: Vec<&mut dyn Recorder> = Vec::new();
     if let Some(csv) = csv.as_mut() {
         recorders.push(csv);
@@ -238,7 +167,8 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
         }
     };
     let control = RunControl { progress: bar.as_ref().map(|_| &advance as &dyn Fn(u64)), stop: stop.as_deref() };
-    let outcome = sim.run(duration, record_every, &mut recorders, control).map_err(CliError::run_failed)?;
+    let outcome =
+        sim.run(timing.duration, timing.record_every, &mut recorders, control).map_err(CliError::run_failed)?;
     drop(recorders);
     if let Some(bar) = bar {
         bar.finish_and_clear();
@@ -249,6 +179,117 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
         rerun.close().map_err(failed)?;
     }
     Ok((outcome, sim.time(), references))
+}
+
+/// Every robot's published speed, marked changed when the run sets any of the robot's values (by
+/// name or by index): a published speed is for the scene as written, so such a run shows it
+/// without comparing.
+fn references_as_run(args: &RunArgs, scene: &LoadedScene) -> Vec<(String, PublishedSpeed)> {
+    let mut references = published_speeds(scene);
+    for (robot, reference) in &mut references {
+        let index = scene.robots.iter().position(|r| &r.name == robot);
+        let prefixes = [Some(format!("robots[{robot}]")), index.map(|i| format!("robots[{i}]"))];
+        reference.changed = args
+            .set
+            .iter()
+            .find(|a| prefixes.iter().flatten().any(|p| a.path.starts_with(p.as_str())))
+            .map(|a| a.path.clone());
+    }
+    references
+}
+
+/// How long a run is, its step, and how often it samples.
+struct Timing {
+    /// Simulated time, s.
+    duration: f64,
+    /// The step, s.
+    dt: f64,
+    /// Steps between samples.
+    record_every: u64,
+}
+
+/// The run's threads (set on the scene), duration and sampling, from the flags and the scene,
+/// each flag checked.
+fn timing(args: &RunArgs, scene: &mut LoadedScene) -> Result<Timing, CliError> {
+    let bad = |flag: String, problem: nekton_core::Problem| CliError::bad_input(anyhow::anyhow!("{flag}: {problem}"));
+    scene.settings.threads = match args.threads {
+        Some(n) => nekton_core::rules::threads(n).map_err(|p| bad(format!("--threads {n}"), p))?,
+        None if scene.robots.len() < MIN_ROBOTS_TO_SPLIT => 1,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get().min(nekton_core::rules::MAX_THREADS)),
+    };
+    let duration = match args.duration {
+        Some(d) if !(d.is_finite() && d > 0.0) => {
+            return Err(CliError::bad_input(anyhow::anyhow!(
+                "--duration must be a positive number of seconds, got {d}"
+            )));
+        }
+        Some(d) => d,
+        None => scene.duration,
+    };
+    let dt = scene.settings.dt;
+    if let Some(hz) = args.record_hz {
+        nekton_core::rules::record_rate(hz, dt).map_err(|p| bad(format!("--record-hz {hz}"), p))?;
+    }
+    // The viewer's default rate, at most one sample a step.
+    let record_hz = args.record_hz.or(scene.record_hz).or_else(|| args.sink().map(|_| VIEWING_HZ.min(1.0 / dt)));
+    if args.duration.is_some() {
+        nekton_core::rules::run_steps(duration, dt).map_err(|p| bad(format!("--duration {duration}"), p))?;
+    }
+    let record_every = record_every(record_hz, dt);
+    if args.csv.is_some() || args.sink().is_some() {
+        let steps = (duration / dt).round() as u64;
+        nekton_core::rules::recorded_samples(steps, record_every)
+            .map_err(|p| bad(format!("recording {duration} s"), p))?;
+    }
+    Ok(Timing { duration, dt, record_every })
+}
+
+/// The scene's warnings, and those of a recording rate on a run that records nothing; with
+/// `--deny-warnings`, any of them refuses the run.
+fn warn(args: &RunArgs, scene: &LoadedScene, viewing: bool) -> Result<(), CliError> {
+    let mut warnings: Vec<String> = scene.warnings.iter().map(ToString::to_string).collect();
+    if args.csv.is_none() && !viewing {
+        warnings.extend(scene.unused_recording_rate().map(|w| w.to_string()));
+        if let Some(hz) = args.record_hz {
+            warnings.push(format!("--record-hz {hz}: {}", nekton_scene::NOTHING_RECORDED));
+        }
+    }
+    crate::warn(&warnings, args.deny_warnings).map_err(CliError::bad_input)
+}
+
+/// The Rerun recorder on its stream (a file, a spawned or a connected viewer), with the scene's
+/// text and how it is run.
+fn open_viewer(
+    args: &RunArgs,
+    sink: nekton_rerun::Sink,
+    sim: &Simulation,
+    timing: &Timing,
+) -> Result<nekton_rerun::RerunRecorder, CliError> {
+    let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
+    let stream = sink.open(&name).map_err(CliError::bad_input)?;
+    let mut recorder = nekton_rerun::RerunRecorder::new(stream, sim, &name).map_err(CliError::run_failed)?;
+    if let Some(robot) = &args.follow {
+        recorder.follow(robot).map_err(CliError::bad_input)?;
+    }
+    let Timing { duration, dt, record_every } = timing;
+    let run = format!(
+        "Run for {duration} s at dt = {dt} s, sampled every {record_every} steps{}.",
+        if args.duration.is_some() { " (--duration)" } else { "" }
+    );
+    recorder.scene_source(&name, &sim.scene().source.text, &run).map_err(CliError::run_failed)?;
+    Ok(recorder)
+}
+
+/// A progress bar on a terminal, for a run of more than 2000 steps (none with `--quiet`).
+fn progress_bar(args: &RunArgs, steps: u64) -> Option<ProgressBar> {
+    (!args.quiet && std::io::stderr().is_terminal() && steps > 2000).then(|| {
+        let bar = ProgressBar::new(steps);
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {elapsed} elapsed, {eta} left")
+                .expect("the template is valid"),
+        );
+        bar
+    })
 }
 
 /// What a run reads (its scene) and writes (its recording, `--rrd`, and its CSV files, `--csv`, the

@@ -137,10 +137,119 @@ impl Target {
     /// increase, fewer than two rows or more than [`MAX_TARGET_ROWS`]: located at the line and the
     /// cell.
     pub fn parse(path: &str, text: &str) -> Result<Self, TargetError> {
-        let fail =
-            |line: usize, column: usize, message: String| TargetError { path: path.to_owned(), line, column, message };
+        let fail = |line, column, message| TargetError { path: path.to_owned(), line, column, message };
         let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
-        let Some((header_line, header)) = lines.next() else {
+        let header = Header::read(lines.next(), fail)?;
+        let mut target = Target {
+            path: path.to_owned(),
+            times: Vec::new(),
+            columns: header.columns.iter().map(|&c| (c, Vec::new())).collect(),
+        };
+        let mut attitude = ContinuousAngles::new();
+        for (index, line) in lines {
+            if target.times.len() == MAX_TARGET_ROWS {
+                return Err(fail(index + 1, 1, format!("more than {MAX_TARGET_ROWS} rows")));
+            }
+            target.read_row(&header, (index, line), &mut attitude, fail)?;
+        }
+        if target.times.len() < 2 {
+            return Err(fail(
+                header.line + 1,
+                1,
+                format!("expected at least two rows of values, found {}", target.times.len()),
+            ));
+        }
+        // Angles given as columns are unwrapped (a tracker's series may wrap at +-180 deg); those
+        // from quaternions are continuous already, solution by solution.
+        for (column, values) in &mut target.columns {
+            let given = header.wanted.iter().any(|(c, i)| c == column && i.is_some());
+            if !column.is_position() && given {
+                unwrap_degrees(values);
+            }
+        }
+        Ok(target)
+    }
+
+    /// Reads one row (`index` its line, from 0) into the times and the columns.
+    fn read_row(
+        &mut self,
+        header: &Header<'_>,
+        (index, line): (usize, &str),
+        attitude: &mut ContinuousAngles,
+        fail: impl Fn(usize, usize, String) -> TargetError,
+    ) -> Result<(), TargetError> {
+        let cells: Vec<(usize, &str)> = cell_positions(line);
+        let number = |at: usize, name: &str| -> Result<f64, TargetError> {
+            let Some(&(col, cell)) = cells.get(at) else {
+                return Err(fail(
+                    index + 1,
+                    line.len() + 1,
+                    format!("expected {} cells (as the header), found {}", header.names.len(), cells.len()),
+                ));
+            };
+            match cell.trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(fail(index + 1, col, format!("{name}: expected a finite number, got `{}`", cell.trim()))),
+            }
+        };
+        let t = number(header.time, "time")?;
+        if let Some(&last) = self.times.last()
+            && t <= last
+        {
+            return Err(fail(
+                index + 1,
+                cells[header.time].0,
+                format!("time {t} s does not come after the row before's {last} s"),
+            ));
+        }
+        self.times.push(t);
+        let from_quaternion = match header.quaternion {
+            Some(q) => {
+                let [w, x, y, z] = [number(q[0], "qw")?, number(q[1], "qx")?, number(q[2], "qy")?, number(q[3], "qz")?];
+                let rotation = DQuat::from_xyzw(x, y, z, w);
+                if rotation.length() <= 0.5 {
+                    return Err(fail(index + 1, cells[q[0]].0, "qw, qx, qy, qz: expected a unit quaternion".into()));
+                }
+                Some(attitude.next(angles(rotation.normalize())))
+            }
+            None => None,
+        };
+        for (column, values) in &mut self.columns {
+            let given = header.wanted.iter().find(|(c, _)| c == column).and_then(|(_, i)| *i);
+            let value = match (given, from_quaternion) {
+                (Some(i), _) => number(i, column.name())?,
+                (None, Some(a)) => a[*column as usize - 3],
+                (None, None) => unreachable!("a column is kept only if it is given or has a quaternion"),
+            };
+            values.push(value);
+        }
+        Ok(())
+    }
+}
+
+/// What a target's header says: where its time, its columns and its quaternion are.
+struct Header<'a> {
+    /// Its line, from 0.
+    line: usize,
+    /// Every column's name, in order.
+    names: Vec<&'a str>,
+    /// The `time` column.
+    time: usize,
+    /// The `qw, qx, qy, qz` columns, when all four are there.
+    quaternion: Option<[usize; 4]>,
+    /// Each fittable column with the column it is given in, if it is.
+    wanted: Vec<(Column, Option<usize>)>,
+    /// The columns the target has: positions given, angles given or from the quaternion.
+    columns: Vec<Column>,
+}
+
+impl<'a> Header<'a> {
+    /// The header from the first line that is not blank or a comment (`index` from 0).
+    fn read(
+        first: Option<(usize, &'a str)>,
+        fail: impl Fn(usize, usize, String) -> TargetError,
+    ) -> Result<Self, TargetError> {
+        let Some((line, header)) = first else {
             return Err(fail(
                 1,
                 1,
@@ -150,11 +259,7 @@ impl Target {
         let names: Vec<&str> = header.split(',').map(str::trim).collect();
         let find = |name: &str| names.iter().position(|n| *n == name);
         let Some(time) = find("time") else {
-            return Err(fail(
-                header_line + 1,
-                1,
-                format!("expected a `time` column; the header has {}", names.join(", ")),
-            ));
+            return Err(fail(line + 1, 1, format!("expected a `time` column; the header has {}", names.join(", "))));
         };
         let quaternion = ["qw", "qx", "qy", "qz"].map(find);
         let quaternion = quaternion.iter().all(Option::is_some).then(|| quaternion.map(|i| i.unwrap_or(0)));
@@ -166,7 +271,7 @@ impl Target {
             .collect();
         if columns.is_empty() {
             return Err(fail(
-                header_line + 1,
+                line + 1,
                 1,
                 format!(
                     "expected at least one of x, y, z, roll, pitch, yaw (or qw, qx, qy, qz); the header has {}",
@@ -174,83 +279,7 @@ impl Target {
                 ),
             ));
         }
-        let mut target = Target {
-            path: path.to_owned(),
-            times: Vec::new(),
-            columns: columns.iter().map(|&c| (c, Vec::new())).collect(),
-        };
-        let mut attitude = ContinuousAngles::new();
-        for (index, line) in lines {
-            if target.times.len() == MAX_TARGET_ROWS {
-                return Err(fail(index + 1, 1, format!("more than {MAX_TARGET_ROWS} rows")));
-            }
-            let cells: Vec<(usize, &str)> = cell_positions(line);
-            let number = |at: usize, name: &str| -> Result<f64, TargetError> {
-                let Some(&(col, cell)) = cells.get(at) else {
-                    return Err(fail(
-                        index + 1,
-                        line.len() + 1,
-                        format!("expected {} cells (as the header), found {}", names.len(), cells.len()),
-                    ));
-                };
-                match cell.trim().parse::<f64>() {
-                    Ok(v) if v.is_finite() => Ok(v),
-                    _ => Err(fail(index + 1, col, format!("{name}: expected a finite number, got `{}`", cell.trim()))),
-                }
-            };
-            let t = number(time, "time")?;
-            if let Some(&last) = target.times.last()
-                && t <= last
-            {
-                return Err(fail(
-                    index + 1,
-                    cells[time].0,
-                    format!("time {t} s does not come after the row before's {last} s"),
-                ));
-            }
-            target.times.push(t);
-            let from_quaternion = match quaternion {
-                Some(q) => {
-                    let [w, x, y, z] =
-                        [number(q[0], "qw")?, number(q[1], "qx")?, number(q[2], "qy")?, number(q[3], "qz")?];
-                    let rotation = DQuat::from_xyzw(x, y, z, w);
-                    if rotation.length() <= 0.5 {
-                        return Err(fail(
-                            index + 1,
-                            cells[q[0]].0,
-                            "qw, qx, qy, qz: expected a unit quaternion".into(),
-                        ));
-                    }
-                    Some(attitude.next(angles(rotation.normalize())))
-                }
-                None => None,
-            };
-            for (column, values) in &mut target.columns {
-                let given = wanted.iter().find(|(c, _)| c == column).and_then(|(_, i)| *i);
-                let value = match (given, from_quaternion) {
-                    (Some(i), _) => number(i, column.name())?,
-                    (None, Some(a)) => a[*column as usize - 3],
-                    (None, None) => unreachable!("a column is kept only if it is given or has a quaternion"),
-                };
-                values.push(value);
-            }
-        }
-        if target.times.len() < 2 {
-            return Err(fail(
-                header_line + 1,
-                1,
-                format!("expected at least two rows of values, found {}", target.times.len()),
-            ));
-        }
-        // Angles given as columns are unwrapped (a tracker's series may wrap at +-180 deg); those
-        // from quaternions are continuous already, solution by solution.
-        for (column, values) in &mut target.columns {
-            let given = wanted.iter().any(|(c, i)| c == column && i.is_some());
-            if !column.is_position() && given {
-                unwrap_degrees(values);
-            }
-        }
-        Ok(target)
+        Ok(Self { line, names, time, quaternion, wanted, columns })
     }
 }
 
