@@ -1,6 +1,6 @@
 //! Creating rapier bodies and multibody joints for links.
 
-use super::added_mass::ImplicitAddedMass;
+use super::added_mass::{ImplicitAddedMass, JointSpaceAddedMass};
 use crate::components::JointKind;
 use crate::error::SpawnError;
 use bevy_ecs::prelude::{Component, Entity, Resource};
@@ -23,11 +23,12 @@ pub struct LinkBody {
     pub slot: usize,
 }
 
-/// One rapier world of the pool and the implicit added mass of the robots in it. Robots in
-/// different partitions cannot touch: the pool is split only with contacts off.
+/// One rapier world of the pool and the added mass applied around its step (the seam,
+/// `added_mass/seam.rs`). Robots in different partitions cannot touch: the pool is split only with
+/// contacts off.
 pub(crate) struct Partition {
     pub(crate) world: PhysicsWorld,
-    pub(crate) implicit_added_mass: ImplicitAddedMass,
+    pub(crate) added_mass: Box<dyn JointSpaceAddedMass>,
     /// Its link bodies, by slot.
     links: Vec<RigidBodyHandle>,
     /// Each link body's state after the last step, by slot, read on the partition's own thread.
@@ -47,7 +48,7 @@ pub(crate) struct BodyState {
 
 impl Partition {
     fn new(world: PhysicsWorld) -> Self {
-        Self { world, implicit_added_mass: ImplicitAddedMass::default(), links: Vec::new(), states: Vec::new() }
+        Self { world, added_mass: Box::new(ImplicitAddedMass::default()), links: Vec::new(), states: Vec::new() }
     }
 
     /// Every link body's state, into `states` (whose capacity is kept).
@@ -213,7 +214,7 @@ impl PhysicsBridge {
         root: RigidBodyHandle,
         links: Vec<(RigidBodyHandle, Entity, AddedMassMatrices, AddedMassMatrices)>,
     ) -> Option<Entity> {
-        let Partition { world, implicit_added_mass, .. } = &mut self.partitions[self.current];
+        let Partition { world, added_mass, .. } = &mut self.partitions[self.current];
         let PhysicsWorld { bodies, multibody_joints, .. } = world;
         let multibody = multibody_joints.rigid_body_link(root).copied();
         if let Some(link) = multibody
@@ -225,7 +226,7 @@ impl PhysicsBridge {
             multibody.damping_mut().fill(0.0);
             multibody.set_self_contacts_enabled(false);
         }
-        let registered = implicit_added_mass.register(root, links);
+        let registered = added_mass.register(root, links);
         match (multibody, registered.as_slice()) {
             (None, &[(handle, entity)]) if bodies.get(handle).is_some_and(|rb| rb.is_dynamic()) => {
                 bodies.get_mut(handle)?.enable_gyroscopic_forces(false);

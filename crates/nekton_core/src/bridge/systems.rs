@@ -35,13 +35,13 @@ pub(crate) fn step_physics(
 ) {
     let (dt, current) = (clock.dt, water.current);
     for partition in &mut bridge.partitions {
-        partition.implicit_added_mass.set_deployment(|e| deployables.get(e).ok().map(|d| (d.factor, d.next)));
+        partition.added_mass.set_deployment(&|e| deployables.get(e).ok().map(|d| (d.factor, d.next)));
     }
     bridge.each_partition(|partition| {
-        let Partition { world, implicit_added_mass, .. } = partition;
-        implicit_added_mass.prepare(world, dt, current);
+        let Partition { world, added_mass, .. } = partition;
+        added_mass.prepare(world, dt, current);
         super::rapier_part(|| world.step());
-        implicit_added_mass.correct(world, dt);
+        added_mass.correct(world, dt);
         partition.read_states();
     });
     clock.step += 1;
@@ -49,7 +49,7 @@ pub(crate) fn step_physics(
 
 /// Sync: the added-mass wrench the implicit correction applied is recorded on each link.
 pub(crate) fn record_added_mass(bridge: Res<PhysicsBridge>, mut wrenches: Query<&mut LinkWrench>) {
-    let applied = bridge.partitions.iter().flat_map(|p| &p.implicit_added_mass.applied);
+    let applied = bridge.partitions.iter().flat_map(|p| p.added_mass.applied());
     for &(entity, force, torque) in applied {
         if let Ok(mut wrench) = wrenches.get_mut(entity) {
             wrench.add(crate::forces::ForceModelId::ADDED_MASS, nekton_hydro::Wrench::new(force, torque));
@@ -92,7 +92,7 @@ pub(crate) fn detect_divergence(
     if report.0.is_some() {
         return;
     }
-    if let Some(entity) = bridge.partitions.iter().find_map(|p| p.implicit_added_mass.singular)
+    if let Some(entity) = bridge.partitions.iter().find_map(|p| p.added_mass.singular())
         && let Ok((link, _, _)) = links.get(entity)
     {
         let robot = robots.get(link.robot).map(|r| r.name.clone()).unwrap_or_default();

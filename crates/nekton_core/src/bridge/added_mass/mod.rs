@@ -53,6 +53,10 @@ mod contacts;
 mod free_body;
 mod lu;
 mod mass_matrix;
+mod seam;
+
+use seam::AddedMassLink;
+pub(crate) use seam::JointSpaceAddedMass;
 
 use super::rapier_part;
 use bevy_ecs::prelude::Entity;
@@ -144,10 +148,10 @@ pub(crate) struct ImplicitAddedMass {
     /// relative to the water.
     current: Vector6<f64>,
     /// Added-mass force and torque recorded on each link this step, world frame, N and N m.
-    pub(crate) applied: Vec<(Entity, DVec3, DVec3)>,
+    applied: Vec<(Entity, DVec3, DVec3)>,
     /// The first link whose correction could not be solved (its matrix singular): the run stops
     /// on it as a divergence, since the step's added mass was not applied.
-    pub(crate) singular: Option<Entity>,
+    singular: Option<Entity>,
     work: Workspace,
     /// A multibody's link bodies, found again at each correction (kept for its capacity).
     handles: Vec<RigidBodyHandle>,
@@ -203,11 +207,7 @@ impl ImplicitAddedMass {
     /// Registers a robot: its root body and each link's added mass (only the part rapier's mass
     /// properties cannot carry, [`AddedMassMatrices::rest`], is kept) with what a deploying fin
     /// changes in it at full deployment. Returns the registered links' bodies and entities.
-    pub(crate) fn register(
-        &mut self,
-        root: RigidBodyHandle,
-        links: impl IntoIterator<Item = (RigidBodyHandle, Entity, AddedMassMatrices, AddedMassMatrices)>,
-    ) -> Vec<(RigidBodyHandle, Entity)> {
+    fn register_links(&mut self, root: RigidBodyHandle, links: Vec<AddedMassLink>) -> Vec<(RigidBodyHandle, Entity)> {
         let links: Vec<RestedLink> = links
             .into_iter()
             .map(|(handle, entity, matrices, change)| (handle, entity, matrices.rest(), change))
@@ -235,7 +235,7 @@ impl ImplicitAddedMass {
 
     /// The deployment factors of this step, at its start and end, for every link with a deploying
     /// fin.
-    pub(crate) fn set_deployment(&mut self, factors: impl Fn(Entity) -> Option<(f64, f64)>) {
+    fn deployment(&mut self, factors: &dyn Fn(Entity) -> Option<(f64, f64)>) {
         for link in self.groups.iter_mut().flat_map(|g| g.links.iter_mut()) {
             if link.deploys
                 && let Some(f) = factors(link.entity)
@@ -247,7 +247,7 @@ impl ImplicitAddedMass {
 
     /// Before rapier's step: every rested link's fluid impulse at the start of the step, and the
     /// predicted wrench applied to it (on top of the wrench totals already pushed).
-    pub(crate) fn prepare(&mut self, world: &mut PhysicsWorld, dt: f64, current: DVec3) {
+    fn prepare_step(&mut self, world: &mut PhysicsWorld, dt: f64, current: DVec3) {
         self.current = joined(current, DVec3::ZERO);
         let PhysicsWorld { bodies, multibody_joints, .. } = world;
         let columns = &mut self.columns;
@@ -293,7 +293,7 @@ impl ImplicitAddedMass {
 
     /// After rapier's step: every group's velocity (and a free body's pose) corrected, and the
     /// added-mass wrench recorded and kept as the next step's prediction.
-    pub(crate) fn correct(&mut self, world: &mut PhysicsWorld, dt: f64) {
+    fn correct_step(&mut self, world: &mut PhysicsWorld, dt: f64) {
         self.applied.clear();
         for g in 0..self.groups.len() {
             match world.multibody_joints.rigid_body_link(self.groups[g].root).copied() {
@@ -429,6 +429,33 @@ impl ImplicitAddedMass {
     }
 }
 
+/// The engine's added mass at the seam.
+impl JointSpaceAddedMass for ImplicitAddedMass {
+    fn register(&mut self, root: RigidBodyHandle, links: Vec<AddedMassLink>) -> Vec<(RigidBodyHandle, Entity)> {
+        self.register_links(root, links)
+    }
+
+    fn set_deployment(&mut self, factors: &dyn Fn(Entity) -> Option<(f64, f64)>) {
+        self.deployment(factors);
+    }
+
+    fn prepare(&mut self, world: &mut PhysicsWorld, dt: f64, current: DVec3) {
+        self.prepare_step(world, dt, current);
+    }
+
+    fn correct(&mut self, world: &mut PhysicsWorld, dt: f64) {
+        self.correct_step(world, dt);
+    }
+
+    fn applied(&self) -> &[(Entity, DVec3, DVec3)] {
+        &self.applied
+    }
+
+    fn singular(&self) -> Option<Entity> {
+        self.singular
+    }
+}
+
 /// Adds a predicted wrench to a body's forces.
 fn apply(rb: &mut rapier3d::prelude::RigidBody, wrench: &Vector6<f64>) {
     let (force, torque) = split(wrench);
@@ -503,11 +530,11 @@ mod tests {
         let entity = bevy_ecs::world::World::new().spawn_empty().id();
         let added = AddedMassMatrices::diagonal(DVec3::new(0.0, 1.0, 0.0), DVec3::ZERO);
         bridge.finish_robot(handle, vec![(handle, entity, added, AddedMassMatrices::ZERO)]);
-        let super::super::bodies::Partition { world, implicit_added_mass, .. } = &mut bridge.partitions[0];
-        implicit_added_mass.prepare(world, 0.001, DVec3::ZERO);
+        let super::super::bodies::Partition { world, added_mass, .. } = &mut bridge.partitions[0];
+        added_mass.prepare(world, 0.001, DVec3::ZERO);
         world.step();
-        assert_eq!(implicit_added_mass.singular, None);
-        implicit_added_mass.correct(world, 0.001);
-        assert_eq!(implicit_added_mass.singular, Some(entity));
+        assert_eq!(added_mass.singular(), None);
+        added_mass.correct(world, 0.001);
+        assert_eq!(added_mass.singular(), Some(entity));
     }
 }
