@@ -29,13 +29,5 @@ pub use nekton_sealion as sealion;
 /// plugin under plugins/.
 #[must_use]
 pub fn registry() -> nekton_scene::Registry {
-    let mut registry = nekton_scene::Registry::with_builtins();
-    for plugin in [
-        &nekton_fish::FishPlugin as &dyn nekton_scene::Plugin,
-        &nekton_labriform::LabriformPlugin,
-        &nekton_sealion::SealionPlugin,
-    ] {
-        registry.add(plugin).expect("the shipped plugins register distinct names");
-    }
-    registry
+    nekton_shipped::registry()
 }
