@@ -52,12 +52,12 @@ impl Engine {
         self.sim.robot(robot).map_err(to_python)
     }
 
-    /// One value per joint of `robot`, each finite.
+    /// One value per driven joint of `robot`, each finite.
     fn per_joint(&self, robot: RobotId, what: &str, values: &[f64]) -> PyResult<()> {
-        let joints = self.sim.robots()[robot.index()].joints.len();
+        let joints = self.sim.robots()[robot.index()].driven.len();
         if values.len() != joints {
             return Err(PyValueError::new_err(format!(
-                "{what}: expected {joints} values (one per joint of robot `{}`), got {}",
+                "{what}: expected {joints} values (one per driven joint of robot `{}`), got {}",
                 self.sim.robots()[robot.index()].name,
                 values.len()
             )));
@@ -183,6 +183,12 @@ impl Engine {
         Ok(Array2::from_shape_vec((states.len(), LINK), rows).expect("13 a row").into_pyarray(py))
     }
 
+    /// A robot's driven joints (those with a servo), in the order `set_joint_targets` and
+    /// `set_joint_torques` take their values.
+    fn driven_joints(&self, robot: &str) -> PyResult<Vec<String>> {
+        Ok(self.sim.robots()[self.robot_id(robot)?.index()].driven.clone())
+    }
+
     /// One robot's link states: an array of (links, 13).
     fn link_states<'py>(&self, py: Python<'py>, robot: &str) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let id = self.robot_id(robot)?;
@@ -234,9 +240,9 @@ impl Engine {
         Ok(d)
     }
 
-    /// Holds every joint of `robot` at target `angles` (rad; one per joint, in `joints` order) and
-    /// `rates` (rad/s, zero if not given) from the next step on, in place of the gait's, until
-    /// `release_joints` or a reset. Every joint needs a servo.
+    /// Holds every driven joint of `robot` at target `angles` (rad; one per joint of
+    /// `driven_joints`) and `rates` (rad/s, zero if not given) from the next step on, in place of
+    /// the gait's, until `release_joints` or a reset.
     #[pyo3(signature = (robot, angles, rates = None))]
     fn set_joint_targets(
         &mut self,
@@ -252,7 +258,7 @@ impl Engine {
             None => vec![0.0; angles.len()],
         };
         self.per_joint(id, "rates", &rates)?;
-        let names = self.sim.robots()[id.index()].joints.clone();
+        let names = self.sim.robots()[id.index()].driven.clone();
         for ((name, angle), rate) in names.iter().zip(angles).zip(rates) {
             let joint = self.sim.joint(id, name).map_err(to_python)?;
             self.sim.hold_joint_target(joint, angle, rate).map_err(to_python)?;
@@ -260,14 +266,14 @@ impl Engine {
         Ok(())
     }
 
-    /// Holds every joint of `robot` at feed-forward `torques` (N m; one per joint) from the next
-    /// step on: on a servo of no stiffness and damping, the joint's torque, clamped at its
+    /// Holds every driven joint of `robot` at feed-forward `torques` (N m; one per joint of
+    /// `driven_joints`) from the next step on: on a servo of no stiffness and damping, the joint's torque, clamped at its
     /// `max_torque` (a motor, as Gymnasium's swimmer has).
     fn set_joint_torques(&mut self, robot: &str, torques: PyReadonlyArray1<'_, f64>) -> PyResult<()> {
         let id = self.robot_id(robot)?;
         let torques = torques.as_slice()?.to_vec();
         self.per_joint(id, "torques", &torques)?;
-        let names = self.sim.robots()[id.index()].joints.clone();
+        let names = self.sim.robots()[id.index()].driven.clone();
         for (name, torque) in names.iter().zip(torques) {
             let joint = self.sim.joint(id, name).map_err(to_python)?;
             self.sim.hold_joint_torque(joint, torque).map_err(to_python)?;
@@ -275,10 +281,10 @@ impl Engine {
         Ok(())
     }
 
-    /// Gives every joint of `robot` back to its gait and controller.
+    /// Gives every driven joint of `robot` back to its gait and controller.
     fn release_joints(&mut self, robot: &str) -> PyResult<()> {
         let id = self.robot_id(robot)?;
-        for name in self.sim.robots()[id.index()].joints.clone() {
+        for name in self.sim.robots()[id.index()].driven.clone() {
             let joint = self.sim.joint(id, &name).map_err(to_python)?;
             self.sim.release_joint(joint);
         }

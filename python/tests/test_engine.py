@@ -140,7 +140,8 @@ def test_a_scene_given_as_text_and_a_joint_without_a_servo(scene):
                            parent_anchor: (0.05, 0.0, 0.0), child_anchor: (-0.02, 0.0, 0.0))]))])"""
     engine = nekton.Engine(text)
     assert engine.links("arm") == ["base", "tip"]
-    with pytest.raises(ValueError, match="joint `hinge` of robot `arm` has no servo"):
+    assert (engine.joints("arm"), engine.driven_joints("arm")) == (["hinge"], [])
+    with pytest.raises(ValueError, match=r"expected 0 values \(one per driven joint of robot `arm`\), got 1"):
         engine.set_joint_torques("arm", np.array([0.1]))
     with pytest.raises(nekton.SceneError, match=r"<text>:2:\d+: robots\[arm\]\.params\.links\[0\]\.mass: expected a positive"):
         nekton.Engine(text.replace("mass: 0.1", "mass: -0.1", 1))

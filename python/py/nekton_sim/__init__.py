@@ -14,5 +14,22 @@ be installed side by side.
 
 from nekton_sim._native import ENGINE_VERSION, DivergenceError, Engine, SceneError
 
-__all__ = ["ENGINE_VERSION", "DivergenceError", "Engine", "SceneError"]
+__all__ = ["ENGINE_VERSION", "DivergenceError", "Engine", "SceneError", "make_env"]
 __version__ = ENGINE_VERSION
+
+
+def make_env(scene, robot, **kwargs):
+    """A Gymnasium environment around ``robot`` of ``scene`` (``nekton_sim.envs.make_env``)."""
+    from nekton_sim.envs import make_env as make
+
+    return make(scene, robot, **kwargs)
+
+
+try:
+    import gymnasium  # noqa: F401
+except ImportError:  # the engine works without gymnasium; the environments need it
+    pass
+else:
+    from nekton_sim.envs import register_envs
+
+    register_envs()

@@ -2,7 +2,7 @@
 
 use super::{Simulation, SimulationError};
 use nekton_core::bevy_ecs::prelude::Entity;
-use nekton_core::{Engine, Joint, Link, Robot};
+use nekton_core::{Engine, Joint, JointServo, Link, Robot};
 
 /// A robot of the scene, by its place in scene order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -55,6 +55,8 @@ pub struct RobotLayout {
     pub links: Vec<String>,
     /// Its joints (a mounted robot's mount among them).
     pub joints: Vec<String>,
+    /// Its joints that have a servo (those a held target or torque can drive), in joint order.
+    pub driven: Vec<String>,
 }
 
 /// A robot's entities.
@@ -87,6 +89,12 @@ impl Layout {
                 joints: robot
                     .joints
                     .iter()
+                    .map(|&e| world.get::<Joint>(e).map(|j| j.name.clone()).unwrap_or_default())
+                    .collect(),
+                driven: robot
+                    .joints
+                    .iter()
+                    .filter(|&&e| world.get::<JointServo>(e).is_some())
                     .map(|&e| world.get::<Joint>(e).map(|j| j.name.clone()).unwrap_or_default())
                     .collect(),
             });

@@ -8,9 +8,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// How far a reset moves each free or planar robot from the pose and velocity the scene gives:
-/// every component drawn uniformly from `-scale` to `scale`. A free robot moves on all three axes
-/// and turns about all three (a small rotation vector of those components); a planar robot
-/// moves in its plane and turns about its vertical. A robot on a mount, a carriage or a
+/// every component drawn uniformly from `-scale` to `scale`. A free robot moves on all three axes,
+/// turns about all three (a small rotation vector of those components) and starts with that much
+/// more velocity; a planar robot moves in its plane and turns about its vertical, and starts at
+/// rest (the engine starts only a free robot moving). A robot on a mount, a carriage or a
 /// prescribed motion starts where the scene puts it.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Perturbation {
@@ -54,7 +55,9 @@ impl Perturbation {
             robot.position += position;
             let turn = if planar { DVec3::new(0.0, 0.0, turn.x) } else { turn };
             robot.rotation = (DQuat::from_scaled_axis(turn) * robot.rotation).normalize();
-            robot.velocity += velocity;
+            if free {
+                robot.velocity += velocity;
+            }
         }
     }
 }

@@ -1,0 +1,21 @@
+"""Gymnasium environments on Nekton's physics, registered under the ``nekton/`` namespace when
+``nekton_sim`` is imported (with gymnasium installed):
+
+- ``nekton/Swimmer-v0``: Gymnasium's Swimmer-v5 task (its body, actions, observation, reward,
+  ``info`` and keyword arguments) in Nekton's water (:class:`SwimmerEnv`).
+
+``make_env`` wraps a lab's own scene without writing an env class.
+"""
+
+from nekton_sim.envs.generic import SceneEnv, make_env
+from nekton_sim.envs.swimmer import SwimmerEnv
+
+__all__ = ["SceneEnv", "SwimmerEnv", "make_env", "register_envs"]
+
+
+def register_envs():
+    """Registers the ``nekton/`` environments with gymnasium (done on import)."""
+    import gymnasium
+
+    if "nekton/Swimmer-v0" not in gymnasium.registry:
+        gymnasium.register("nekton/Swimmer-v0", entry_point="nekton_sim.envs.swimmer:SwimmerEnv", max_episode_steps=1000)

@@ -1,0 +1,131 @@
+"""``nekton/Swimmer-v0``: Gymnasium's Swimmer-v5 on Nekton's physics.
+
+Gymnasium's body (``scenes/swimmer.ron`` says how its XML maps), its actions (two motors, Box(-1,
+1, (2,)), times the gear of 150 N m), its observation (the root's angle and the two joint angles,
+then the root's velocity, its turn rate and the joint rates; with
+``exclude_current_positions_from_observation=False`` the root's x, y first), its reward
+(``forward_reward_weight`` times the root's forward velocity, less ``ctrl_cost_weight`` times
+the squared action), its ``info`` keys and keyword arguments, frame skip 4 of 0.01 s: code written
+for ``Swimmer-v5`` runs on it unchanged.
+
+The root's position is Swimmer's: the torso's frame, 1 m behind the torso capsule's centre along
+its axis (MuJoCo puts the torso body's origin there, its capsule from 0.5 to 1.5 m ahead).
+
+Differences, written down: the reset noise (``reset_noise_scale``, uniform) moves the root's
+x, y and yaw; it does not bend the joints (Nekton spawns a robot with its joints straight) nor
+start it moving (Nekton starts only a free robot moving, and Swimmer's root is planar), where
+Swimmer-v5's also moves the joint angles and every rate. ``fluid="nekton"`` is the
+only water so far: Nekton's drag and added mass (the scene's comment); MuJoCo's inertia-box model
+of the XML (``fluid="mujoco"``) waits for Nekton's MJCF import, which adds it.
+"""
+
+from importlib import resources
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+
+from nekton_sim._native import Engine
+
+GEAR = 150.0
+ROBOT = "swimmer"
+#: The torso frame's offset behind the torso capsule's centre, m.
+TORSO_FRAME = 1.0
+FLUIDS = ("nekton",)
+
+
+def _yaw(q):
+    w, x, y, z = q
+    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+class SwimmerEnv(gymnasium.Env):
+    """Gymnasium's Swimmer-v5 task in Nekton's water (see the module's documentation)."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(
+        self,
+        fluid="nekton",
+        forward_reward_weight=1.0,
+        ctrl_cost_weight=1e-4,
+        reset_noise_scale=0.1,
+        exclude_current_positions_from_observation=True,
+        frame_skip=4,
+    ):
+        if fluid not in FLUIDS:
+            raise ValueError(f"fluid={fluid!r}: expected one of {FLUIDS} (MuJoCo's inertia-box model comes with the MJCF import)")
+        for name, value in [("forward_reward_weight", forward_reward_weight), ("ctrl_cost_weight", ctrl_cost_weight),
+                            ("reset_noise_scale", reset_noise_scale)]:
+            if not np.isfinite(value) or value < 0:
+                raise ValueError(f"{name}: expected a finite number >= 0, got {value}")
+        if int(frame_skip) != frame_skip or frame_skip < 1:
+            raise ValueError(f"frame_skip: expected a whole number >= 1, got {frame_skip}")
+        scene = resources.files("nekton_sim").joinpath("scenes/swimmer.ron")
+        self._engine = Engine(str(scene))
+        self._forward_reward_weight = forward_reward_weight
+        self._ctrl_cost_weight = ctrl_cost_weight
+        self._reset_noise_scale = reset_noise_scale
+        self._exclude_positions = exclude_current_positions_from_observation
+        self.frame_skip = int(frame_skip)
+        self.dt = 0.01 * self.frame_skip
+        self._substeps = round(self.dt / self._engine.dt)
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), dtype=np.float32)
+        size = 8 if self._exclude_positions else 10
+        self.observation_space = spaces.Box(-np.inf, np.inf, (size,), dtype=np.float64)
+
+    def _state(self):
+        """Swimmer's qpos (x, y, root angle, two joint angles) and qvel, from the engine."""
+        torso = self._engine.link_states(ROBOT)[0]
+        joints = self._engine.joint_states(ROBOT)
+        angles = joints[1:, 0]
+        rates = joints[1:, 1]
+        yaw = _yaw(torso[3:7])
+        axis = np.array([np.cos(yaw), np.sin(yaw)])
+        position = torso[0:2] - TORSO_FRAME * axis
+        turn = torso[12]
+        velocity = torso[7:9] + turn * TORSO_FRAME * np.array([axis[1], -axis[0]])
+        qpos = np.concatenate([position, [yaw], angles])
+        qvel = np.concatenate([velocity, [turn], rates])
+        return qpos, qvel
+
+    def _observation(self, qpos, qvel):
+        position = qpos[2:] if self._exclude_positions else qpos
+        return np.concatenate([position, qvel]).astype(np.float64)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        noise = self._reset_noise_scale
+        self._engine.reset(seed=int(self.np_random.integers(2**63)), position=noise, angle=noise, velocity=noise)
+        qpos, qvel = self._state()
+        return self._observation(qpos, qvel), self._info(qpos, np.zeros(2), 0.0, 0.0)
+
+    def step(self, action):
+        action = np.asarray(action, dtype=np.float64)
+        if action.shape != (2,):
+            raise ValueError(f"action: expected shape (2,), got {action.shape}")
+        bad = np.flatnonzero(~np.isfinite(action))
+        if bad.size:
+            raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
+        action = np.clip(action, -1.0, 1.0)
+        before, _ = self._state()
+        self._engine.set_joint_torques(ROBOT, GEAR * action)
+        self._engine.step(self._substeps)
+        qpos, qvel = self._state()
+        velocity = (qpos[:2] - before[:2]) / self.dt
+        forward = self._forward_reward_weight * velocity[0]
+        ctrl = -self._ctrl_cost_weight * float(np.sum(np.square(action)))
+        info = self._info(qpos, velocity, forward, ctrl)
+        return self._observation(qpos, qvel), forward + ctrl, False, False, info
+
+    @staticmethod
+    def _info(qpos, velocity, forward, ctrl):
+        return {
+            "x_position": qpos[0],
+            "y_position": qpos[1],
+            "distance_from_origin": float(np.linalg.norm(qpos[:2])),
+            "x_velocity": velocity[0],
+            "y_velocity": velocity[1],
+            "reward_forward": forward,
+            "reward_ctrl": ctrl,
+        }

@@ -1,0 +1,87 @@
+"""The Gymnasium environments: Gymnasium's own checker, Swimmer-v5's interface, seeded
+determinism, and bad actions."""
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import nekton_sim as nekton
+from nekton_sim.envs import SwimmerEnv
+
+#: Swimmer-v5's ``info`` keys (gymnasium/envs/mujoco/swimmer_v5.py).
+SWIMMER_V5_INFO = ["x_position", "y_position", "distance_from_origin", "x_velocity", "y_velocity",
+                   "reward_forward", "reward_ctrl"]
+
+
+def test_the_swimmer_passes_gymnasiums_checker():
+    check_env(SwimmerEnv(), skip_render_check=True)
+    check_env(SwimmerEnv(exclude_current_positions_from_observation=False), skip_render_check=True)
+
+
+def test_the_swimmer_has_swimmer_v5s_interface():
+    env = gymnasium.make("nekton/Swimmer-v0", forward_reward_weight=2.0, ctrl_cost_weight=1e-3, reset_noise_scale=0.05)
+    assert env.spec.max_episode_steps == 1000
+    assert env.action_space == gymnasium.spaces.Box(-1.0, 1.0, (2,), np.float32)
+    assert env.observation_space.shape == (8,) and env.observation_space.dtype == np.float64
+    observation, info = env.reset(seed=3)
+    assert sorted(info) == sorted(SWIMMER_V5_INFO)
+    observation, reward, terminated, truncated, info = env.step(np.array([0.5, -0.5]))
+    assert sorted(info) == sorted(SWIMMER_V5_INFO)
+    assert (terminated, truncated) == (False, False)
+    # The reward is Swimmer-v5's: the forward term plus the control cost, 1e-3 (0.25 + 0.25).
+    assert info["reward_ctrl"] == pytest.approx(-5e-4)
+    assert reward == pytest.approx(info["reward_forward"] + info["reward_ctrl"])
+    assert info["reward_forward"] == pytest.approx(2.0 * info["x_velocity"])
+    assert env.unwrapped.dt == pytest.approx(0.04)
+
+
+def rollout(env, seed, steps=50):
+    observation, _ = env.reset(seed=seed)
+    out = [observation]
+    for k in range(steps):
+        phase = 2 * np.pi * k * env.unwrapped.dt
+        observation, *_ = env.step(np.array([np.sin(phase), np.sin(phase - 1.0)]))
+        out.append(observation)
+    return np.array(out)
+
+
+def test_a_seeded_episode_repeats_bit_for_bit():
+    a = rollout(SwimmerEnv(), seed=11)
+    b = rollout(SwimmerEnv(), seed=11)
+    c = rollout(SwimmerEnv(), seed=12)
+    assert a.tobytes() == b.tobytes()
+    assert a.tobytes() != c.tobytes()
+
+
+def test_bad_actions_are_refused_and_out_of_range_ones_clipped():
+    env = SwimmerEnv()
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"action\[1\]: expected a finite number, got nan"):
+        env.step(np.array([0.0, np.nan]))
+    with pytest.raises(ValueError, match=r"expected shape \(2,\)"):
+        env.step(np.array([0.0, 0.0, 0.0]))
+    clipped, wide = SwimmerEnv(), SwimmerEnv()
+    clipped.reset(seed=5)
+    wide.reset(seed=5)
+    assert clipped.step(np.array([1.0, -1.0]))[0].tobytes() == wide.step(np.array([7.0, -3.0]))[0].tobytes()
+    with pytest.raises(ValueError, match="fluid='mujoco'"):
+        SwimmerEnv(fluid="mujoco")
+
+
+def test_a_lab_scene_as_an_env_and_a_divergence_it_can_reset_after(scene):
+    env = nekton.make_env(scene("tests/scenes/held_commands.ron"), "motor", action="torques", action_scale=1e-3,
+                          observation=["joint_angles", "joint_rates"], control_dt=0.01)
+    check_env(env, skip_render_check=True)
+    env.reset(seed=0)
+    for _ in range(10):
+        observation, *_ = env.step(np.array([1e-3]))
+    # 0.1 s at alpha = tau / I = 10 rad/s^2: qd = 1.0 rad/s (tests/scenes/held_commands.ron).
+    assert observation[1] == pytest.approx(1.0, abs=1e-3)
+    diverging = nekton.make_env(scene("tests/scenes/diverging.ron"), "rocket", observation=["root_velocity"],
+                                control_dt=0.01)
+    diverging.reset(seed=0)
+    with pytest.raises(nekton.DivergenceError, match="robot `rocket`"):
+        diverging.step(np.zeros(0))
+    observation, _ = diverging.reset(seed=0)
+    assert observation[0] == 0.0
