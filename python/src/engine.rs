@@ -20,9 +20,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 /// Numbers in a link's state.
-const LINK: usize = 13;
+pub(crate) const LINK: usize = 13;
 /// Numbers in a joint's state.
-const JOINT: usize = 3;
+pub(crate) const JOINT: usize = 3;
 
 /// A scene's engine.
 #[pyclass(module = "nekton_sim")]
@@ -33,10 +33,30 @@ pub(crate) struct Engine {
 }
 
 /// A link's 13 numbers.
-fn link_row(s: &LinkState) -> [f64; LINK] {
+pub(crate) fn link_row(s: &LinkState) -> [f64; LINK] {
     let q = s.rotation_f64();
     let (p, v, w) = (s.position_f64(), s.linear_velocity.as_dvec3(), s.angular_velocity.as_dvec3());
     [p.x, p.y, p.z, q.w, q.x, q.y, q.z, v.x, v.y, v.z, w.x, w.y, w.z]
+}
+
+/// `set`'s paths and values as assignments (a value that is not a string written as Python
+/// prints it).
+pub(crate) fn assignments(set: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<Assignment>> {
+    let mut out = Vec::new();
+    for (path, value) in set.into_iter().flat_map(|s| s.iter()) {
+        let path: String = path.extract().map_err(|_| PyValueError::new_err("set: the paths are strings"))?;
+        let value: String = match value.extract::<String>() {
+            Ok(text) => text,
+            Err(_) => value.str()?.to_string(),
+        };
+        out.push(Assignment { path, value });
+    }
+    Ok(out)
+}
+
+/// Whether `scene` is a scene's text (it starts with `(` or holds a line break), not a path.
+pub(crate) fn is_text(scene: &str) -> bool {
+    scene.trim_start().starts_with('(') || scene.contains('\n')
 }
 
 /// Three numbers as a vector, each finite.
@@ -78,20 +98,9 @@ impl Engine {
     #[new]
     #[pyo3(signature = (scene, set = None))]
     fn new(scene: &str, set: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut assignments = Vec::new();
-        if let Some(set) = set {
-            for (path, value) in set.iter() {
-                let path: String = path.extract().map_err(|_| PyValueError::new_err("set: the paths are strings"))?;
-                let value: String = match value.extract::<String>() {
-                    Ok(text) => text,
-                    Err(_) => value.str()?.to_string(),
-                };
-                assignments.push(Assignment { path, value });
-            }
-        }
+        let assignments = assignments(set)?;
         let registry = nekton_shipped::registry();
-        let text = scene.trim_start().starts_with('(') || scene.contains('\n');
-        let (sim, name) = if text {
+        let (sim, name) = if is_text(scene) {
             (Simulation::from_source(&SceneSource::new("<text>", scene), &registry, &assignments), "<text>".to_owned())
         } else {
             (Simulation::load(scene, &registry, &assignments), scene.to_owned())

@@ -2,6 +2,7 @@
 //! Python package (`py/nekton_sim/`) wraps it; this module turns the handle's typed errors into
 //! Python exceptions and its reads into fresh numpy arrays.
 
+mod batch;
 mod engine;
 mod errors;
 
@@ -11,6 +12,7 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<engine::Engine>()?;
+    m.add_class::<batch::Batch>()?;
     m.add("SceneError", m.py().get_type::<errors::SceneError>())?;
     m.add("DivergenceError", m.py().get_type::<errors::DivergenceError>())?;
     m.add("ENGINE_VERSION", env!("CARGO_PKG_VERSION"))?;

@@ -145,3 +145,13 @@ def test_a_scene_given_as_text_and_a_joint_without_a_servo(scene):
         engine.set_joint_torques("arm", np.array([0.1]))
     with pytest.raises(nekton.SceneError, match=r"<text>:2:\d+: robots\[arm\]\.params\.links\[0\]\.mass: expected a positive"):
         nekton.Engine(text.replace("mass: 0.1", "mass: -0.1", 1))
+
+
+def test_a_full_run_gives_the_speed_nekton_run_prints(scene):
+    # The README's demo: `cargo run` prints fish000's U 0.2523 m/s, St 0.330, A/L 0.208 over 10
+    # cycles of paper 000's fish; the same scene stepped from Python gives the same numbers.
+    engine = nekton.Engine(scene("scenes/p000_three_link_fish.ron"))
+    engine.step(round(engine.duration / engine.dt))
+    summary = engine.summary("fish000")
+    assert summary["cycles"] == 10
+    assert f"{summary['U']:.4f} {summary['St']:.3f} {summary['A_over_L']:.3f}" == "0.2523 0.330 0.208"

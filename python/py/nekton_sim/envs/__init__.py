@@ -2,15 +2,18 @@
 ``nekton_sim`` is imported (with gymnasium installed):
 
 - ``nekton/Swimmer-v0``: Gymnasium's Swimmer-v5 task (its body, actions, observation, reward,
-  ``info`` and keyword arguments) in Nekton's water (:class:`SwimmerEnv`).
+  ``info`` and keyword arguments) in Nekton's water (:class:`SwimmerEnv`); ``gymnasium.make_vec(
+  "nekton/Swimmer-v0", num_envs=N, vectorization_mode="vector_entry_point")`` gives
+  :class:`SwimmerVectorEnv`, N copies stepped in parallel in one call.
 
 ``make_env`` wraps a lab's own scene without writing an env class.
 """
 
 from nekton_sim.envs.generic import SceneEnv, make_env
 from nekton_sim.envs.swimmer import SwimmerEnv
+from nekton_sim.envs.swimmer_vector import SwimmerVectorEnv
 
-__all__ = ["SceneEnv", "SwimmerEnv", "make_env", "register_envs"]
+__all__ = ["SceneEnv", "SwimmerEnv", "SwimmerVectorEnv", "make_env", "register_envs"]
 
 
 def register_envs():
@@ -18,4 +21,9 @@ def register_envs():
     import gymnasium
 
     if "nekton/Swimmer-v0" not in gymnasium.registry:
-        gymnasium.register("nekton/Swimmer-v0", entry_point="nekton_sim.envs.swimmer:SwimmerEnv", max_episode_steps=1000)
+        gymnasium.register(
+            "nekton/Swimmer-v0",
+            entry_point="nekton_sim.envs.swimmer:SwimmerEnv",
+            vector_entry_point="nekton_sim.envs.swimmer_vector:SwimmerVectorEnv",
+            max_episode_steps=1000,
+        )

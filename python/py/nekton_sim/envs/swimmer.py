@@ -26,17 +26,52 @@ import numpy as np
 from gymnasium import spaces
 
 from nekton_sim._native import Engine
+from nekton_sim.envs.swimmer_state import qpos_qvel
 
+#: The motors' gear, N m per unit of action.
 GEAR = 150.0
+#: The robot's name in the scene.
 ROBOT = "swimmer"
-#: The torso frame's offset behind the torso capsule's centre, m.
-TORSO_FRAME = 1.0
+#: The waters there are.
 FLUIDS = ("nekton",)
+#: The scene, in the package.
+SCENE = "scenes/swimmer.ron"
 
 
-def _yaw(q):
-    w, x, y, z = q
-    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+def check_arguments(fluid, forward_reward_weight, ctrl_cost_weight, reset_noise_scale, frame_skip):
+    """Swimmer-v5's keyword arguments, each in range."""
+    if fluid not in FLUIDS:
+        raise ValueError(f"fluid={fluid!r}: expected one of {FLUIDS} (MuJoCo's inertia-box model comes with the MJCF import)")
+    for name, value in [("forward_reward_weight", forward_reward_weight), ("ctrl_cost_weight", ctrl_cost_weight),
+                        ("reset_noise_scale", reset_noise_scale)]:
+        if not np.isfinite(value) or value < 0:
+            raise ValueError(f"{name}: expected a finite number >= 0, got {value}")
+    if int(frame_skip) != frame_skip or frame_skip < 1:
+        raise ValueError(f"frame_skip: expected a whole number >= 1, got {frame_skip}")
+
+
+def checked_action(action):
+    """An action as two finite numbers, clipped to [-1, 1]."""
+    action = np.asarray(action, dtype=np.float64)
+    if action.shape != (2,):
+        raise ValueError(f"action: expected shape (2,), got {action.shape}")
+    bad = np.flatnonzero(~np.isfinite(action))
+    if bad.size:
+        raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
+    return np.clip(action, -1.0, 1.0)
+
+
+def info(qpos, velocity, forward, ctrl):
+    """Swimmer-v5's ``info``."""
+    return {
+        "x_position": qpos[0],
+        "y_position": qpos[1],
+        "distance_from_origin": float(np.linalg.norm(qpos[:2])),
+        "x_velocity": velocity[0],
+        "y_velocity": velocity[1],
+        "reward_forward": forward,
+        "reward_ctrl": ctrl,
+    }
 
 
 class SwimmerEnv(gymnasium.Env):
@@ -53,15 +88,8 @@ class SwimmerEnv(gymnasium.Env):
         exclude_current_positions_from_observation=True,
         frame_skip=4,
     ):
-        if fluid not in FLUIDS:
-            raise ValueError(f"fluid={fluid!r}: expected one of {FLUIDS} (MuJoCo's inertia-box model comes with the MJCF import)")
-        for name, value in [("forward_reward_weight", forward_reward_weight), ("ctrl_cost_weight", ctrl_cost_weight),
-                            ("reset_noise_scale", reset_noise_scale)]:
-            if not np.isfinite(value) or value < 0:
-                raise ValueError(f"{name}: expected a finite number >= 0, got {value}")
-        if int(frame_skip) != frame_skip or frame_skip < 1:
-            raise ValueError(f"frame_skip: expected a whole number >= 1, got {frame_skip}")
-        scene = resources.files("nekton_sim").joinpath("scenes/swimmer.ron")
+        check_arguments(fluid, forward_reward_weight, ctrl_cost_weight, reset_noise_scale, frame_skip)
+        scene = resources.files("nekton_sim").joinpath(SCENE)
         self._engine = Engine(str(scene))
         self._forward_reward_weight = forward_reward_weight
         self._ctrl_cost_weight = ctrl_cost_weight
@@ -76,18 +104,7 @@ class SwimmerEnv(gymnasium.Env):
 
     def _state(self):
         """Swimmer's qpos (x, y, root angle, two joint angles) and qvel, from the engine."""
-        torso = self._engine.link_states(ROBOT)[0]
-        joints = self._engine.joint_states(ROBOT)
-        angles = joints[1:, 0]
-        rates = joints[1:, 1]
-        yaw = _yaw(torso[3:7])
-        axis = np.array([np.cos(yaw), np.sin(yaw)])
-        position = torso[0:2] - TORSO_FRAME * axis
-        turn = torso[12]
-        velocity = torso[7:9] + turn * TORSO_FRAME * np.array([axis[1], -axis[0]])
-        qpos = np.concatenate([position, [yaw], angles])
-        qvel = np.concatenate([velocity, [turn], rates])
-        return qpos, qvel
+        return qpos_qvel(self._engine.link_states(ROBOT)[0], self._engine.joint_states(ROBOT))
 
     def _observation(self, qpos, qvel):
         position = qpos[2:] if self._exclude_positions else qpos
@@ -98,16 +115,10 @@ class SwimmerEnv(gymnasium.Env):
         noise = self._reset_noise_scale
         self._engine.reset(seed=int(self.np_random.integers(2**63)), position=noise, angle=noise, velocity=noise)
         qpos, qvel = self._state()
-        return self._observation(qpos, qvel), self._info(qpos, np.zeros(2), 0.0, 0.0)
+        return self._observation(qpos, qvel), info(qpos, np.zeros(2), 0.0, 0.0)
 
     def step(self, action):
-        action = np.asarray(action, dtype=np.float64)
-        if action.shape != (2,):
-            raise ValueError(f"action: expected shape (2,), got {action.shape}")
-        bad = np.flatnonzero(~np.isfinite(action))
-        if bad.size:
-            raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
-        action = np.clip(action, -1.0, 1.0)
+        action = checked_action(action)
         before, _ = self._state()
         self._engine.set_joint_torques(ROBOT, GEAR * action)
         self._engine.step(self._substeps)
@@ -115,17 +126,4 @@ class SwimmerEnv(gymnasium.Env):
         velocity = (qpos[:2] - before[:2]) / self.dt
         forward = self._forward_reward_weight * velocity[0]
         ctrl = -self._ctrl_cost_weight * float(np.sum(np.square(action)))
-        info = self._info(qpos, velocity, forward, ctrl)
-        return self._observation(qpos, qvel), forward + ctrl, False, False, info
-
-    @staticmethod
-    def _info(qpos, velocity, forward, ctrl):
-        return {
-            "x_position": qpos[0],
-            "y_position": qpos[1],
-            "distance_from_origin": float(np.linalg.norm(qpos[:2])),
-            "x_velocity": velocity[0],
-            "y_velocity": velocity[1],
-            "reward_forward": forward,
-            "reward_ctrl": ctrl,
-        }
+        return self._observation(qpos, qvel), forward + ctrl, False, False, info(qpos, velocity, forward, ctrl)
