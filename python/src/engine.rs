@@ -91,17 +91,19 @@ impl Engine {
 
 #[pymethods]
 impl Engine {
-    /// `Engine(scene, set=None)`: `scene` is a scene file's path, or a scene's text (it starts
-    /// with `(` or holds a line break); `set` maps paths to values as `nekton run --set` does
+    /// `Engine(scene, set=None, name=None)`: `scene` is a scene file's path, or a scene's text (it
+    /// starts with `(` or holds a line break; `name` is what its messages call it, `<text>` if
+    /// not given); `set` maps paths to values as `nekton run --set` does
     /// (`{"robots[fish000].gait.frequency": 1.5}`; a value that is not a string is written as
     /// Python prints it). Raises `SceneError` with the located message.
     #[new]
-    #[pyo3(signature = (scene, set = None))]
-    fn new(scene: &str, set: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    #[pyo3(signature = (scene, set = None, name = None))]
+    fn new(scene: &str, set: Option<&Bound<'_, PyDict>>, name: Option<&str>) -> PyResult<Self> {
         let assignments = assignments(set)?;
         let registry = nekton_shipped::registry();
         let (sim, name) = if is_text(scene) {
-            (Simulation::from_source(&SceneSource::new("<text>", scene), &registry, &assignments), "<text>".to_owned())
+            let name = name.unwrap_or("<text>").to_owned();
+            (Simulation::from_source(&SceneSource::new(&name, scene), &registry, &assignments), name)
         } else {
             (Simulation::load(scene, &registry, &assignments), scene.to_owned())
         };
@@ -190,6 +192,16 @@ impl Engine {
         self.sim.read_roots(&mut states).map_err(to_python)?;
         let rows: Vec<f64> = states.iter().flat_map(link_row).collect();
         Ok(Array2::from_shape_vec((states.len(), LINK), rows).expect("13 a row").into_pyarray(py))
+    }
+
+    /// A robot's dry mass (its links' masses, no added mass), kg.
+    fn dry_mass(&self, robot: &str) -> PyResult<f64> {
+        Ok(self.sim.robots()[self.robot_id(robot)?.index()].dry_mass)
+    }
+
+    /// A robot's rest length along its root's x axis, fins included, m.
+    fn body_length(&self, robot: &str) -> PyResult<f64> {
+        Ok(self.sim.robots()[self.robot_id(robot)?.index()].body_length)
     }
 
     /// A robot's driven joints (those with a servo), in the order `set_joint_targets` and

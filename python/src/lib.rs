@@ -6,13 +6,29 @@ mod batch;
 mod engine;
 mod errors;
 
+use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;
+
+/// The repository's scenes the package's environments run, built into the module (so that an
+/// installed package has them, and they are the repository's own, never a copy).
+const SHIPPED: [(&str, &str); 1] =
+    [("scenes/p000_three_link_fish.ron", include_str!("../../scenes/p000_three_link_fish.ron"))];
+
+/// The text of a shipped scene, by its path in the repository (`scenes/p000_three_link_fish.ron`).
+#[pyfunction]
+fn shipped_scene(path: &str) -> PyResult<&'static str> {
+    SHIPPED.iter().find(|(p, _)| *p == path).map(|(_, text)| *text).ok_or_else(|| {
+        let known: Vec<&str> = SHIPPED.iter().map(|(p, _)| *p).collect();
+        PyKeyError::new_err(format!("no shipped scene {path}; there are {}", known.join(", ")))
+    })
+}
 
 /// The native module.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<engine::Engine>()?;
     m.add_class::<batch::Batch>()?;
+    m.add_function(wrap_pyfunction!(shipped_scene, m)?)?;
     m.add("SceneError", m.py().get_type::<errors::SceneError>())?;
     m.add("DivergenceError", m.py().get_type::<errors::DivergenceError>())?;
     m.add("ENGINE_VERSION", env!("CARGO_PKG_VERSION"))?;

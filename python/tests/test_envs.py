@@ -85,3 +85,28 @@ def test_a_lab_scene_as_an_env_and_a_divergence_it_can_reset_after(scene):
         diverging.step(np.zeros(0))
     observation, _ = diverging.reset(seed=0)
     assert observation[0] == 0.0
+
+
+def test_the_fish_passes_gymnasiums_checker():
+    env = gymnasium.make("nekton/Fish-v0")
+    check_env(env.unwrapped, skip_render_check=True)
+    assert env.spec.max_episode_steps == 1000
+
+
+def test_the_fish_rewards_speed_less_power_over_weight():
+    env = gymnasium.make("nekton/Fish-v0").unwrapped
+    env.reset(seed=0)
+    for k in range(25):
+        phase = 2 * np.pi * k * 0.02
+        _, reward, *_ = env.step(np.array([np.sin(phase), np.sin(phase - 1.0), np.sin(phase - 2.0)]))
+    engine = env.engine
+    joints = engine.joint_states("fish000")
+    power = np.sum(np.maximum(joints[:, 2] * joints[:, 1], 0.0))
+    # u - P+ / (m g), with the fish's dry mass and standard gravity (9.80665 m/s^2).
+    expected = engine.link_states("fish000")[0, 7] - power / (engine.dry_mass("fish000") * 9.80665)
+    assert reward == pytest.approx(expected)
+
+
+def test_a_shipped_scene_unknown_is_named():
+    with pytest.raises(KeyError, match="no shipped scene scenes/nope.ron; there are scenes/p000"):
+        nekton._native.shipped_scene("scenes/nope.ron")

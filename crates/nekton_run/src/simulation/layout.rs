@@ -46,9 +46,10 @@ impl JointId {
     }
 }
 
-/// A robot's names, in the order the reads fill them.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct RobotLayout {
+/// A robot as the handle reads it: its names, in the order the reads fill them, its dry mass and
+/// its length.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotDescription {
     /// The robot's name.
     pub name: String,
     /// Its links (the root first).
@@ -57,6 +58,10 @@ pub struct RobotLayout {
     pub joints: Vec<String>,
     /// Its joints that have a servo (those a held target or torque can drive), in joint order.
     pub driven: Vec<String>,
+    /// Its dry mass (its links' masses, no added mass), kg.
+    pub dry_mass: f64,
+    /// Its rest length along the root's x axis, fins included, m.
+    pub body_length: f64,
 }
 
 /// A robot's entities.
@@ -68,7 +73,7 @@ pub(super) struct RobotEntities {
 
 /// Every robot's names and entities, in scene order.
 pub(super) struct Layout {
-    pub(super) public: Vec<RobotLayout>,
+    pub(super) public: Vec<RobotDescription>,
     pub(super) robots: Vec<RobotEntities>,
 }
 
@@ -79,7 +84,7 @@ impl Layout {
         let (mut public, mut robots) = (Vec::new(), Vec::new());
         for entity in engine.robot_entities() {
             let Some(robot) = world.get::<Robot>(entity) else { continue };
-            public.push(RobotLayout {
+            public.push(RobotDescription {
                 name: robot.name.clone(),
                 links: robot
                     .links
@@ -97,6 +102,8 @@ impl Layout {
                     .filter(|&&e| world.get::<JointServo>(e).is_some())
                     .map(|&e| world.get::<Joint>(e).map(|j| j.name.clone()).unwrap_or_default())
                     .collect(),
+                dry_mass: robot.dry_mass,
+                body_length: robot.body_length,
             });
             robots.push(RobotEntities { entity, links: robot.links.clone(), joints: robot.joints.clone() });
         }

@@ -12,12 +12,13 @@ mod layout;
 mod perturb;
 mod steer;
 
-pub use layout::{JointId, LinkId, RobotId, RobotLayout};
+pub use layout::{JointId, LinkId, RobotDescription, RobotId};
 pub use perturb::Perturbation;
 
 use crate::recorder::Recorder;
 use crate::run::{RunControl, RunError, RunOutcome, run_scene};
 use layout::Layout;
+use nekton_core::bevy_ecs::prelude::{Component, Entity};
 use nekton_core::hydro::Wrench;
 use nekton_core::{Divergence, Engine, JointState, LinkState, Problem, RobotSummary};
 use nekton_scene::{Assignment, LoadedScene, Registry, SceneError, SceneSource, load_source_with};
@@ -200,7 +201,7 @@ impl Simulation {
 
     /// Every robot's names: its links and joints in the order the reads fill them.
     #[must_use]
-    pub fn robots(&self) -> &[RobotLayout] {
+    pub fn robots(&self) -> &[RobotDescription] {
         &self.layout.public
     }
 
@@ -214,12 +215,7 @@ impl Simulation {
     /// # Errors
     /// A buffer of another length.
     pub fn read_roots(&self, out: &mut [LinkState]) -> Result<(), SimulationError> {
-        check_length("root states", out.len(), self.layout.robots.len())?;
-        let world = self.engine.world();
-        for (slot, robot) in out.iter_mut().zip(&self.layout.robots) {
-            *slot = world.get::<LinkState>(robot.links[0]).copied().unwrap_or_default();
-        }
-        Ok(())
+        self.read_each("root states", self.layout.robots.iter().map(|r| r.links[0]), out)
     }
 
     /// One robot's link states, in its links' order, into `out`.
@@ -227,13 +223,7 @@ impl Simulation {
     /// # Errors
     /// A buffer of another length.
     pub fn read_links(&self, robot: RobotId, out: &mut [LinkState]) -> Result<(), SimulationError> {
-        let entities = &self.layout.robots[robot.0].links;
-        check_length("link states", out.len(), entities.len())?;
-        let world = self.engine.world();
-        for (slot, &e) in out.iter_mut().zip(entities) {
-            *slot = world.get::<LinkState>(e).copied().unwrap_or_default();
-        }
-        Ok(())
+        self.read_each("link states", self.layout.robots[robot.0].links.iter().copied(), out)
     }
 
     /// One robot's joint states (angle, rate, the torque its servo applied), in its joints'
@@ -242,11 +232,20 @@ impl Simulation {
     /// # Errors
     /// A buffer of another length.
     pub fn read_joints(&self, robot: RobotId, out: &mut [JointState]) -> Result<(), SimulationError> {
-        let entities = &self.layout.robots[robot.0].joints;
-        check_length("joint states", out.len(), entities.len())?;
+        self.read_each("joint states", self.layout.robots[robot.0].joints.iter().copied(), out)
+    }
+
+    /// Each entity's `C` into `out`, one per entity.
+    fn read_each<C: Component + Copy + Default>(
+        &self,
+        what: &'static str,
+        entities: impl ExactSizeIterator<Item = Entity>,
+        out: &mut [C],
+    ) -> Result<(), SimulationError> {
+        check_length(what, out.len(), entities.len())?;
         let world = self.engine.world();
-        for (slot, &e) in out.iter_mut().zip(entities) {
-            *slot = world.get::<JointState>(e).copied().unwrap_or_default();
+        for (slot, e) in out.iter_mut().zip(entities) {
+            *slot = world.get::<C>(e).copied().unwrap_or_default();
         }
         Ok(())
     }

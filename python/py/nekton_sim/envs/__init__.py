@@ -4,16 +4,19 @@
 - ``nekton/Swimmer-v0``: Gymnasium's Swimmer-v5 task (its body, actions, observation, reward,
   ``info`` and keyword arguments) in Nekton's water (:class:`SwimmerEnv`); ``gymnasium.make_vec(
   "nekton/Swimmer-v0", num_envs=N, vectorization_mode="vector_entry_point")`` gives
-  :class:`SwimmerVectorEnv`, N copies stepped in parallel in one call.
+  :class:`SwimmerVectorEnv`, N copies stepped in parallel in one call;
+- ``nekton/Fish-v0``: paper 000's fish (:mod:`nekton_sim.envs.papers` says its actions and
+  reward, and why SEAMOUR is not an environment yet).
 
 ``make_env`` wraps a lab's own scene without writing an env class.
 """
 
 from nekton_sim.envs.generic import SceneEnv, make_env
+from nekton_sim.envs.papers import FishEnv
 from nekton_sim.envs.swimmer import SwimmerEnv
 from nekton_sim.envs.swimmer_vector import SwimmerVectorEnv
 
-__all__ = ["SceneEnv", "SwimmerEnv", "SwimmerVectorEnv", "make_env", "register_envs"]
+__all__ = ["FishEnv", "SceneEnv", "SwimmerEnv", "SwimmerVectorEnv", "make_env", "register_envs"]
 
 
 def register_envs():
@@ -27,3 +30,4 @@ def register_envs():
             vector_entry_point="nekton_sim.envs.swimmer_vector:SwimmerVectorEnv",
             max_episode_steps=1000,
         )
+        gymnasium.register("nekton/Fish-v0", entry_point="nekton_sim.envs.papers:FishEnv", max_episode_steps=1000)

@@ -34,7 +34,8 @@ class SceneEnv(gymnasium.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, scene, robot, action="torques", observation=("joint_angles", "joint_rates", "root_velocity"),
-                 reward="forward_speed", action_scale=1.0, control_dt=None, set=None, reset_noise_scale=0.0):
+                 reward="forward_speed", action_scale=1.0, control_dt=None, set=None, reset_noise_scale=0.0,
+                 scene_name=None):
         if action not in ACTIONS:
             raise ValueError(f"action={action!r}: expected one of {ACTIONS}")
         unknown = [o for o in observation if o not in OBSERVATIONS]
@@ -42,10 +43,13 @@ class SceneEnv(gymnasium.Env):
             raise ValueError(f"observation: no entry {unknown[0]!r}; the entries are {', '.join(OBSERVATIONS)}")
         if not (np.isfinite(action_scale) and action_scale > 0):
             raise ValueError(f"action_scale: expected a positive finite number, got {action_scale}")
-        self._engine = Engine(scene, set=set)
+        if reward != "forward_speed" and not callable(reward):
+            raise ValueError(f"reward={reward!r}: expected 'forward_speed' or a function reward(env, action)")
+        self._engine = Engine(scene, set=set, name=scene_name)
         if robot not in self._engine.robots:
             raise KeyError(f"robot `{robot}` is not in the scene (there are: {', '.join(self._engine.robots)})")
-        self._robot, self._action, self._observation_names = robot, action, tuple(observation)
+        self.robot, self._action, self._observation_names = robot, action, tuple(observation)
+        self.previous_root = None
         self._reward = reward
         self._noise = reset_noise_scale
         self.dt = self._engine.dt if control_dt is None else control_dt
@@ -64,7 +68,7 @@ class SceneEnv(gymnasium.Env):
         return self._engine
 
     def _observe(self):
-        parts = [np.asarray(OBSERVATIONS[n](self._engine, self._robot), dtype=np.float64) for n in self._observation_names]
+        parts = [np.asarray(OBSERVATIONS[n](self._engine, self.robot), dtype=np.float64) for n in self._observation_names]
         return np.concatenate(parts)
 
     def reset(self, *, seed=None, options=None):
@@ -81,15 +85,16 @@ class SceneEnv(gymnasium.Env):
         if bad.size:
             raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
         action = np.clip(action, -self._scale, self._scale)
+        self.previous_root = self._engine.link_states(self.robot)[0]
         if self._action == "torques":
-            self._engine.set_joint_torques(self._robot, action)
+            self._engine.set_joint_torques(self.robot, action)
         else:
-            self._engine.set_joint_targets(self._robot, action)
+            self._engine.set_joint_targets(self.robot, action)
         self._engine.step(self._substeps)
         if self._reward == "forward_speed":
-            reward = float(self._engine.link_states(self._robot)[0, 7])
+            reward = float(self._engine.link_states(self.robot)[0, 7])
         else:
-            reward = float(self._reward(self._engine, action))
+            reward = float(self._reward(self, action))
         return self._observe(), reward, False, False, {}
 
 
