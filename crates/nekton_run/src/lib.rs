@@ -30,6 +30,7 @@ pub use outputs::{OutputError, Outputs, Written};
 pub use recorder::{RecordError, Recorder, RunEvent};
 pub use run::{RunControl, RunError, RunOutcome, record_every, run_scene};
 pub use simulation::{JointId, LinkId, Perturbation, RobotDescription, RobotId, Simulation, SimulationError};
+pub use sweep::folder as sweep_folder;
 pub use sweep::{
     MAX_SHARDS, MAX_SWEEP_POINTS, PointResult, PointSeries, Shard, SweepAxis, SweepError, describe, load_points,
     points, run_points,

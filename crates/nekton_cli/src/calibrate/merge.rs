@@ -4,10 +4,10 @@
 //! error has its fitted scene, report, figure and result copied into OUT, and `OUT/restarts.csv`
 //! lists every restart, so that the spread of the fitted values across restarts shows.
 
-use super::journal::JOURNAL;
 use super::report::{RESULT, RESULT_HEADER};
 use crate::args::MergeArgs;
 use anyhow::{Context, Result, anyhow, bail};
+use nekton_run::calibration::JOURNAL;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

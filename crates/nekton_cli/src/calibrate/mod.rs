@@ -7,7 +7,6 @@
 
 mod args;
 mod figure;
-mod journal;
 mod merge;
 mod report;
 mod slurm;
@@ -17,9 +16,9 @@ pub use args::{AlignArg, CalibrateAction, CalibrateArgs, CalibrateCommand, Objec
 use crate::CliError;
 use anyhow::{Context, Result, anyhow, bail};
 use indicatif::{ProgressBar, ProgressStyle};
-use journal::{FAILED, Journal};
 use nekton_calibrate::{Bounds, GaSettings, Least, Member, Method, Settings, minimise, pareto_front};
 use nekton_run::calibration::{Alignment, Calibration, CycleTarget, Goal, Measure, Objective, Target, Term};
+use nekton_run::calibration::{FAILED, JOURNAL, Journal};
 use nekton_scene::{Registry, SceneSource, written_value};
 use std::io::IsTerminal;
 use std::sync::Mutex;
@@ -416,7 +415,7 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
     };
     bar.finish_and_clear();
     if let Ok(Some(e)) = write_error.into_inner() {
-        return Err(e);
+        return Err(e.into());
     }
     Ok(Outcome { x, error, evaluations, seconds: started.elapsed().as_secs_f64(), front })
 }
@@ -427,7 +426,7 @@ fn fit(args: &CalibrateArgs, prepared: &Prepared<'_>, journal: &Journal) -> Resu
 fn check_files(args: &CalibrateArgs) -> Result<(), nekton_run::OutputError> {
     let names: Vec<&str> = match args.slurm {
         Some(_) => slurm::SCRIPTS.into_iter().chain([merge::RESTARTS]).chain(merge::WRITTEN).collect(),
-        None => std::iter::once(journal::JOURNAL).chain(merge::WRITTEN).collect(),
+        None => std::iter::once(JOURNAL).chain(merge::WRITTEN).collect(),
     };
     let files = names.into_iter().map(|name| args.out().join(name)).collect();
     nekton_run::Outputs::check_apart(&[nekton_run::Written { flag: "--out", files }], &[args.scene(), args.target()])
@@ -464,15 +463,14 @@ fn calibrate(args: &CalibrateArgs, registry: &Registry) -> Result<(), CliError> 
         let paths: Vec<String> = p.fitted.iter().map(|f| f.path.clone()).collect();
         let terms: Vec<String> = p.problem.goal.terms().into_iter().map(|(name, _, _)| name).collect();
         let journal = Journal::open(args.out(), &key, &paths, &terms)?;
+        for line in &journal.incomplete {
+            eprintln!("{}:{line}: an incomplete line, ignored", args.out().join(JOURNAL).display());
+        }
         outputs.keep();
         Ok((journal, p))
     })?;
     if journal.replayed > 0 {
-        eprintln!(
-            "resuming: {} evaluations replayed from {}",
-            journal.replayed,
-            args.out().join(journal::JOURNAL).display()
-        );
+        eprintln!("resuming: {} evaluations replayed from {}", journal.replayed, args.out().join(JOURNAL).display());
     }
     let outcome = fit(args, &prepared, &journal).map_err(CliError::run_failed)?;
     out!("{}", report::write(args, &prepared, &journal, &outcome).map_err(CliError::run_failed)?);

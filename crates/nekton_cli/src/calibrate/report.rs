@@ -3,10 +3,10 @@
 //! values, their spread and correlations over the best evaluations) and the figure (`fit.png`).
 
 use super::CalibrateArgs;
-use super::journal::{FAILED, Journal};
 use super::{Outcome, Prepared, figure};
 use anyhow::{Context, Result, anyhow, bail};
 use nekton_run::calibration::{Evaluation, Goal, Measure, RunTrack, ron_number};
+use nekton_run::calibration::{FAILED, Journal};
 use nekton_scene::{Assignment, assign, load_source_with};
 use std::fmt::Write as _;
 

@@ -2,10 +2,10 @@
 //! in one process: its record says the whole sweep (so that a rerun there finds every point done),
 //! its rows are in point order.
 
-use super::folder::{self, Record, Results};
 use crate::CliError;
 use crate::args::MergeArgs;
 use anyhow::{Result, anyhow, bail};
+use nekton_run::sweep_folder::{self as folder, Record, Results};
 use nekton_run::{OutputError, Outputs, Written};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -4,17 +4,16 @@
 
 mod args;
 mod file;
-mod folder;
 mod merge;
 mod slurm;
 
 pub use args::{SweepAction, SweepArgs, SweepCommand};
-pub(crate) use folder::{cells, fnv1a};
+pub(crate) use nekton_run::sweep_folder::{cells, fnv1a};
 
 use crate::CliError;
 use anyhow::{Context, Result, anyhow};
-use folder::{Record, Results};
 use indicatif::{ProgressBar, ProgressStyle};
+use nekton_run::sweep_folder::{self as folder, Record, Results};
 use nekton_run::{
     CsvRecorder, OutputError, Outputs, PointResult, PointSeries, SweepAxis, Written, describe, load_points, points,
     run_points,
@@ -65,7 +64,8 @@ fn prepare(args: &SweepArgs, registry: &Registry) -> Result<Prepared> {
     if let Some(series) = &series {
         check_series(series, &points, &scenes)?;
     }
-    let record = Record::new(args, &scene, &text, points.len());
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let record = Record::new((&scene, &text), (&args.set, args.zip), points.len(), args.shard, command);
     Ok(Prepared { args: args.clone(), from, scene, out, points, scenes, record, series })
 }
 

@@ -5,11 +5,11 @@
 //! shards that lack points).
 
 use super::SweepArgs;
-use super::folder;
 use crate::CliError;
 use crate::slurm::{self, quoted};
 use anyhow::{Context, Result, bail};
 use nekton_run::MAX_SHARDS;
+use nekton_run::sweep_folder as folder;
 use std::path::Path;
 
 /// The array script's file name.

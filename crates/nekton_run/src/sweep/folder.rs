@@ -2,26 +2,66 @@
 //! and its results (`results.csv`, `results.jsonl`), one row per point and robot, appended as
 //! each point finishes, so that a rerun resumes where it stopped.
 
-use super::SweepArgs;
-use anyhow::{Context, Result, anyhow, bail};
-use nekton_run::{Outputs, PointResult, Shard};
+use super::{PointResult, Shard};
+use crate::{OutputError, Outputs};
 use nekton_scene::Assignment;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeSet;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// Why a sweep's folder cannot be read, opened or written. The messages name the command line's
+/// `--out`, the flag that gives the folder.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum FolderError {
+    /// A file that cannot be read, made, opened or written.
+    #[error("cannot {doing} {}", path.display())]
+    File {
+        /// `read`, `make`, `open` or `write`.
+        doing: &'static str,
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A record that does not parse.
+    #[error("{}:{message}", path.display())]
+    Record {
+        /// The record's file.
+        path: PathBuf,
+        /// ron's message.
+        message: String,
+    },
+    /// A record that cannot be written out.
+    #[error("cannot write the sweep's record")]
+    RecordText(#[source] ron::Error),
+    /// The folder holds something else.
+    #[error("{0}: give another --out")]
+    Taken(String),
+    /// A folder or file of the outputs cannot be made.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+}
+
+/// A file error's constructor for `map_err`.
+fn file<'p>(doing: &'static str, path: &'p Path) -> impl FnOnce(std::io::Error) -> FolderError + 'p {
+    move |source| FolderError::File { doing, path: path.to_path_buf(), source }
+}
 
 /// The columns after the swept paths.
 const COLUMNS: &str =
     "robot,status,U,BL_per_s,St,A_over_L,Re,stride_length,P_plus,E_plus_per_m,COT,tow_force,wall_s,message";
 
 /// The record's file name.
-pub(crate) const RECORD: &str = "sweep.ron";
+pub const RECORD: &str = "sweep.ron";
 /// The CSV results' file name.
-pub(crate) const CSV: &str = "results.csv";
+pub const CSV: &str = "results.csv";
 /// The JSON-lines results' file name.
-pub(crate) const JSONL: &str = "results.jsonl";
+pub const JSONL: &str = "results.jsonl";
 
 /// A CSV field: quoted when it holds a comma or a quote; a line break becomes a space, so that
 /// every row is one line.
@@ -35,7 +75,7 @@ fn number(value: Option<f64>) -> String {
 }
 
 /// FNV-1a, 64 bits: a hash that stays the same across Rust versions and machines.
-pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
+pub fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
 }
 
@@ -52,7 +92,7 @@ fn sweep_key(scene_text: &str, set: &[String], zip: bool) -> String {
 
 /// The folder's record of its sweep, `sweep.ron`.
 #[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
-pub(crate) struct Record {
+pub struct Record {
     /// The sweep's identity: FNV-1a of the scene's text, the `--set` values and `zip`.
     pub key: String,
     /// The scene file as given.
@@ -79,43 +119,58 @@ pub(crate) struct Record {
 }
 
 impl Record {
-    /// The record of a sweep of `points` points made by this process's command line.
-    pub fn new(args: &SweepArgs, scene: &Path, scene_text: &str, points: usize) -> Self {
+    /// The record of a sweep of `points` points of the scene at `scene` (its text `scene_text`),
+    /// its values `set` (each `PATH=VALUES` as given), paired (`zip`) or on a grid, the slice
+    /// `shard` of them, made by `command`.
+    #[must_use]
+    pub fn new(
+        (scene, scene_text): (&Path, &str),
+        (set, zip): (&[String], bool),
+        points: usize,
+        shard: Option<Shard>,
+        command: String,
+    ) -> Self {
         Self {
-            key: sweep_key(scene_text, &args.set, args.zip),
+            key: sweep_key(scene_text, set, zip),
             scene: scene.to_string_lossy().into_owned(),
             scene_fnv1a64: format!("{:016x}", fnv1a(scene_text.as_bytes())),
             engine: format!("nekton {}", env!("CARGO_PKG_VERSION")),
-            command: std::env::args().collect::<Vec<_>>().join(" "),
-            set: args.set.clone(),
-            zip: args.zip,
+            command,
+            set: set.to_vec(),
+            zip,
             points: Some(points),
-            shard: args.shard.map(|s| (s.index, s.count)),
+            shard: shard.map(|s| (s.index, s.count)),
             merged_from: Vec::new(),
         }
     }
 
     /// The shard, if it is one.
+    #[must_use]
     pub fn shard(&self) -> Option<Shard> {
         self.shard.map(|(index, count)| Shard { index, count })
     }
 
     /// Reads a folder's record.
-    pub fn read(dir: &Path) -> Result<Self> {
+    ///
+    /// # Errors
+    /// A record that cannot be read or does not parse.
+    pub fn read(dir: &Path) -> Result<Self, FolderError> {
         let path = dir.join(RECORD);
-        let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
-        ron::from_str(&text).map_err(|e| anyhow!("{}:{e}", path.display()))
+        let text = std::fs::read_to_string(&path).map_err(file("read", &path))?;
+        ron::from_str(&text).map_err(|e| FolderError::Record { path: path.clone(), message: e.to_string() })
     }
 
     /// Writes it into `dir`.
-    pub fn write(&self, dir: &Path) -> Result<()> {
+    ///
+    /// # Errors
+    /// A record that cannot be written.
+    pub fn write(&self, dir: &Path) -> Result<(), FolderError> {
         let path = dir.join(RECORD);
-        let text = ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default())
-            .context("cannot write the sweep's record")?;
+        let text =
+            ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default()).map_err(FolderError::RecordText)?;
         let comment =
             "// Written by `nekton sweep`; a rerun with the same scene and values resumes, skipping the points done.";
-        std::fs::write(&path, format!("{comment}\n{text}\n"))
-            .with_context(|| format!("cannot write {}", path.display()))
+        std::fs::write(&path, format!("{comment}\n{text}\n")).map_err(file("write", &path))
     }
 }
 
@@ -125,12 +180,12 @@ fn slice_name(shard: Option<(usize, usize)>) -> String {
 }
 
 /// Whether a folder already holds any of a sweep's files.
-pub(crate) fn holds_results(dir: &Path) -> bool {
+pub fn holds_results(dir: &Path) -> bool {
     [RECORD, CSV, JSONL].iter().any(|name| dir.join(name).exists())
 }
 
 /// Splits a results.csv line into its cells (quoted cells may hold commas).
-pub(crate) fn cells(line: &str) -> Vec<String> {
+pub fn cells(line: &str) -> Vec<String> {
     let (mut out, mut cell, mut quoted, mut chars) = (Vec::new(), String::new(), false, line.chars().peekable());
     while let Some(c) = chars.next() {
         match c {
@@ -148,18 +203,18 @@ pub(crate) fn cells(line: &str) -> Vec<String> {
 }
 
 /// The point of a results.csv row (its first cell).
-pub(crate) fn point_of(line: &str) -> Option<usize> {
+pub fn point_of(line: &str) -> Option<usize> {
     line.split(',').next()?.parse().ok()
 }
 
 /// The two result files, written as points finish.
-pub(crate) struct Results {
+pub struct Results {
     csv: BufWriter<File>,
     jsonl: BufWriter<File>,
 }
 
 /// A sweep's folder checked ([`Results::check`]), not written yet.
-pub(crate) struct Opening<'a> {
+pub struct Opening<'a> {
     dir: &'a Path,
     record: &'a Record,
     /// results.csv's header.
@@ -170,13 +225,17 @@ pub(crate) struct Opening<'a> {
 
 impl Opening<'_> {
     /// The points the folder holds already.
+    #[must_use]
     pub fn done(&self) -> BTreeSet<usize> {
         self.done.clone().unwrap_or_default()
     }
 
     /// Makes the folder and its result files through `outputs` (the record too, for a new folder),
     /// then writes the record and results.csv's header where they are missing.
-    pub fn open(self, outputs: &mut Outputs) -> Result<Results> {
+    ///
+    /// # Errors
+    /// A folder or file that cannot be made or written.
+    pub fn open(self, outputs: &mut Outputs) -> Result<Results, FolderError> {
         let Opening { dir, record, header, done } = self;
         let csv = dir.join(CSV);
         outputs.folder(dir)?;
@@ -190,24 +249,20 @@ impl Opening<'_> {
         }
         let mut results = Results { csv: append(&csv)?, jsonl: append(&dir.join(JSONL))? };
         if fresh {
-            writeln!(results.csv, "{header}").context("cannot write results.csv")?;
+            writeln!(results.csv, "{header}").map_err(file("write", &csv))?;
         }
         Ok(results)
     }
 }
 
 /// A file opened to append, made if missing.
-fn append(path: &Path) -> Result<BufWriter<File>> {
-    std::fs::OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(path)
-        .map(BufWriter::new)
-        .with_context(|| format!("cannot open {}", path.display()))
+fn append(path: &Path) -> Result<BufWriter<File>, FolderError> {
+    std::fs::OpenOptions::new().create(true).append(true).open(path).map(BufWriter::new).map_err(file("open", path))
 }
 
 /// The header of results.csv for these swept paths.
-pub(crate) fn header(paths: &[String]) -> String {
+#[must_use]
+pub fn header(paths: &[String]) -> String {
     let swept: Vec<String> = paths.iter().map(|p| field(p)).collect();
     format!("point,{},{COLUMNS}", swept.join(","))
 }
@@ -215,37 +270,40 @@ pub(crate) fn header(paths: &[String]) -> String {
 impl Results {
     /// Reads what the folder holds of this sweep, writing nothing: new, or, for the same sweep and
     /// slice, the points already done. A folder of another sweep or slice is refused.
-    pub fn check<'a>(dir: &'a Path, record: &'a Record, paths: &[String]) -> Result<Opening<'a>> {
+    ///
+    /// # Errors
+    /// A folder of another sweep, slice or version, or of results of unknown origin.
+    pub fn check<'a>(dir: &'a Path, record: &'a Record, paths: &[String]) -> Result<Opening<'a>, FolderError> {
         let header = header(paths);
         let done = if dir.join(RECORD).exists() {
             let found = Record::read(dir)?;
             if found.key != record.key {
-                bail!(
-                    "{} holds the results of another sweep (another scene or other values): give another --out",
+                return Err(FolderError::Taken(format!(
+                    "{} holds the results of another sweep (another scene or other values)",
                     dir.display()
-                );
+                )));
             }
             if found.shard != record.shard {
-                bail!(
-                    "{} holds {} of this sweep, not {}: give another --out",
+                return Err(FolderError::Taken(format!(
+                    "{} holds {} of this sweep, not {}",
                     dir.display(),
                     slice_name(found.shard),
                     slice_name(record.shard)
-                );
+                )));
             }
             let csv = dir.join(CSV);
             let text = std::fs::read_to_string(&csv).unwrap_or_default();
             if let Some(found) = text.lines().next()
                 && found != header
             {
-                bail!(
-                    "{} has other columns than this version of nekton writes (an older version made it): give another --out",
+                return Err(FolderError::Taken(format!(
+                    "{} has other columns than this version of nekton writes (an older version made it)",
                     csv.display()
-                );
+                )));
             }
             Some(text.lines().skip(1).filter_map(point_of).collect())
         } else if holds_results(dir) {
-            bail!("{} already holds results of unknown origin: give another --out", dir.display());
+            return Err(FolderError::Taken(format!("{} already holds results of unknown origin", dir.display())));
         } else {
             None
         };
@@ -255,9 +313,12 @@ impl Results {
     /// Makes a folder for results made whole at once (a merge) through `outputs`: the folder and
     /// its two result files, and checks that its record can be written. A folder that holds
     /// results already is refused.
-    pub fn reserve(dir: &Path, outputs: &mut Outputs) -> Result<()> {
+    ///
+    /// # Errors
+    /// A folder that holds results, or outputs that cannot be made.
+    pub fn reserve(dir: &Path, outputs: &mut Outputs) -> Result<(), FolderError> {
         if holds_results(dir) {
-            bail!("{} already holds results: give another --out", dir.display());
+            return Err(FolderError::Taken(format!("{} already holds results", dir.display())));
         }
         outputs.folder(dir)?;
         outputs.file(&dir.join(CSV))?;
@@ -268,15 +329,23 @@ impl Results {
 
     /// Writes a folder's results made whole at once ([`Results::reserve`] first): its header and
     /// rows, then its record (last, so that a folder with a record has all its rows).
-    pub fn create(dir: &Path, record: &Record, header: &str, csv_rows: &[&str], json_rows: &[&str]) -> Result<()> {
-        let write = |name: &str, lines: &mut dyn Iterator<Item = &str>| -> Result<()> {
+    ///
+    /// # Errors
+    /// A file that cannot be made or written.
+    pub fn create(
+        dir: &Path,
+        record: &Record,
+        header: &str,
+        csv_rows: &[&str],
+        json_rows: &[&str],
+    ) -> Result<(), FolderError> {
+        let write = |name: &str, lines: &mut dyn Iterator<Item = &str>| -> Result<(), FolderError> {
             let path: PathBuf = dir.join(name);
-            let mut file =
-                BufWriter::new(File::create(&path).with_context(|| format!("cannot make {}", path.display()))?);
+            let mut out = BufWriter::new(File::create(&path).map_err(file("make", &path))?);
             for line in lines {
-                writeln!(file, "{line}").with_context(|| format!("cannot write {}", path.display()))?;
+                writeln!(out, "{line}").map_err(file("write", &path))?;
             }
-            file.flush().with_context(|| format!("cannot write {}", path.display()))
+            out.flush().map_err(file("write", &path))
         };
         write(CSV, &mut std::iter::once(header).chain(csv_rows.iter().copied()))?;
         write(JSONL, &mut json_rows.iter().copied())?;
@@ -284,6 +353,9 @@ impl Results {
     }
 
     /// The point's rows: one per robot (one without a robot if it never built).
+    ///
+    /// # Errors
+    /// A row that cannot be written.
     pub fn write(&mut self, point: &[Assignment], r: &PointResult) -> std::io::Result<()> {
         let status = if r.failure.is_some() { "failed" } else { "ok" };
         let message = r.failure.clone().unwrap_or_default();

@@ -1,7 +1,10 @@
 //! Parameter sweeps: a scene run at every point of a grid (or a zip) of values set by path
 //! (`nekton_scene::assign`), in-process and in parallel, one engine per point on rayon's workers
 //! (a world steps on one thread, so the points spread over the cores without oversubscribing
-//! them).
+//! them). [`folder`] is a sweep's folder: its record and its results, appended point by point, so
+//! that a rerun resumes where it stopped.
+
+pub mod folder;
 
 use crate::Simulation;
 use nekton_core::RobotSummary;

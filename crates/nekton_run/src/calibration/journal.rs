@@ -6,23 +6,58 @@
 //! where the interrupted run stopped (with any optimiser, seed or budget, the points it holds are
 //! reused).
 
-use anyhow::{Context, Result, bail};
 use std::collections::HashMap;
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use thiserror::Error;
+
+/// Why a journal cannot be opened or written.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum JournalError {
+    /// The file cannot be read, opened or written.
+    #[error("cannot {doing} {}", path.display())]
+    File {
+        /// `read`, `open` or `write`.
+        doing: &'static str,
+        /// The journal's file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The folder holds another calibration's journal. The message names the command line's
+    /// `--out`, the flag that gives the folder.
+    #[error(
+        "{} holds the evaluations of another calibration (another scene, target, fitted paths or objective): use another --out, or remove it",
+        path.display()
+    )]
+    Another {
+        /// The journal's file.
+        path: PathBuf,
+    },
+    /// A thread writing to it panicked.
+    #[error("the journal's writer is poisoned")]
+    Poisoned,
+}
+
+/// A file error's constructor for `map_err`.
+fn file<'p>(doing: &'static str, path: &'p Path) -> impl FnOnce(std::io::Error) -> JournalError + 'p {
+    move |source| JournalError::File { doing, path: path.to_path_buf(), source }
+}
 
 /// The journal's file name.
-pub(super) const JOURNAL: &str = "evaluations.csv";
+pub const JOURNAL: &str = "evaluations.csv";
 
 /// The error recorded for a point that could not be run (it diverged, or its scene did not
 /// load): worse than any error, and finite, so that every minimiser can rank it.
-pub(super) const FAILED: f64 = 1e300;
+pub const FAILED: f64 = 1e300;
 
 /// One evaluated point.
 #[derive(Clone, Debug, PartialEq)]
-pub(super) struct Entry {
+pub struct Entry {
     /// Its values.
     pub x: Vec<f64>,
     /// Its error ([`FAILED`] if it could not be run).
@@ -32,13 +67,16 @@ pub(super) struct Entry {
 }
 
 /// The journal: what it held when opened, and the file it appends to.
-pub(super) struct Journal {
+pub struct Journal {
     path: PathBuf,
     cached: HashMap<Vec<u64>, (f64, Vec<f64>)>,
     entries: Mutex<Vec<Entry>>,
     writer: Mutex<BufWriter<File>>,
     /// How many of its entries it was opened with.
     pub replayed: usize,
+    /// The lines it dropped when opened (by line number, from 1): cut short by an interruption,
+    /// their points run again.
+    pub incomplete: Vec<usize>,
 }
 
 fn bits(x: &[f64]) -> Vec<u64> {
@@ -51,21 +89,17 @@ impl Journal {
     ///
     /// # Errors
     /// The folder holds another calibration's journal, or the file cannot be read or written.
-    pub fn open(dir: &Path, key: &str, paths: &[String], terms: &[String]) -> Result<Self> {
+    pub fn open(dir: &Path, key: &str, paths: &[String], terms: &[String]) -> Result<Self, JournalError> {
         let path = dir.join(JOURNAL);
         let first = format!("# nekton calibrate journal {key}");
         let header = format!("{},error,{},status", paths.join(","), terms.join(","));
         let numbers_per_line = paths.len() + 1 + terms.len();
-        let mut entries = Vec::new();
+        let (mut entries, mut incomplete) = (Vec::new(), Vec::new());
         if path.exists() {
-            let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+            let text = std::fs::read_to_string(&path).map_err(file("read", &path))?;
             let mut lines = text.lines();
             if lines.next() != Some(first.as_str()) || lines.next() != Some(header.as_str()) {
-                bail!(
-                    "{} holds the evaluations of another calibration (another scene, target, fitted paths or \
-                     objective): use another --out, or remove it",
-                    path.display()
-                );
+                return Err(JournalError::Another { path });
             }
             for (n, line) in lines.enumerate() {
                 let cells: Vec<&str> = line.splitn(numbers_per_line + 1, ',').collect();
@@ -74,7 +108,7 @@ impl Journal {
                 let Some(numbers) =
                     numbers.filter(|n| n.len() == numbers_per_line && cells.len() == numbers_per_line + 1)
                 else {
-                    eprintln!("{}:{}: an incomplete line, ignored", path.display(), n + 3);
+                    incomplete.push(n + 3);
                     continue;
                 };
                 let n = paths.len();
@@ -82,23 +116,18 @@ impl Journal {
             }
         }
         let new = !path.exists();
-        let file = OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(&path)
-            .with_context(|| format!("cannot open {}", path.display()))?;
-        let mut writer = BufWriter::new(file);
+        let opened = OpenOptions::new().create(true).append(true).open(&path).map_err(file("open", &path))?;
+        let mut writer = BufWriter::new(opened);
         if new {
-            writeln!(writer, "{first}\n{header}")
-                .and_then(|()| writer.flush())
-                .with_context(|| format!("cannot write {}", path.display()))?;
+            writeln!(writer, "{first}\n{header}").and_then(|()| writer.flush()).map_err(file("write", &path))?;
         }
         let cached = entries.iter().map(|e| (bits(&e.x), (e.error, e.terms.clone()))).collect();
         let replayed = entries.len();
-        Ok(Self { path, cached, entries: Mutex::new(entries), writer: Mutex::new(writer), replayed })
+        Ok(Self { path, cached, entries: Mutex::new(entries), writer: Mutex::new(writer), replayed, incomplete })
     }
 
     /// The error and the terms' errors the journal holds for `x`, if it holds it.
+    #[must_use]
     pub fn cached(&self, x: &[f64]) -> Option<(f64, Vec<f64>)> {
         self.cached.get(&bits(x)).cloned()
     }
@@ -107,19 +136,20 @@ impl Journal {
     ///
     /// # Errors
     /// The file cannot be written.
-    pub fn record(&self, x: &[f64], (error, terms): (f64, &[f64]), failure: Option<&str>) -> Result<()> {
+    pub fn record(&self, x: &[f64], (error, terms): (f64, &[f64]), failure: Option<&str>) -> Result<(), JournalError> {
         let values: Vec<String> = x.iter().chain([error].iter()).chain(terms).map(|v| format!("{v:?}")).collect();
         let status = failure.map_or_else(|| "ok".to_owned(), |f| format!("failed: {}", f.replace(['\n', '\r'], " ")));
         if let Ok(mut entries) = self.entries.lock() {
             entries.push(Entry { x: x.to_vec(), error, terms: terms.to_vec() });
         }
-        let mut writer = self.writer.lock().map_err(|_| anyhow::anyhow!("the journal's writer is poisoned"))?;
+        let mut writer = self.writer.lock().map_err(|_| JournalError::Poisoned)?;
         writeln!(writer, "{},{status}", values.join(","))
             .and_then(|()| writer.flush())
-            .with_context(|| format!("cannot write {}", self.path.display()))
+            .map_err(file("write", &self.path))
     }
 
     /// Every entry, in the order recorded.
+    #[must_use]
     pub fn entries(&self) -> Vec<Entry> {
         self.entries.lock().map(|e| e.clone()).unwrap_or_default()
     }
