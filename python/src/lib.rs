@@ -23,12 +23,21 @@ fn shipped_scene(path: &str) -> PyResult<&'static str> {
     })
 }
 
+/// Panics, on purpose: the test that a panic in Rust reaches Python as an exception (pyo3's
+/// `PanicException`) and never takes the interpreter down. No input of the package's own calls
+/// is known to panic.
+#[pyfunction]
+fn _panic_for_tests() {
+    panic!("a panic raised on purpose by nekton_sim._native._panic_for_tests");
+}
+
 /// The native module.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<engine::Engine>()?;
     m.add_class::<batch::Batch>()?;
     m.add_function(wrap_pyfunction!(shipped_scene, m)?)?;
+    m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     m.add("SceneError", m.py().get_type::<errors::SceneError>())?;
     m.add("DivergenceError", m.py().get_type::<errors::DivergenceError>())?;
     m.add("ENGINE_VERSION", env!("CARGO_PKG_VERSION"))?;

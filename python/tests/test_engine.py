@@ -155,3 +155,12 @@ def test_a_full_run_gives_the_speed_nekton_run_prints(scene):
     summary = engine.summary("fish000")
     assert summary["cycles"] == 10
     assert f"{summary['U']:.4f} {summary['St']:.3f} {summary['A_over_L']:.3f}" == "0.2523 0.330 0.208"
+
+
+def test_a_panic_in_rust_is_an_exception_not_a_crash():
+    # pyo3's PanicException derives from BaseException: the interpreter goes on after it.
+    with pytest.raises(BaseException, match="a panic raised on purpose") as raised:
+        nekton._native._panic_for_tests()
+    assert type(raised.value).__name__ == "PanicException"
+    with pytest.raises(nekton.SceneError, match="robots: expected at least one robot"):
+        nekton.Engine("(version: 1, duration: 1.0, robots: [])")

@@ -17,6 +17,7 @@
 
 pub mod calibration;
 mod csv;
+mod file_error;
 mod memory;
 mod outputs;
 mod recorder;
@@ -25,6 +26,7 @@ mod simulation;
 mod sweep;
 
 pub use csv::{CYCLE_COLUMNS, CsvRecorder, ROBOT_COLUMNS, ReservedCsv};
+pub use file_error::FileError;
 pub use memory::{MemoryRecorder, MemorySample};
 pub use outputs::{OutputError, Outputs, Written};
 pub use recorder::{RecordError, Recorder, RunEvent};

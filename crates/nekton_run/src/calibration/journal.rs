@@ -6,6 +6,7 @@
 //! where the interrupted run stopped (with any optimiser, seed or budget, the points it holds are
 //! reused).
 
+use crate::file_error::{FileError, file};
 use std::collections::HashMap;
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Write};
@@ -17,17 +18,9 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum JournalError {
-    /// The file cannot be read, opened or written.
-    #[error("cannot {doing} {}", path.display())]
-    File {
-        /// `read`, `open` or `write`.
-        doing: &'static str,
-        /// The journal's file.
-        path: PathBuf,
-        /// Why.
-        #[source]
-        source: std::io::Error,
-    },
+    /// A file that cannot be read, made, opened or written.
+    #[error(transparent)]
+    File(#[from] FileError),
     /// The folder holds another calibration's journal. The message names the command line's
     /// `--out`, the flag that gives the folder.
     #[error(
@@ -41,11 +34,6 @@ pub enum JournalError {
     /// A thread writing to it panicked.
     #[error("the journal's writer is poisoned")]
     Poisoned,
-}
-
-/// A file error's constructor for `map_err`.
-fn file<'p>(doing: &'static str, path: &'p Path) -> impl FnOnce(std::io::Error) -> JournalError + 'p {
-    move |source| JournalError::File { doing, path: path.to_path_buf(), source }
 }
 
 /// The journal's file name.
@@ -145,7 +133,8 @@ impl Journal {
         let mut writer = self.writer.lock().map_err(|_| JournalError::Poisoned)?;
         writeln!(writer, "{},{status}", values.join(","))
             .and_then(|()| writer.flush())
-            .map_err(file("write", &self.path))
+            .map_err(file("write", &self.path))?;
+        Ok(())
     }
 
     /// Every entry, in the order recorded.

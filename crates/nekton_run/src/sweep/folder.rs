@@ -3,6 +3,7 @@
 //! each point finishes, so that a rerun resumes where it stopped.
 
 use super::{PointResult, Shard};
+use crate::file_error::{FileError, file};
 use crate::{OutputError, Outputs};
 use nekton_scene::Assignment;
 use serde::{Deserialize, Serialize};
@@ -18,16 +19,8 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum FolderError {
     /// A file that cannot be read, made, opened or written.
-    #[error("cannot {doing} {}", path.display())]
-    File {
-        /// `read`, `make`, `open` or `write`.
-        doing: &'static str,
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        #[source]
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    File(#[from] FileError),
     /// A record that does not parse.
     #[error("{}:{message}", path.display())]
     Record {
@@ -45,11 +38,6 @@ pub enum FolderError {
     /// A folder or file of the outputs cannot be made.
     #[error(transparent)]
     Output(#[from] OutputError),
-}
-
-/// A file error's constructor for `map_err`.
-fn file<'p>(doing: &'static str, path: &'p Path) -> impl FnOnce(std::io::Error) -> FolderError + 'p {
-    move |source| FolderError::File { doing, path: path.to_path_buf(), source }
 }
 
 /// The columns after the swept paths.
@@ -170,7 +158,7 @@ impl Record {
             ron::ser::to_string_pretty(self, ron::ser::PrettyConfig::default()).map_err(FolderError::RecordText)?;
         let comment =
             "// Written by `nekton sweep`; a rerun with the same scene and values resumes, skipping the points done.";
-        std::fs::write(&path, format!("{comment}\n{text}\n")).map_err(file("write", &path))
+        Ok(std::fs::write(&path, format!("{comment}\n{text}\n")).map_err(file("write", &path))?)
     }
 }
 
@@ -257,7 +245,12 @@ impl Opening<'_> {
 
 /// A file opened to append, made if missing.
 fn append(path: &Path) -> Result<BufWriter<File>, FolderError> {
-    std::fs::OpenOptions::new().create(true).append(true).open(path).map(BufWriter::new).map_err(file("open", path))
+    Ok(std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map(BufWriter::new)
+        .map_err(file("open", path))?)
 }
 
 /// The header of results.csv for these swept paths.
@@ -345,7 +338,7 @@ impl Results {
             for line in lines {
                 writeln!(out, "{line}").map_err(file("write", &path))?;
             }
-            out.flush().map_err(file("write", &path))
+            Ok(out.flush().map_err(file("write", &path))?)
         };
         write(CSV, &mut std::iter::once(header).chain(csv_rows.iter().copied()))?;
         write(JSONL, &mut json_rows.iter().copied())?;
