@@ -110,3 +110,19 @@ def test_the_fish_rewards_speed_less_power_over_weight():
 def test_a_shipped_scene_unknown_is_named():
     with pytest.raises(KeyError, match="no shipped scene scenes/nope.ron; there are scenes/p000"):
         nekton._native.shipped_scene("scenes/nope.ron")
+
+
+def test_make_env_refuses_what_it_cannot_take(scene):
+    path = scene("tests/scenes/held_commands.ron")
+    with pytest.raises(ValueError, match=r"action='speeds': expected one of \('torques', 'targets'\)"):
+        nekton.make_env(path, "motor", action="speeds")
+    with pytest.raises(ValueError, match="observation: no entry 'tail_angle'; the entries are root_position"):
+        nekton.make_env(path, "motor", observation=["tail_angle"])
+    with pytest.raises(ValueError, match="action_scale: expected a positive finite number"):
+        nekton.make_env(path, "motor", action_scale=float("inf"))
+    with pytest.raises(ValueError, match="control_dt: expected a whole number of the scene's steps"):
+        nekton.make_env(path, "motor", control_dt=0.00015)
+    with pytest.raises(KeyError, match="robot `eel` is not in the scene"):
+        nekton.make_env(path, "eel")
+    with pytest.raises(ValueError, match="reward=3: expected 'forward_speed' or a function"):
+        nekton.make_env(path, "motor", reward=3)

@@ -44,3 +44,22 @@ def test_make_vec_gives_the_batch_and_refuses_a_wrong_shape():
         vector.step(np.zeros((3, 2)))
     with pytest.raises(ValueError, match=r"action\[0\]: expected a finite number, got inf"):
         vector.step(np.array([[np.inf, 0.0]] * 4))
+
+
+def test_a_batch_and_its_env_refuse_what_they_cannot_take(scene):
+    from nekton_sim._native import Batch
+
+    for copies in (0, 4097):
+        with pytest.raises(ValueError, match=r"copies: expected 1 to 4096"):
+            Batch(scene("tests/scenes/held_commands.ron"), copies)
+    batch = Batch(scene("tests/scenes/held_commands.ron"), 2)
+    with pytest.raises(ValueError, match=r"active: expected 2 flags, got 3"):
+        batch.step(1, np.array([True, True, False]))
+    with pytest.raises(ValueError, match=r"copy 2: expected 0 to 1"):
+        batch.reset(2)
+    with pytest.raises(ValueError, match=r"torques\[1, 0\]: expected a finite number, got NaN"):
+        batch.set_joint_torques("motor", np.array([[0.0], [np.nan]]))
+    with pytest.raises(ValueError, match="max_episode_steps: expected a whole number >= 1"):
+        SwimmerVectorEnv(2, max_episode_steps=0)
+    with pytest.raises(ValueError, match="reset_noise_scale: expected a finite number >= 0"):
+        SwimmerVectorEnv(2, reset_noise_scale=-0.1)
