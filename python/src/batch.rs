@@ -174,25 +174,25 @@ impl Batch {
     /// Holds every copy's driven joints of `robot` at `torques` (copies x driven joints, N m).
     fn set_joint_torques(&mut self, robot: &str, torques: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
         let id = self.robot_id(robot)?;
-        let driven = self.copies[0].robots()[id.index()].driven.clone();
+        let driven = self.copies[0].driven_joints(id).len();
         let torques = torques.as_array();
-        if torques.dim() != (self.copies.len(), driven.len()) {
+        if torques.dim() != (self.copies.len(), driven) {
             return Err(PyValueError::new_err(format!(
                 "torques: expected shape ({}, {}), got {:?}",
                 self.copies.len(),
-                driven.len(),
+                driven,
                 torques.dim()
             )));
         }
         for (c, sim) in self.copies.iter_mut().enumerate() {
-            for (j, name) in driven.iter().enumerate() {
+            for j in 0..driven {
                 let value = torques[(c, j)];
                 if !value.is_finite() {
                     return Err(PyValueError::new_err(format!(
                         "torques[{c}, {j}]: expected a finite number, got {value}"
                     )));
                 }
-                let joint = sim.joint(id, name).map_err(to_python)?;
+                let joint = sim.driven_joints(id)[j];
                 sim.hold_joint_torque(joint, value).map_err(to_python)?;
             }
         }

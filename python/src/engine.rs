@@ -279,9 +279,8 @@ impl Engine {
             None => vec![0.0; angles.len()],
         };
         self.per_joint(id, "rates", &rates)?;
-        let names = self.sim.robots()[id.index()].driven.clone();
-        for ((name, angle), rate) in names.iter().zip(angles).zip(rates) {
-            let joint = self.sim.joint(id, name).map_err(to_python)?;
+        for (k, (angle, rate)) in angles.into_iter().zip(rates).enumerate() {
+            let joint = self.sim.driven_joints(id)[k];
             self.sim.hold_joint_target(joint, angle, rate).map_err(to_python)?;
         }
         Ok(())
@@ -294,9 +293,8 @@ impl Engine {
         let id = self.robot_id(robot)?;
         let torques = torques.as_slice()?.to_vec();
         self.per_joint(id, "torques", &torques)?;
-        let names = self.sim.robots()[id.index()].driven.clone();
-        for (name, torque) in names.iter().zip(torques) {
-            let joint = self.sim.joint(id, name).map_err(to_python)?;
+        for (k, torque) in torques.into_iter().enumerate() {
+            let joint = self.sim.driven_joints(id)[k];
             self.sim.hold_joint_torque(joint, torque).map_err(to_python)?;
         }
         Ok(())
@@ -305,8 +303,8 @@ impl Engine {
     /// Gives every driven joint of `robot` back to its gait and controller.
     fn release_joints(&mut self, robot: &str) -> PyResult<()> {
         let id = self.robot_id(robot)?;
-        for name in self.sim.robots()[id.index()].driven.clone() {
-            let joint = self.sim.joint(id, &name).map_err(to_python)?;
+        for k in 0..self.sim.driven_joints(id).len() {
+            let joint = self.sim.driven_joints(id)[k];
             self.sim.release_joint(joint);
         }
         Ok(())

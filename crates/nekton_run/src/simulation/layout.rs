@@ -64,11 +64,12 @@ pub struct RobotDescription {
     pub body_length: f64,
 }
 
-/// A robot's entities.
+/// A robot's entities, and its driven joints' ids.
 pub(super) struct RobotEntities {
     pub(super) entity: Entity,
     pub(super) links: Vec<Entity>,
     pub(super) joints: Vec<Entity>,
+    pub(super) driven: Vec<JointId>,
 }
 
 /// Every robot's names and entities, in scene order.
@@ -105,7 +106,15 @@ impl Layout {
                 dry_mass: robot.dry_mass,
                 body_length: robot.body_length,
             });
-            robots.push(RobotEntities { entity, links: robot.links.clone(), joints: robot.joints.clone() });
+            let robot_index = robots.len();
+            let driven = robot
+                .joints
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| world.get::<JointServo>(**e).is_some())
+                .map(|(index, _)| JointId { robot: robot_index, index })
+                .collect();
+            robots.push(RobotEntities { entity, links: robot.links.clone(), joints: robot.joints.clone(), driven });
         }
         Self { public, robots }
     }
@@ -127,8 +136,18 @@ impl Simulation {
     /// # Errors
     /// No robot of that name (the error lists those there are).
     pub fn robot(&self, name: &str) -> Result<RobotId, SimulationError> {
+        if let Some(index) = self.layout.public.iter().position(|r| r.name == name) {
+            return Ok(RobotId(index));
+        }
         let names: Vec<String> = self.layout.public.iter().map(|r| r.name.clone()).collect();
         position(&names, name, "robot", "").map(RobotId)
+    }
+
+    /// The ids of `robot`'s driven joints (those with a servo), in joint order: what
+    /// [`RobotDescription::driven`] names.
+    #[must_use]
+    pub fn driven_joints(&self, robot: RobotId) -> &[JointId] {
+        &self.layout.robots[robot.0].driven
     }
 
     /// The link named `name` of `robot`.
