@@ -17,6 +17,20 @@ SWIMMER_V5_INFO = ["x_position", "y_position", "distance_from_origin", "x_veloci
 def test_the_swimmer_passes_gymnasiums_checker():
     check_env(SwimmerEnv(), skip_render_check=True)
     check_env(SwimmerEnv(exclude_current_positions_from_observation=False), skip_render_check=True)
+    check_env(SwimmerEnv(fluid="mujoco"), skip_render_check=True)
+
+
+def test_the_waters_differ_and_mujocos_has_no_added_mass():
+    # The same torques from rest: in MuJoCo's water (no added mass) the body is lighter across its
+    # axis, so the first step bends it further than in Nekton's (added mass ~ rho pi r^2 per metre
+    # across each capsule: 126 kg/m^3 x 1 m against 35.6 kg of capsule).
+    bent = {}
+    for fluid in ("nekton", "mujoco"):
+        env = SwimmerEnv(fluid=fluid, reset_noise_scale=0.0)
+        env.reset(seed=0)
+        observation, *_ = env.step(np.array([1.0, -0.5]))
+        bent[fluid] = observation[1]
+    assert bent["mujoco"] > 2.0 * bent["nekton"] > 0.0, bent
 
 
 def test_the_swimmer_has_swimmer_v5s_interface():
@@ -65,8 +79,8 @@ def test_bad_actions_are_refused_and_out_of_range_ones_clipped():
     clipped.reset(seed=5)
     wide.reset(seed=5)
     assert clipped.step(np.array([1.0, -1.0]))[0].tobytes() == wide.step(np.array([7.0, -3.0]))[0].tobytes()
-    with pytest.raises(ValueError, match="fluid='mujoco'"):
-        SwimmerEnv(fluid="mujoco")
+    with pytest.raises(ValueError, match=r"fluid='sea': expected one of \('nekton', 'mujoco'\)"):
+        SwimmerEnv(fluid="sea")
 
 
 def test_a_lab_scene_as_an_env_and_a_divergence_it_can_reset_after(scene):

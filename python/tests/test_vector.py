@@ -9,12 +9,13 @@ import nekton_sim  # noqa: F401  (registers the environments)
 from nekton_sim.envs import SwimmerEnv, SwimmerVectorEnv
 
 
-def test_the_vector_swimmer_is_n_single_swimmers_bit_for_bit():
+@pytest.mark.parametrize("fluid", ["nekton", "mujoco"])
+def test_the_vector_swimmer_is_n_single_swimmers_bit_for_bit(fluid):
     n, steps, limit = 3, 12, 5
     actions = np.random.default_rng(0).uniform(-1.5, 1.5, (steps, n, 2))
-    vector = SwimmerVectorEnv(n, max_episode_steps=limit)
+    vector = SwimmerVectorEnv(n, fluid=fluid, max_episode_steps=limit)
     observations, _ = vector.reset(seed=5)
-    singles = [SwimmerEnv() for _ in range(n)]
+    singles = [SwimmerEnv(fluid=fluid) for _ in range(n)]
     expected = [env.reset(seed=5 + i)[0] for i, env in enumerate(singles)]
     assert observations.tobytes() == np.stack(expected).tobytes()
     ended, elapsed = [False] * n, [0] * n

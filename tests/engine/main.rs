@@ -24,6 +24,7 @@ mod fuzz;
 mod gait_rules;
 mod geometry;
 mod ideal_fluid;
+mod inertia_box;
 mod initial_velocity;
 mod limits;
 mod linear_damping;

@@ -83,3 +83,53 @@ fn mujoco_crosscheck() {
         );
     }
 }
+
+/// Cross-check of the inertia-box model against MuJoCo itself: `qfrc_fluid` of Gymnasium's
+/// swimmer.xml (from the pinned gymnasium package) and of a tilted brick in a wind, at seeded
+/// states (tests/crosscheck/mujoco_inertia_box.py), against Nekton's `InertiaBox` fed the same
+/// bodies and velocities in f64 (wind subtracted by Nekton's own `relative_to_water`) and put
+/// through MuJoCo's Jacobians of each body's centre of mass: equal to 1e-9 of the largest
+/// component. Ignored by default, as the one above: `cargo test --test engine mujoco_crosscheck --
+/// --ignored`.
+#[test]
+#[ignore = "needs python3 with mujoco==4.0.1 and gymnasium==1.4.0 (pip install -r tests/crosscheck/requirements.txt)"]
+fn mujoco_crosscheck_inertia_box() {
+    use glam::{DMat3, DQuat, DVec3};
+    use nekton::hydro::BodyVelocity;
+    use nekton::hydro::inertia_box::InertiaBox;
+    let script = crate::support::root().join("tests/crosscheck/mujoco_inertia_box.py");
+    let out = std::process::Command::new("python3").arg(&script).output().expect("python3 runs");
+    assert!(out.status.success(), "the MuJoCo script failed: {}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let numbers = |v: &serde_json::Value| -> Vec<f64> {
+        v.as_array().expect("an array").iter().map(|x| x.as_f64().expect("a number")).collect()
+    };
+    let vector = |v: &serde_json::Value| DVec3::from_slice(&numbers(v));
+    let cases = json["cases"].as_array().expect("cases");
+    assert_eq!(cases.len(), 8, "four states of each of the two models");
+    for (n, case) in cases.iter().enumerate() {
+        let (density, viscosity) = (case["density"].as_f64().unwrap(), case["viscosity"].as_f64().unwrap());
+        let wind = vector(&case["wind"]);
+        let mujoco = numbers(&case["qfrc_fluid"]);
+        let mut ours = vec![0.0; mujoco.len()];
+        for body in case["bodies"].as_array().expect("bodies") {
+            let rows = numbers(&body["ximat"]);
+            let rotation = DQuat::from_mat3(&DMat3::from_cols_slice(&rows).transpose());
+            let v = BodyVelocity::relative_to_water(rotation, vector(&body["linear"]), vector(&body["angular"]), wind);
+            let model = InertiaBox::from_inertia(body["mass"].as_f64().unwrap(), vector(&body["inertia"]));
+            let wrench = model.wrench(density, viscosity, &v).rotated(rotation);
+            let (jacp, jacr) = (body["jacp"].as_array().unwrap(), body["jacr"].as_array().unwrap());
+            for i in 0..3 {
+                let (p, r) = (numbers(&jacp[i]), numbers(&jacr[i]));
+                for (k, q) in ours.iter_mut().enumerate() {
+                    *q += p[k] * wrench.force[i] + r[k] * wrench.torque[i];
+                }
+            }
+        }
+        let scale = mujoco.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let worst = ours.iter().zip(&mujoco).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        println!("MuJoCo inertia-box cross-check, case {n}: max |difference| {worst:.2e} of {scale:.3e}");
+        assert!(scale > 1.0, "case {n}: a state that moves the water");
+        assert!(worst <= 1e-9 * scale, "case {n}: Nekton {ours:?}, MuJoCo {mujoco:?}");
+    }
+}

@@ -203,7 +203,7 @@ fn an_attach_entry_names_a_registered_model_and_existing_links() {
     let unknown = error(&with(r#"(model: "tether", links: ["tip"])"#));
     assert!(
         unknown.contains(
-            "robots[arm].attach[0]: no force model `tether` to attach; registered: linear_damping, nudge (a plugin's"
+            "robots[arm].attach[0]: no force model `tether` to attach; registered: inertia_box, linear_damping, nudge (a plugin's"
         ),
         "{unknown}"
     );

@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 /// `[[M11, M12], [M12^T, M22]]` with diagonal `M11` and `M22`, so that the fluid's impulse is
 /// `P = M11 v + M12 omega` and its angular impulse `L = M12^T v + M22 omega` (Kirchhoff; Lamb,
 /// *Hydrodynamics*, art. 124).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AddedMassMatrices {
     /// Diagonal of `M11`, kg: added mass for translation along body x, y, z.
     pub translational: DVec3,
@@ -23,6 +23,13 @@ pub struct AddedMassMatrices {
     /// `M12`, kg m: the impulse that a rotation makes (row: impulse axis, column: rotation axis).
     /// Zero for a body symmetric fore and aft about its centre.
     pub coupling: DMat3,
+}
+
+impl Default for AddedMassMatrices {
+    /// No added mass (not glam's default `M12`, the identity).
+    fn default() -> Self {
+        Self::ZERO
+    }
 }
 
 impl AddedMassMatrices {

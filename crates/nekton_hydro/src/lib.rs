@@ -18,6 +18,8 @@
 //! - [`reactive`]: Lighthill's lateral added mass and trailing-edge force.
 //! - [`fin`]: blade-element fins with their coefficient laws and planforms.
 //! - [`mujoco_fluid`]: MuJoCo's ellipsoid fluid model, for users bringing `fluidcoef` values.
+//! - [`inertia_box`]: MuJoCo's inertia-box fluid model, the one its models get from `<option density
+//!   viscosity>` alone.
 //! - [`buoyancy`]: buoyancy at the centre of buoyancy and weight at the centre of mass.
 //! - [`shape`]: link geometry (volume, inertia, enclosing ellipsoid).
 
@@ -26,6 +28,7 @@ pub mod added_mass;
 pub mod buoyancy;
 pub mod drag;
 pub mod fin;
+pub mod inertia_box;
 pub mod kinematics;
 pub mod kirchhoff;
 pub mod mujoco_fluid;

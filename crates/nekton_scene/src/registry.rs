@@ -86,9 +86,12 @@ impl Registry {
         };
         let chain = crate::chain::Chain;
         registry.morphologies.insert(chain.name().to_owned(), Box::new(chain));
-        use crate::models::linear_damping;
+        use crate::models::{inertia_box, linear_damping};
         registry
             .add_link_force_model(linear_damping::info(), linear_damping::force, linear_damping::Attachment)
+            .expect("the built-in attached models have valid, distinct names");
+        registry
+            .add_link_force_model(inertia_box::info(), inertia_box::force, inertia_box::Attachment)
             .expect("the built-in attached models have valid, distinct names");
         registry
     }

@@ -11,12 +11,16 @@ for ``Swimmer-v5`` runs on it unchanged.
 The root's position is Swimmer's: the torso's frame, 1 m behind the torso capsule's centre along
 its axis (MuJoCo puts the torso body's origin there, its capsule from 0.5 to 1.5 m ahead).
 
+Two waters: ``fluid="nekton"`` (the default), Nekton's drag and implicit added mass
+(``scenes/swimmer.ron``, whose comment gives the coefficients), water that behaves like water;
+``fluid="mujoco"``, MuJoCo's own inertia-box model of the XML and nothing else
+(``scenes/swimmer_mujoco.ron``), the physics Swimmer-v5 runs on, with Nekton's step.
+
 Differences, written down: the reset noise (``reset_noise_scale``, uniform) moves the root's
 x, y and yaw; it does not bend the joints (Nekton spawns a robot with its joints straight) nor
 start it moving (Nekton starts only a free robot moving, and Swimmer's root is planar), where
-Swimmer-v5's also moves the joint angles and every rate. ``fluid="nekton"`` is the
-only water so far: Nekton's drag and added mass (the scene's comment); MuJoCo's inertia-box model
-of the XML (``fluid="mujoco"``) waits for Nekton's MJCF import, which adds it.
+Swimmer-v5's also moves the joint angles and every rate. The joints have no range (the XML's
++-100 degrees) and the root's three armatures are not modelled (0.1 % of its mass and inertia).
 """
 
 from importlib import resources
@@ -32,16 +36,14 @@ from nekton_sim.envs.swimmer_state import qpos_qvel
 GEAR = 150.0
 #: The robot's name in the scene.
 ROBOT = "swimmer"
-#: The waters there are.
-FLUIDS = ("nekton",)
-#: The scene, in the package.
-SCENE = "scenes/swimmer.ron"
+#: The scene of each water, in the package.
+SCENES = {"nekton": "scenes/swimmer.ron", "mujoco": "scenes/swimmer_mujoco.ron"}
 
 
 def check_arguments(fluid, forward_reward_weight, ctrl_cost_weight, reset_noise_scale, frame_skip):
     """Swimmer-v5's keyword arguments, each in range."""
-    if fluid not in FLUIDS:
-        raise ValueError(f"fluid={fluid!r}: expected one of {FLUIDS} (MuJoCo's inertia-box model comes with the MJCF import)")
+    if fluid not in SCENES:
+        raise ValueError(f"fluid={fluid!r}: expected one of {tuple(SCENES)}")
     for name, value in [("forward_reward_weight", forward_reward_weight), ("ctrl_cost_weight", ctrl_cost_weight),
                         ("reset_noise_scale", reset_noise_scale)]:
         if not np.isfinite(value) or value < 0:
@@ -89,7 +91,7 @@ class SwimmerEnv(gymnasium.Env):
         frame_skip=4,
     ):
         check_arguments(fluid, forward_reward_weight, ctrl_cost_weight, reset_noise_scale, frame_skip)
-        scene = resources.files("nekton_sim").joinpath(SCENE)
+        scene = resources.files("nekton_sim").joinpath(SCENES[fluid])
         self._engine = Engine(str(scene))
         self._forward_reward_weight = forward_reward_weight
         self._ctrl_cost_weight = ctrl_cost_weight

@@ -19,7 +19,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from nekton_sim._native import Batch
-from nekton_sim.envs.swimmer import GEAR, ROBOT, SCENE, check_arguments, checked_action, info
+from nekton_sim.envs.swimmer import GEAR, ROBOT, SCENES, check_arguments, checked_action, info
 from nekton_sim.envs.swimmer_state import qpos_qvel
 
 
@@ -35,7 +35,7 @@ class SwimmerVectorEnv(VectorEnv):
         if int(max_episode_steps) != max_episode_steps or max_episode_steps < 1:
             raise ValueError(f"max_episode_steps: expected a whole number >= 1, got {max_episode_steps}")
         self.num_envs = int(num_envs)
-        self._batch = Batch(str(resources.files("nekton_sim").joinpath(SCENE)), self.num_envs)
+        self._batch = Batch(str(resources.files("nekton_sim").joinpath(SCENES[fluid])), self.num_envs)
         self._weights = (forward_reward_weight, ctrl_cost_weight)
         self._noise = reset_noise_scale
         self._exclude_positions = exclude_current_positions_from_observation
