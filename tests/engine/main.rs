@@ -26,6 +26,7 @@ mod geometry;
 mod ideal_fluid;
 mod inertia_box;
 mod initial_velocity;
+mod joint_range;
 mod limits;
 mod linear_damping;
 mod metrics;

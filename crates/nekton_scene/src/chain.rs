@@ -182,6 +182,9 @@ struct JointEntry {
     child_anchor: Vec3Spec,
     #[serde(default)]
     servo: Option<ServoSpec>,
+    /// Range of a revolute joint's angle, deg.
+    #[serde(default)]
+    range_deg: Option<(f64, f64)>,
 }
 
 impl LinkEntry {
@@ -298,6 +301,16 @@ impl Morphology for Chain {
                 Some(s) => Some(s.check(&c, "servo")?),
                 None => None,
             };
+            let range = match entry.range_deg {
+                Some((lower, upper)) => {
+                    if !matches!(kind, JointKind::Revolute { .. }) {
+                        return Err(c.error("range_deg", "a range needs a revolute joint"));
+                    }
+                    let [lower, upper] = c.rule("range_deg", rules::joint_range(lower, upper, 180.0, "deg"))?;
+                    Some([lower.to_radians(), upper.to_radians()])
+                }
+                None => None,
+            };
             body.joints.push(JointSpec {
                 name: entry.name,
                 parent,
@@ -306,6 +319,7 @@ impl Morphology for Chain {
                 parent_anchor: vec3(entry.parent_anchor),
                 child_anchor: vec3(entry.child_anchor),
                 servo,
+                range,
             });
             body.joint_sources.push(Some(EntrySource::of(source, raw, path)));
         }

@@ -101,6 +101,7 @@ impl Morphology for Eel {
                 parent_anchor: DVec3::new(-half, 0.0, 0.0),
                 child_anchor: DVec3::new(half, 0.0, 0.0),
                 servo: Some(servo),
+                range: None,
             })
             .collect();
         Ok(RobotBody::new(links, joints))

@@ -286,6 +286,7 @@ fn body_joints(links: &[LinkSpec], servo: PdGains) -> Vec<JointSpec> {
             parent_anchor: DVec3::new(-half_lengths[i - 1], 0.0, 0.0),
             child_anchor: DVec3::new(half_lengths[i], 0.0, 0.0),
             servo: Some(servo),
+            range: None,
         })
         .collect()
 }
@@ -330,6 +331,7 @@ impl Pectorals {
                 parent_anchor: DVec3::new(self.mount.0, sign * self.mount.1.abs(), self.mount.2),
                 child_anchor: root,
                 servo: Some(servo),
+                range: None,
             });
         }
     }

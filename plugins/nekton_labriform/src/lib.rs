@@ -246,6 +246,7 @@ impl Morphology for Labriform {
                 parent_anchor: DVec3::new(f.mount.0, sign * f.mount.1.abs(), f.mount.2),
                 child_anchor: root,
                 servo: Some(servo),
+                range: None,
             });
         }
         Ok(RobotBody::new(links, joints))

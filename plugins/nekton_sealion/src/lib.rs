@@ -220,6 +220,7 @@ impl Builder {
             parent_anchor: at.0,
             child_anchor: at.1,
             servo: Some(servo),
+            range: None,
         });
     }
 

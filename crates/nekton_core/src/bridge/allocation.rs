@@ -53,6 +53,7 @@ fn chain(name: &str, x: f64) -> RobotSpec {
             parent_anchor: DVec3::new(-half[k - 1], 0.0, 0.0),
             child_anchor: DVec3::new(half[k], 0.0, 0.0),
             servo: Some(servo),
+            range: None,
         })
         .collect();
     let wave = |amplitude: f64, phase_lag: f64| PhaseLagWave {

@@ -7,8 +7,8 @@ use bevy_ecs::prelude::{Component, Entity, Resource};
 use glam::{DQuat, DVec3, Vec3};
 use nekton_hydro::AddedMassMatrices;
 use rapier3d::prelude::{
-    FixedJointBuilder, GenericJoint, GenericJointBuilder, IntegrationParameters, JointAxesMask, MassProperties,
-    PhysicsWorld, Pose, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SphericalJointBuilder,
+    FixedJointBuilder, GenericJoint, GenericJointBuilder, IntegrationParameters, JointAxesMask, JointAxis,
+    MassProperties, PhysicsWorld, Pose, RevoluteJointBuilder, RigidBodyBuilder, RigidBodyHandle, SphericalJointBuilder,
 };
 
 /// A link's body: the partition (rapier world) it is in and its rapier handle there. On each link
@@ -259,18 +259,20 @@ impl PhysicsBridge {
         self.world_mut().insert_body(RigidBodyBuilder::fixed().pose(pose).build())
     }
 
-    /// Joins `child` to `parent` by a multibody joint with the given anchors (in each body's frame).
+    /// Joins `child` to `parent` by a multibody joint with the given anchors (parent's, child's,
+    /// each in its body's frame) and, on a revolute joint, the range its angle is held in (rad;
+    /// rapier's joint limit).
     pub fn insert_joint(
         &mut self,
         parent: RigidBodyHandle,
         child: RigidBodyHandle,
         kind: JointKind,
-        parent_anchor: DVec3,
-        child_anchor: DVec3,
+        [parent_anchor, child_anchor]: [DVec3; 2],
+        range: Option<[f64; 2]>,
         name: &str,
     ) -> Result<(), SpawnError> {
         let (a1, a2) = (parent_anchor.as_vec3(), child_anchor.as_vec3());
-        let joint: GenericJoint = match kind {
+        let mut joint: GenericJoint = match kind {
             JointKind::Revolute { axis } => RevoluteJointBuilder::new(axis.as_vec3().normalize())
                 .local_anchor1(a1)
                 .local_anchor2(a2)
@@ -292,6 +294,9 @@ impl PhysicsBridge {
             // Expanded into two revolutes by the spawner before it reaches rapier.
             JointKind::TwoAxis { .. } => return Err(SpawnError::JointRejected { joint: name.to_owned() }),
         };
+        if let (JointKind::Revolute { .. }, Some([lower, upper])) = (kind, range) {
+            joint.set_limits(JointAxis::AngX, [lower as f32, upper as f32]);
+        }
         self.world_mut()
             .insert_multibody_joint(parent, child, joint)
             .map(|_| ())

@@ -148,6 +148,7 @@ pub(super) fn expand_two_axis_joints(spec: &mut RobotSpec) {
             parent_anchor: joint.parent_anchor,
             child_anchor: DVec3::ZERO,
             servo: joint.servo,
+            range: None,
         });
         spec.joints.push(JointSpec {
             name: format!("{}.2", joint.name),
@@ -157,6 +158,7 @@ pub(super) fn expand_two_axis_joints(spec: &mut RobotSpec) {
             parent_anchor: DVec3::ZERO,
             child_anchor: joint.child_anchor,
             servo: joint.servo,
+            range: None,
         });
     }
 }
@@ -190,6 +192,7 @@ mod tests {
             parent_anchor: DVec3::new(parent_x, 0.0, 0.0),
             child_anchor: DVec3::new(child_x, 0.0, 0.0),
             servo: Some(SERVO),
+            range: None,
         }
     }
 

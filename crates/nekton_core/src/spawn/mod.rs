@@ -252,7 +252,14 @@ fn spawn_mount(world: &mut World, spec: &RobotSpec, robot: Entity, root: Entity)
     let world_anchor = spec.position + spec.rotation * anchor;
     let anchor_body = world.resource_mut::<PhysicsBridge>().insert_anchor(world_anchor, spec.rotation);
     let root_body = world.get::<LinkBody>(root).expect("just spawned").handle;
-    world.resource_mut::<PhysicsBridge>().insert_joint(anchor_body, root_body, kind, DVec3::ZERO, anchor, "mount")?;
+    world.resource_mut::<PhysicsBridge>().insert_joint(
+        anchor_body,
+        root_body,
+        kind,
+        [DVec3::ZERO, anchor],
+        None,
+        "mount",
+    )?;
     world.entity_mut(root).insert(joint_components(Joint {
         robot,
         name: "mount".to_owned(),
@@ -286,8 +293,8 @@ fn spawn_joints(
             parent_body,
             child_body,
             kind,
-            joint.parent_anchor,
-            joint.child_anchor,
+            [joint.parent_anchor, joint.child_anchor],
+            joint.range,
             &joint.name,
         )?;
         let mut entity = world.entity_mut(child);

@@ -250,6 +250,10 @@ pub struct JointSpec {
     pub child_anchor: DVec3,
     /// Servo, if the joint is actuated (revolute joints only).
     pub servo: Option<PdGains>,
+    /// Range of the angle, rad, `[lower, upper]` with `-pi <= lower < upper <= pi` and the rest
+    /// angle 0 inside (revolute joints only; rapier's joint limit holds it): MuJoCo's joint
+    /// `range`, URDF's `limit`. `None`: the joint turns freely.
+    pub range: Option<[f64; 2]>,
 }
 
 /// A prescribed external load on a link (world frame, at its centre of mass), on from `start`

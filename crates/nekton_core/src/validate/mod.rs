@@ -167,6 +167,22 @@ pub enum Problem {
     },
     /// The two axes of a two-axis joint are parallel.
     ParallelAxes,
+    /// A range on a joint that cannot take one.
+    RangeNeedsRevolute {
+        /// The joint's kind.
+        kind: &'static str,
+    },
+    /// A joint range that is not `-half_turn <= lower <= 0 <= upper <= half_turn`, `lower < upper`.
+    JointRange {
+        /// The range given.
+        lower: f64,
+        /// Its upper end.
+        upper: f64,
+        /// Half a turn in its unit (pi or 180).
+        half_turn: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
     /// A joint of a robot whose towing rig imposes a wave, and that the wave cannot drive: it
     /// needs a servo on a revolute joint about the robot's up axis (the wave bends the body in
     /// the plane of its heading and lateral axes).
@@ -333,6 +349,17 @@ impl fmt::Display for Problem {
                 write!(f, "a servo needs a revolute or two-axis joint, and this joint is {kind}")
             }
             Problem::ParallelAxes => write!(f, "the two axes of a two-axis joint must not be parallel"),
+            Problem::RangeNeedsRevolute { kind } => {
+                write!(f, "a range needs a revolute joint, and this joint is {kind}")
+            }
+            Problem::JointRange { lower, upper, half_turn, unit } => write!(
+                f,
+                "expected (lower, upper) with -{ht} <= lower <= 0 <= upper <= {ht} {unit} and lower < upper (the joint \
+                 starts at 0), got ({}, {})",
+                number(*lower),
+                number(*upper),
+                ht = number(*half_turn)
+            ),
             Problem::NotDrivenByTheWave { lacks } => write!(
                 f,
                 "the towing rig's wave drives every joint, so each needs a servo on a revolute joint about the robot's \

@@ -102,6 +102,7 @@ fn joint() -> impl Strategy<Value = (bool, JointSpec)> {
                             ..PdGains::pd(stiffness, damping, max_torque)
                         }
                     }),
+                    range: None,
                 },
             )
         })

@@ -342,6 +342,17 @@ pub fn axis(v: DVec3) -> Result<DVec3, Problem> {
     if length.is_finite() && length > 1e-12 { Ok(v.normalize()) } else { Err(Problem::ZeroAxis(v)) }
 }
 
+/// A joint's range `(lower, upper)` in a unit whose half turn is `half_turn` (pi rad, 180 deg):
+/// finite, within half a turn each way, `lower < upper`, and the rest angle 0 inside.
+pub fn joint_range(lower: f64, upper: f64, half_turn: f64, unit: &'static str) -> Result<[f64; 2], Problem> {
+    let inside = |x: f64| x.is_finite() && x.abs() <= half_turn;
+    if inside(lower) && inside(upper) && lower <= 0.0 && upper >= 0.0 && lower < upper {
+        Ok([lower, upper])
+    } else {
+        Err(Problem::JointRange { lower, upper, half_turn, unit })
+    }
+}
+
 /// Servo gains: stiffness, damping and integral gain >= 0, a positive torque limit, each at most
 /// [`MAX_GAIN`]; a no-load speed (if any) at most [`MAX_JOINT_SPEED`] and at least
 /// `max_torque / MAX_GAIN` (its line's slope a damping within the damping's bound); a rotor

@@ -190,6 +190,12 @@ impl RobotSpec {
         }
         report.check(&place, "parent_anchor", rules::coordinate(joint.parent_anchor));
         report.check(&place, "child_anchor", rules::coordinate(joint.child_anchor));
+        if let Some([lower, upper]) = joint.range {
+            if !matches!(joint.kind, JointKind::Revolute { .. }) {
+                report.add(&place, "range", Problem::RangeNeedsRevolute { kind: kind_name(&joint.kind) });
+            }
+            report.check(&place, "range", rules::joint_range(lower, upper, std::f64::consts::PI, "rad"));
+        }
         if let Some(servo) = &joint.servo {
             if !matches!(joint.kind, JointKind::Revolute { .. } | JointKind::TwoAxis { .. }) {
                 report.add(&place, "servo", Problem::ServoNeedsRevolute { kind: kind_name(&joint.kind) });
@@ -491,6 +497,7 @@ mod tests {
             parent_anchor: DVec3::new(-0.01, 0.0, 0.0),
             child_anchor: DVec3::new(0.01, 0.0, 0.0),
             servo: None,
+            range: None,
         }
     }
 
@@ -568,6 +575,22 @@ mod tests {
             .filter_map(|(place, _, p)| matches!(p, Problem::NotConnected { .. }).then(|| place.to_string()))
             .collect();
         assert_eq!(unreached, ["link `b`", "link `c`"]);
+    }
+
+    #[test]
+    fn a_range_needs_a_revolute_joint_and_room_for_the_rest_angle() {
+        let mut spec = chain();
+        spec.joints[0].range = Some([-0.5, 0.5]);
+        assert!(errors(&spec).is_empty(), "{:?}", errors(&spec));
+        spec.joints[0].range = Some([0.1, 0.5]);
+        let bad = Problem::JointRange { lower: 0.1, upper: 0.5, half_turn: std::f64::consts::PI, unit: "rad" };
+        assert_eq!(errors(&spec), [(joint(0, "j1"), "range".to_owned(), bad)]);
+        spec.joints[0].range = Some([-0.5, 0.5]);
+        spec.joints[0].kind = JointKind::Spherical;
+        assert_eq!(
+            errors(&spec),
+            [(joint(0, "j1"), "range".to_owned(), Problem::RangeNeedsRevolute { kind: "spherical" })]
+        );
     }
 
     #[test]

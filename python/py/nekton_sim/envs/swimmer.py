@@ -19,8 +19,9 @@ Two waters: ``fluid="nekton"`` (the default), Nekton's drag and implicit added m
 Differences, written down: the reset noise (``reset_noise_scale``, uniform) moves the root's
 x, y and yaw; it does not bend the joints (Nekton spawns a robot with its joints straight) nor
 start it moving (Nekton starts only a free robot moving, and Swimmer's root is planar), where
-Swimmer-v5's also moves the joint angles and every rate. The joints have no range (the XML's
-+-100 degrees) and the root's three armatures are not modelled (0.1 % of its mass and inertia).
+Swimmer-v5's also moves the joint angles and every rate. The joints keep the XML's range of
++-100 degrees; the root's three armatures are not modelled (``scenes/swimmer_mujoco.ron`` says
+what they change in MuJoCo's own Swimmer: a few percent).
 """
 
 from importlib import resources
