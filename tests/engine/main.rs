@@ -32,6 +32,7 @@ mod linear_damping;
 mod metrics;
 mod mixed_pool;
 mod moments;
+mod mount_armature;
 mod mujoco_fluid;
 mod names;
 mod outputs_not_inputs;

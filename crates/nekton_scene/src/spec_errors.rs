@@ -51,7 +51,8 @@ pub(crate) fn locate(error: &SpecError, robot: &RobotSource<'_>, body: &RobotBod
         SpecPlace::Robot => match error.field.as_str() {
             "position" | "rotation" | "velocity" => on_robot("pose", format!("pose.{}", error.field)),
             "links" => on_robot("params", "params".to_owned()),
-            other => on_robot(other, other.to_owned()),
+            // `mount_armature[1]` is at the key `mount_armature`.
+            other => on_robot(other.split('[').next().unwrap_or(other), other.to_owned()),
         },
         SpecPlace::Mount => on_robot("mount", format!("mount.{}", error.field)),
         SpecPlace::Load { index } => on_robot("loads", format!("loads[{index}].{}", error.field)),

@@ -87,6 +87,7 @@ fn free(name: &str, x: f64, links: Vec<LinkSpec>, joints: Vec<JointSpec>) -> Rob
         rotation: DQuat::IDENTITY,
         velocity: DVec3::ZERO,
         mount: Mount::Free,
+        mount_armature: Vec::new(),
         links,
         joints,
         gait: None,

@@ -303,6 +303,18 @@ impl PhysicsBridge {
             .ok_or_else(|| SpawnError::JointRejected { joint: name.to_owned() })
     }
 
+    /// Sets the armature of the degrees of freedom of the joint whose child is `child`, in rapier's
+    /// order (linear before angular): added to their diagonal of the joint-space mass matrix.
+    pub fn set_armature(&mut self, child: RigidBodyHandle, armature: &[f64]) {
+        let multibody_joints = &mut self.world_mut().multibody_joints;
+        let Some(link) = multibody_joints.rigid_body_link(child).copied() else { return };
+        let Some(multibody) = multibody_joints.get_multibody_mut(link.multibody) else { return };
+        let Some(dof) = multibody.link(link.id).map(|l| l.assembly_id()) else { return };
+        for (i, &value) in armature.iter().enumerate() {
+            multibody.armature_mut()[dof + i] = value as f32;
+        }
+    }
+
     /// Sets joints of a multibody in motion (or a one-link robot's body): each entry is a joint's
     /// child body, its free
     /// coordinates (from the rest layout, where all are zero) and their rates, in rapier's order

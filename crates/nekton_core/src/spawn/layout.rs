@@ -206,6 +206,7 @@ mod tests {
             rotation: DQuat::from_rotation_z(std::f64::consts::FRAC_PI_2),
             velocity: DVec3::ZERO,
             mount: Mount::Free,
+            mount_armature: Vec::new(),
             links: vec![
                 LinkSpec::new("head", Shape::Sphere { radius: 0.02 }, 0.03),
                 LinkSpec::new("body", Shape::Capsule { radius: 0.01, length: 0.1 }, 0.03),

@@ -252,14 +252,9 @@ fn spawn_mount(world: &mut World, spec: &RobotSpec, robot: Entity, root: Entity)
     let world_anchor = spec.position + spec.rotation * anchor;
     let anchor_body = world.resource_mut::<PhysicsBridge>().insert_anchor(world_anchor, spec.rotation);
     let root_body = world.get::<LinkBody>(root).expect("just spawned").handle;
-    world.resource_mut::<PhysicsBridge>().insert_joint(
-        anchor_body,
-        root_body,
-        kind,
-        [DVec3::ZERO, anchor],
-        None,
-        "mount",
-    )?;
+    let mut bridge = world.resource_mut::<PhysicsBridge>();
+    bridge.insert_joint(anchor_body, root_body, kind, [DVec3::ZERO, anchor], None, "mount")?;
+    bridge.set_armature(root_body, &spec.mount_armature);
     world.entity_mut(root).insert(joint_components(Joint {
         robot,
         name: "mount".to_owned(),

@@ -288,6 +288,10 @@ pub struct RobotSpec {
     pub velocity: DVec3,
     /// How the root is held.
     pub mount: Mount,
+    /// Armature of the mount's degrees of freedom, added to their diagonal of the joint-space
+    /// mass matrix as MuJoCo's joint `armature` is: a [`Mount::Planar`]'s three (along its x and
+    /// y, kg, and about its vertical, kg m^2) or a [`Mount::Hinge`]'s one (kg m^2); empty: none.
+    pub mount_armature: Vec<f64>,
     /// Links; link 0 is the root.
     pub links: Vec<LinkSpec>,
     /// Joints; the links must form a tree rooted at link 0.

@@ -167,6 +167,15 @@ pub enum Problem {
     },
     /// The two axes of a two-axis joint are parallel.
     ParallelAxes,
+    /// A mount armature of the wrong length for its mount.
+    MountArmature {
+        /// How many the mount has.
+        count: usize,
+        /// The mount, described.
+        mount: &'static str,
+        /// How many were given.
+        given: usize,
+    },
     /// A range on a joint that cannot take one.
     RangeNeedsRevolute {
         /// The joint's kind.
@@ -349,6 +358,9 @@ impl fmt::Display for Problem {
                 write!(f, "a servo needs a revolute or two-axis joint, and this joint is {kind}")
             }
             Problem::ParallelAxes => write!(f, "the two axes of a two-axis joint must not be parallel"),
+            Problem::MountArmature { count, mount, given } => {
+                write!(f, "expected {count} armature values for {mount}, got {given}")
+            }
             Problem::RangeNeedsRevolute { kind } => {
                 write!(f, "a range needs a revolute joint, and this joint is {kind}")
             }

@@ -146,6 +146,7 @@ fn robot() -> impl Strategy<Value = RobotSpec> {
                     2 => Mount::Planar,
                     _ => Mount::Hinge { axis: position, anchor: DVec3::ZERO },
                 },
+                mount_armature: Vec::new(),
                 links,
                 joints,
                 gait: None,

@@ -292,6 +292,26 @@ impl RobotSpec {
 
     fn check_mount(&self, report: &mut Report<'_>) {
         let place = SpecPlace::Mount;
+        if !self.mount_armature.is_empty() {
+            let (count, mount) = match self.mount {
+                Mount::Planar => (3, "a planar mount (x, y, yaw)"),
+                Mount::Hinge { .. } => (1, "a hinge mount"),
+                _ => (0, "this mount (only a planar or a hinge mount takes one)"),
+            };
+            if self.mount_armature.len() == count {
+                for (i, &armature) in self.mount_armature.iter().enumerate() {
+                    let unit = if matches!(self.mount, Mount::Planar) && i < 2 { "kg" } else { "kg m^2" };
+                    report.check(
+                        &SpecPlace::Robot,
+                        &format!("mount_armature[{i}]"),
+                        rules::bounded_non_negative(armature, rules::MAX_INERTIA, unit),
+                    );
+                }
+            } else {
+                let problem = Problem::MountArmature { count, mount, given: self.mount_armature.len() };
+                report.add(&SpecPlace::Robot, "mount_armature", problem);
+            }
+        }
         match &self.mount {
             Mount::Hinge { axis, anchor } => {
                 report.check(&place, "axis", rules::axis(*axis));
@@ -510,6 +530,7 @@ mod tests {
             rotation: DQuat::IDENTITY,
             velocity: DVec3::ZERO,
             mount: Mount::Free,
+            mount_armature: Vec::new(),
             links: vec![link("a"), link("b"), link("c")],
             joints: vec![hinge("j1", 0, 1), hinge("j2", 1, 2)],
             gait: None,

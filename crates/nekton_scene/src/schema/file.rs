@@ -118,6 +118,8 @@ pub(super) struct RobotEntry<'a> {
     pub pose: PoseSpec,
     #[serde(default)]
     pub mount: MountSpec,
+    #[serde(default)]
+    pub mount_armature: Vec<f64>,
     #[serde(borrow, default)]
     pub gait: Option<&'a RawValue>,
     #[serde(default)]

@@ -76,6 +76,7 @@ pub(super) fn read(
         rotation: pose.rotation,
         velocity: pose.velocity,
         mount: read_mount(entry.mount, &c)?,
+        mount_armature: entry.mount_armature.clone(),
         links: body.links.clone(),
         joints: body.joints.clone(),
         gait,

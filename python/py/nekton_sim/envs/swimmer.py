@@ -20,8 +20,7 @@ Differences, written down: the reset noise (``reset_noise_scale``, uniform) move
 x, y and yaw; it does not bend the joints (Nekton spawns a robot with its joints straight) nor
 start it moving (Nekton starts only a free robot moving, and Swimmer's root is planar), where
 Swimmer-v5's also moves the joint angles and every rate. The joints keep the XML's range of
-+-100 degrees; the root's three armatures are not modelled (``scenes/swimmer_mujoco.ron`` says
-what they change in MuJoCo's own Swimmer: a few percent).
++-100 degrees and every armature (the root's as the planar mount's ``mount_armature``).
 """
 
 from importlib import resources
