@@ -11,8 +11,10 @@ use pyo3::prelude::*;
 
 /// The repository's scenes the package's environments run, built into the module (so that an
 /// installed package has them, and they are the repository's own, never a copy).
-const SHIPPED: [(&str, &str); 1] =
-    [("scenes/p000_three_link_fish.ron", include_str!("../../scenes/p000_three_link_fish.ron"))];
+const SHIPPED: [(&str, &str); 2] = [
+    ("scenes/p000_three_link_fish.ron", include_str!("../../scenes/p000_three_link_fish.ron")),
+    ("scenes/p004_sealion.ron", include_str!("../../scenes/p004_sealion.ron")),
+];
 
 /// The text of a shipped scene, by its path in the repository (`scenes/p000_three_link_fish.ron`).
 #[pyfunction]

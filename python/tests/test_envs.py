@@ -7,6 +7,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import nekton_sim as nekton
+from nekton_sim._native import shipped_scene
 from nekton_sim.envs import SwimmerEnv
 
 #: Swimmer-v5's ``info`` keys (gymnasium/envs/mujoco/swimmer_v5.py).
@@ -140,3 +141,57 @@ def test_make_env_refuses_what_it_cannot_take(scene):
         nekton.make_env(path, "eel")
     with pytest.raises(ValueError, match="reward=3: expected 'forward_speed' or a function"):
         nekton.make_env(path, "motor", reward=3)
+
+
+#: The characteristic stroke of scenes/p004_sealion.ron (its Tables gait: time s, angle deg).
+STROKE = {
+    "roll": [(0.0, 0.0), (0.36, 90.0), (0.651, 90.0), (1.011, 45.0), (1.041, 45.0), (1.401, 0.0), (3.0, 0.0)],
+    "yaw": [(0.0, 0.0), (0.92, 100.0), (1.07, 100.0), (1.46, 0.0), (3.0, 0.0)],
+    "pitch": [(0.0, 0.0), (0.80, 0.0), (1.16, 83.0), (2.64, 83.0), (3.0, 0.0)],
+}
+#: Each track's sign on the left and the right flipper (the scene's scales).
+SIGNS = {"pitch": (-1.0, 1.0), "yaw": (1.0, -1.0), "roll": (-1.0, 1.0)}
+
+
+def stroke_action(t):
+    """The stroke's six targets at time t, as SeaLion-v0's actions (over 100 degrees)."""
+    angle = {k: np.interp(t % 3.0, *zip(*rows)) for k, rows in STROKE.items()}
+    left = [SIGNS[k][0] * angle[k] for k in ("pitch", "yaw", "roll")]
+    right = [SIGNS[k][1] * angle[k] for k in ("pitch", "yaw", "roll")]
+    return np.array(left + right) / 100.0
+
+
+def test_the_sea_lion_passes_gymnasiums_checker():
+    env = gymnasium.make("nekton/SeaLion-v0")
+    check_env(env.unwrapped, skip_render_check=True)
+    assert env.spec.max_episode_steps == 200
+    assert env.action_space == gymnasium.spaces.Box(-1.0, 1.0, (6,), np.float32)
+
+
+def test_the_sea_lion_swims_its_stroke_as_the_scene_does():
+    # The stroke sampled every 0.05 s as actions swims exactly as the engine does with the same
+    # targets held step by step (order, signs, scale and reward of the env), and close to the
+    # scene's own gait: the first-order hold cuts the stroke's corners (they fall between samples)
+    # and holds the target rate at 0, so the servos' damping pulls against the stroke a little
+    # (3.7 % less travel, measured; 5 % allowed).
+    env = gymnasium.make("nekton/SeaLion-v0").unwrapped
+    env.reset(seed=0)
+    travel = sum(env.step(stroke_action(0.05 * (k + 1)))[1] for k in range(180))
+    held = nekton.Engine(shipped_scene("scenes/p004_sealion.ron"))
+    driven = list(held.driven_joints("seamour"))
+    flippers = [driven.index(j) for j in ("fore_left_pitch", "fore_left_yaw", "fore_left_roll", "fore_right_pitch",
+                                          "fore_right_yaw", "fore_right_roll")]
+    start, previous = held.link_states("seamour")[0, 0], np.zeros(len(driven))
+    for k in range(180):
+        target = np.zeros(len(driven))
+        target[flippers] = np.deg2rad(100.0) * stroke_action(0.05 * (k + 1))
+        for s in range(1, 51):
+            held.set_joint_targets("seamour", previous + (target - previous) * (s / 50))
+            held.step(1)
+        previous = target
+    assert travel == held.link_states("seamour")[0, 0] - start
+    scene = nekton.Engine(shipped_scene("scenes/p004_sealion.ron"))
+    scene.step(9000)
+    gait = scene.link_states("seamour")[0, 0] - start
+    assert gait > 1.0, gait
+    assert travel == pytest.approx(gait, rel=0.05), (travel, gait)

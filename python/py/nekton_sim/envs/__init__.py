@@ -5,18 +5,18 @@
   ``info`` and keyword arguments) in Nekton's water (:class:`SwimmerEnv`); ``gymnasium.make_vec(
   "nekton/Swimmer-v0", num_envs=N, vectorization_mode="vector_entry_point")`` gives
   :class:`SwimmerVectorEnv`, N copies stepped in parallel in one call;
-- ``nekton/Fish-v0``: paper 000's fish (:mod:`nekton_sim.envs.papers` says its actions and
-  reward, and why SEAMOUR is not an environment yet).
+- ``nekton/Fish-v0``: paper 000's fish, ``nekton/SeaLion-v0``: paper 004's SEAMOUR
+  (:mod:`nekton_sim.envs.papers` says their actions and rewards).
 
 ``make_env`` wraps a lab's own scene without writing an env class.
 """
 
 from nekton_sim.envs.generic import SceneEnv, make_env
-from nekton_sim.envs.papers import FishEnv
+from nekton_sim.envs.papers import FishEnv, SeaLionEnv
 from nekton_sim.envs.swimmer import SwimmerEnv
 from nekton_sim.envs.swimmer_vector import SwimmerVectorEnv
 
-__all__ = ["FishEnv", "SceneEnv", "SwimmerEnv", "SwimmerVectorEnv", "make_env", "register_envs"]
+__all__ = ["FishEnv", "SceneEnv", "SeaLionEnv", "SwimmerEnv", "SwimmerVectorEnv", "make_env", "register_envs"]
 
 
 def register_envs():
@@ -31,3 +31,4 @@ def register_envs():
             max_episode_steps=1000,
         )
         gymnasium.register("nekton/Fish-v0", entry_point="nekton_sim.envs.papers:FishEnv", max_episode_steps=1000)
+        gymnasium.register("nekton/SeaLion-v0", entry_point="nekton_sim.envs.papers:SeaLionEnv", max_episode_steps=200)
