@@ -4,8 +4,9 @@
 
 use crate::engine::link_row;
 use crate::errors::to_python;
+use crate::noise::perturbation;
 use nekton_core::{JointState, LinkState};
-use nekton_run::{Perturbation, RobotId, Simulation};
+use nekton_run::{RobotId, Simulation};
 use nekton_scene::{Assignment, SceneSource};
 use numpy::ndarray::Array3;
 use numpy::{IntoPyArray, PyArray1, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
@@ -128,13 +129,14 @@ impl Batch {
     }
 
     /// Resets copy `index` as `Engine.reset` does (seeded, or to the scene's state).
-    #[pyo3(signature = (index, seed = None, position = 0.0, angle = 0.0, velocity = 0.0))]
-    fn reset(&mut self, index: usize, seed: Option<u64>, position: f64, angle: f64, velocity: f64) -> PyResult<()> {
+    #[pyo3(signature = (index, seed = None, **noise))]
+    fn reset(&mut self, index: usize, seed: Option<u64>, noise: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
         self.copy(index)?;
+        let perturbation = perturbation(seed, noise)?;
         let sim = &mut self.copies[index];
-        match seed {
-            None => sim.reset(),
-            Some(seed) => sim.reset_perturbed(seed, &Perturbation { position, angle, velocity }),
+        match (seed, perturbation) {
+            (Some(seed), Some(p)) => sim.reset_perturbed(seed, &p),
+            _ => sim.reset(),
         }
         .map_err(to_python)?;
         self.diverged[index] = None;

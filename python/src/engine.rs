@@ -8,10 +8,11 @@
 //!   centre of mass, one per link and force model (`force_models` gives their order).
 
 use crate::errors::to_python;
+use crate::noise::perturbation;
 use glam::DVec3;
 use nekton_core::hydro::Wrench;
 use nekton_core::{GaitParameter, JointState, LinkState, RobotSummary};
-use nekton_run::{Perturbation, RobotId, Simulation};
+use nekton_run::{RobotId, Simulation};
 use nekton_scene::{Assignment, SceneSource};
 use numpy::ndarray::{Array2, Array3};
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1};
@@ -124,20 +125,17 @@ impl Engine {
     }
 
     /// Back to the scene's initial state (held targets, torques and loads, and gait changes, go
-    /// with it). With a `seed`, every free or planar robot's position, orientation and velocity
-    /// move by uniform draws of at most `position` m, `angle` rad and `velocity` m/s per
-    /// component; the same seed gives the same state bit for bit.
-    #[pyo3(signature = (seed = None, position = 0.0, angle = 0.0, velocity = 0.0))]
-    fn reset(&mut self, seed: Option<u64>, position: f64, angle: f64, velocity: f64) -> PyResult<()> {
-        match seed {
-            None if position != 0.0 || angle != 0.0 || velocity != 0.0 => {
-                Err(PyValueError::new_err("reset: a perturbation needs a seed"))
-            }
-            None => self.sim.reset().map_err(to_python),
-            Some(seed) => {
-                self.sim.reset_perturbed(seed, &Perturbation { position, angle, velocity }).map_err(to_python)
-            }
+    /// with it). With a `seed`, every free or planar robot's state moves by uniform draws of at
+    /// most `position` m, `angle` rad and `velocity` m/s per component, and its revolute joints by
+    /// `joint_angle` rad and `joint_rate` rad/s, a planar robot's turn by `turn_rate` rad/s
+    /// (`nekton_run::Perturbation`); the same seed gives the same state bit for bit.
+    #[pyo3(signature = (seed = None, **noise))]
+    fn reset(&mut self, seed: Option<u64>, noise: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
+        match (seed, perturbation(seed, noise)?) {
+            (Some(seed), Some(p)) => self.sim.reset_perturbed(seed, &p),
+            _ => self.sim.reset(),
         }
+        .map_err(to_python)
     }
 
     /// Simulated time, s.

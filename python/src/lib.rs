@@ -5,6 +5,7 @@
 mod batch;
 mod engine;
 mod errors;
+mod noise;
 
 use pyo3::exceptions::PyKeyError;
 use pyo3::prelude::*;

@@ -81,6 +81,12 @@ def test_reset_starts_over_and_a_seeded_reset_repeats_bit_for_bit(scene):
     assert np.abs(seven[2, :3] - start[2, :3]).max() <= 0.01 + 1e-6
     with pytest.raises(ValueError, match="perturbation velocity"):
         engine.reset(seed=7, velocity=-1.0)
+    with pytest.raises(TypeError, match="reset: no keyword `speed`; the perturbation's are position, angle"):
+        engine.reset(seed=7, speed=0.1)
+    with pytest.raises(TypeError, match="reset: joint_rate is a scale"):
+        engine.reset(seed=7, joint_rate="fast")
+    with pytest.raises(ValueError, match="a perturbation needs a seed"):
+        engine.reset(joint_angle=0.1)
 
 
 def test_reads_are_fresh_arrays(scene):

@@ -61,6 +61,20 @@ def rollout(env, seed, steps=50):
     return np.array(out)
 
 
+def test_the_swimmers_reset_noise_moves_every_qpos_and_qvel_as_swimmer_v5s():
+    env = SwimmerEnv(reset_noise_scale=0.1, exclude_current_positions_from_observation=False)
+    observation, _ = env.reset(seed=4)
+    # qpos (x, y, root angle, two joint angles) then qvel: x is the torso frame's, 1 m behind
+    # the torso capsule's centre at the origin; everything else starts at 0 without noise.
+    # Nekton moves and sets moving the capsule's centre, so the frame's x, y and their rates
+    # also take the root's turn and turn rate times that 1 m lever (0.1 more at most).
+    moved = observation - np.array([-1.0] + [0.0] * 9)
+    bound = np.array([0.2, 0.2, 0.1, 0.1, 0.1, 0.2, 0.2, 0.1, 0.1, 0.1]) + 1e-6
+    assert np.all(moved != 0.0) and np.all(np.abs(moved) <= bound), moved
+    with pytest.raises(ValueError, match="reset_noise_scale: expected at most pi/2"):
+        SwimmerEnv(reset_noise_scale=2.0)
+
+
 def test_a_seeded_episode_repeats_bit_for_bit():
     a = rollout(SwimmerEnv(), seed=11)
     b = rollout(SwimmerEnv(), seed=11)

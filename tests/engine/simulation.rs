@@ -126,7 +126,7 @@ fn a_reset_starts_over_and_a_seeded_reset_is_the_same_for_the_same_seed() {
     sim.step(100).unwrap();
     assert_eq!(roots(&sim)[2].linear_velocity.x, 0.0, "the held load went with the reset");
 
-    let scale = Perturbation { position: 0.01, angle: 0.02, velocity: 0.03 };
+    let scale = Perturbation { position: 0.01, angle: 0.02, velocity: 0.03, ..Perturbation::default() };
     sim.reset_perturbed(7, &scale).unwrap();
     let seven = roots(&sim);
     sim.reset_perturbed(8, &scale).unwrap();
@@ -193,4 +193,41 @@ fn the_summary_read_into_a_buffer_is_the_engines() {
     sim.read_summary(fish, &mut summary);
     assert_eq!(summary, sim.summaries()[0]);
     assert!(summary.cycles > 0 && summary.forward_speed > 0.0, "{summary:?}");
+}
+
+#[test]
+fn a_perturbed_reset_bends_and_turns_the_joints_and_sets_a_planar_root_moving() {
+    // Gymnasium's Swimmer (the Python package's scene): a planar root and two hinges.
+    let path = crate::support::root().join("python/py/nekton_sim/scenes/swimmer_mujoco.ron");
+    let mut sim = Simulation::load(&path.to_string_lossy(), &nekton::registry(), &[]).unwrap();
+    let scale =
+        Perturbation { velocity: 0.05, joint_angle: 0.1, joint_rate: 0.2, turn_rate: 0.3, ..Perturbation::default() };
+    sim.reset_perturbed(3, &scale).unwrap();
+    let state = |sim: &Simulation| {
+        let links: Vec<_> = ["torso", "mid", "back"].iter().map(|l| sim.link_state("swimmer", l).unwrap()).collect();
+        let joints: Vec<_> =
+            ["motor1_rot", "motor2_rot"].iter().map(|j| sim.joint_state("swimmer", j).unwrap()).collect();
+        (links, joints)
+    };
+    let (links, joints) = state(&sim);
+    let yaw = |l: &nekton::core::LinkState| f64::from(l.rotation.to_euler(glam::EulerRot::ZYX).0);
+    for (k, joint) in joints.iter().enumerate() {
+        println!("joint {k}: angle {:.5} rad, rate {:.5} rad/s", joint.angle, joint.rate);
+        assert!(joint.angle != 0.0 && joint.angle.abs() <= 0.1, "{joint:?}");
+        assert!(joint.rate != 0.0 && joint.rate.abs() <= 0.2, "{joint:?}");
+        // The links are where the angles put them: each child turned by its joint from its parent.
+        let bend = yaw(&links[k + 1]) - yaw(&links[k]);
+        assert!((bend - joint.angle).abs() < 1e-6, "joint {k}: links {bend}, joint {}", joint.angle);
+    }
+    let (v, w) = (links[0].linear_velocity, f64::from(links[0].angular_velocity.z));
+    println!("root: v = ({:.5}, {:.5}) m/s, turn {w:.5} rad/s", v.x, v.y);
+    assert!(v.x != 0.0 && v.x.abs() <= 0.05 + 1e-7 && v.y.abs() <= 0.05 + 1e-7 && v.z == 0.0, "{v}");
+    assert!(w != 0.0 && w.abs() <= 0.3 + 1e-6, "{w}");
+    sim.step(10).unwrap();
+    let moved = state(&sim);
+    sim.reset_perturbed(3, &scale).unwrap();
+    sim.step(10).unwrap();
+    assert_eq!(state(&sim), moved, "seed 3 twice, bit for bit");
+    let bad = sim.reset_perturbed(3, &Perturbation { joint_angle: 2.0, ..scale }).unwrap_err();
+    assert!(bad.to_string().starts_with("perturbation joint angle:"), "{bad}");
 }

@@ -39,7 +39,7 @@ pub use forces::{
 pub use measure::{CycleRecord, JointMetrics, MetricSpec, RobotMetrics, RobotSummary};
 pub use prescribed::{PrescribedLink, PrescribedMotion, PrescribedState};
 pub use schedule::StepSet;
-pub use spawn::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use spawn::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec, StartMotion};
 pub use steering::{GaitParameter, HeldCommand};
 pub use towing::{Carriage, CarriageGains, Towing, WaveJoint};
 pub use validate::{Problem, SpecError, SpecPlace, rules};

@@ -88,6 +88,7 @@ fn free(name: &str, x: f64, links: Vec<LinkSpec>, joints: Vec<JointSpec>) -> Rob
         velocity: DVec3::ZERO,
         mount: Mount::Free,
         mount_armature: Vec::new(),
+        start: crate::StartMotion::default(),
         links,
         joints,
         gait: None,

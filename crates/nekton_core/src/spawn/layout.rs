@@ -207,6 +207,7 @@ mod tests {
             velocity: DVec3::ZERO,
             mount: Mount::Free,
             mount_armature: Vec::new(),
+            start: crate::StartMotion::default(),
             links: vec![
                 LinkSpec::new("head", Shape::Sphere { radius: 0.02 }, 0.03),
                 LinkSpec::new("body", Shape::Capsule { radius: 0.01, length: 0.1 }, 0.03),

@@ -7,7 +7,7 @@ mod layout;
 mod rig;
 mod spec;
 
-pub use spec::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec};
+pub use spec::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec, StartMotion};
 
 use crate::bridge::{BodySpec, LinkBody, PhysicsBridge, PoolSpec};
 use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
@@ -142,6 +142,9 @@ pub fn spawn_robot(world: &mut World, mut spec: RobotSpec) -> Result<Entity, Spa
     }
     if spec.velocity != DVec3::ZERO {
         start_moving(world, spec.velocity, &links);
+    }
+    if spec.start != StartMotion::default() {
+        start_in_motion(world, &spec, &links);
     }
     let motion = Motion { prescribed, towing };
     let spawned = &mut world.resource_mut::<crate::engine::Spawner>().into_inner().spawned;
@@ -364,6 +367,27 @@ fn start_moving(world: &mut World, velocity: DVec3, links: &[Entity]) {
     let root = world.get::<LinkBody>(links[0]).expect("just spawned").handle;
     let rates = vec![velocity.x, velocity.y, velocity.z, 0.0, 0.0, 0.0];
     world.resource_mut::<PhysicsBridge>().set_joint_motion(&[(root, vec![0.0; 6], rates)]);
+    read_back_link_states(world, links);
+}
+
+/// A robot starts with its [`StartMotion`] at t = 0: a planar root's mount joint at its rates, each
+/// named joint at its angle and rate (its [`JointState`] too, from which its servo predicts its
+/// first torque); every link's state is then read back from rapier.
+fn start_in_motion(world: &mut World, spec: &RobotSpec, links: &[Entity]) {
+    let body = |world: &World, e: Entity| world.get::<LinkBody>(e).expect("just spawned").handle;
+    let mut motion = Vec::new();
+    if matches!(spec.mount, Mount::Planar) && spec.start.planar != DVec3::ZERO {
+        motion.push((body(world, links[0]), vec![0.0; 3], spec.start.planar.to_array().to_vec()));
+    }
+    for (name, angle, rate) in &spec.start.joints {
+        let Some(joint) = spec.joints.iter().find(|j| &j.name == name) else { continue };
+        let child = links[joint.child];
+        motion.push((body(world, child), vec![*angle], vec![*rate]));
+        if let Some(mut state) = world.get_mut::<JointState>(child) {
+            (state.angle, state.rate) = (*angle, *rate);
+        }
+    }
+    world.resource_mut::<PhysicsBridge>().set_joint_motion(&motion);
     read_back_link_states(world, links);
 }
 

@@ -307,6 +307,21 @@ pub struct RobotSpec {
     pub metrics: Option<MetricSpec>,
     /// A timed deployment or retraction of links' force models (a retractable fin).
     pub deployment: Option<DeploymentSpec>,
+    /// How it is moving at t = 0 beyond its pose and `velocity` (at rest by default).
+    pub start: StartMotion,
+}
+
+/// How a robot is moving at t = 0 beyond its pose and its `velocity`: some joints bent and
+/// turning, a planar robot sliding and turning. At rest by default. A reset's perturbation
+/// (Gymnasium's `reset_noise_scale`) sets it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StartMotion {
+    /// `(joint name, angle rad, rate rad/s)`: revolute joints only, each angle within the
+    /// joint's range (or half a turn).
+    pub joints: Vec<(String, f64, f64)>,
+    /// A planar robot's root rates along its mount's x and y (m/s) and about its vertical
+    /// (rad/s).
+    pub planar: DVec3,
 }
 
 /// How a robot's servos are driven.

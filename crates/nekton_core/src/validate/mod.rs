@@ -167,6 +167,13 @@ pub enum Problem {
     },
     /// The two axes of a two-axis joint are parallel.
     ParallelAxes,
+    /// A name that is no joint of the robot.
+    NoSuchJoint {
+        /// The name.
+        name: String,
+    },
+    /// A planar start motion on a robot that is not on a planar mount.
+    PlanarStartNeedsPlanarMount,
     /// A mount armature of the wrong length for its mount.
     MountArmature {
         /// How many the mount has.
@@ -358,6 +365,10 @@ impl fmt::Display for Problem {
                 write!(f, "a servo needs a revolute or two-axis joint, and this joint is {kind}")
             }
             Problem::ParallelAxes => write!(f, "the two axes of a two-axis joint must not be parallel"),
+            Problem::NoSuchJoint { name } => write!(f, "no joint named `{name}`"),
+            Problem::PlanarStartNeedsPlanarMount => {
+                write!(f, "only a robot on a planar mount starts with planar rates")
+            }
             Problem::MountArmature { count, mount, given } => {
                 write!(f, "expected {count} armature values for {mount}, got {given}")
             }

@@ -71,6 +71,7 @@ impl RobotSpec {
         }
         self.check_names(&mut report);
         self.check_mount(&mut report);
+        self.check_start(&mut report);
         self.check_loads(&mut report);
         self.check_deployment(&mut report);
         if let Some(m) = &self.metrics {
@@ -288,6 +289,37 @@ impl RobotSpec {
                 }
             }
         }
+    }
+
+    /// The start motion's joints are revolute joints of this robot, each angle inside the
+    /// joint's range (or half a turn) and each rate bounded; planar rates only on a planar robot.
+    fn check_start(&self, report: &mut Report<'_>) {
+        for (name, angle, rate) in &self.start.joints {
+            let Some(index) = self.joints.iter().position(|j| &j.name == name) else {
+                report.add(&SpecPlace::Robot, "start.joints", Problem::NoSuchJoint { name: name.clone() });
+                continue;
+            };
+            let place = joint_place(self, index);
+            let joint = &self.joints[index];
+            if !matches!(joint.kind, JointKind::Revolute { .. }) {
+                report.add(&place, "start", Problem::RangeNeedsRevolute { kind: kind_name(&joint.kind) });
+            }
+            let [lower, upper] = joint.range.unwrap_or([-std::f64::consts::PI, std::f64::consts::PI]);
+            if !(angle.is_finite() && (lower..=upper).contains(angle)) {
+                report.add(&place, "start", Problem::OutOfRange { value: *angle, min: lower, max: upper, unit: "rad" });
+            }
+            report.check(&place, "start", rules::bounded(*rate, rules::MAX_JOINT_SPEED, "rad/s"));
+        }
+        if self.start.planar != DVec3::ZERO && !matches!(self.mount, Mount::Planar) {
+            report.add(&SpecPlace::Robot, "start.planar", Problem::PlanarStartNeedsPlanarMount);
+        }
+        let planar = self.start.planar;
+        report.check(
+            &SpecPlace::Robot,
+            "start.planar",
+            rules::bounded_vector(DVec3::new(planar.x, planar.y, 0.0), rules::MAX_SPEED, "m/s"),
+        );
+        report.check(&SpecPlace::Robot, "start.planar", rules::bounded(planar.z, rules::MAX_JOINT_SPEED, "rad/s"));
     }
 
     fn check_mount(&self, report: &mut Report<'_>) {
@@ -531,6 +563,7 @@ mod tests {
             velocity: DVec3::ZERO,
             mount: Mount::Free,
             mount_armature: Vec::new(),
+            start: crate::StartMotion::default(),
             links: vec![link("a"), link("b"), link("c")],
             joints: vec![hinge("j1", 0, 1), hinge("j2", 1, 2)],
             gait: None,
@@ -596,6 +629,26 @@ mod tests {
             .filter_map(|(place, _, p)| matches!(p, Problem::NotConnected { .. }).then(|| place.to_string()))
             .collect();
         assert_eq!(unreached, ["link `b`", "link `c`"]);
+    }
+
+    #[test]
+    fn a_start_motion_names_a_revolute_joint_and_stays_in_its_range() {
+        let mut spec = chain();
+        spec.joints[0].range = Some([-0.5, 0.5]);
+        spec.start.joints = vec![("j1".to_owned(), 0.4, 1.0), ("j9".to_owned(), 0.0, 0.0)];
+        assert_eq!(
+            errors(&spec),
+            [(SpecPlace::Robot, "start.joints".to_owned(), Problem::NoSuchJoint { name: "j9".to_owned() })]
+        );
+        spec.start.joints = vec![("j1".to_owned(), 0.6, 0.0)];
+        let out = Problem::OutOfRange { value: 0.6, min: -0.5, max: 0.5, unit: "rad" };
+        assert_eq!(errors(&spec), [(joint(0, "j1"), "start".to_owned(), out)]);
+        spec.start.joints.clear();
+        spec.start.planar = DVec3::new(0.1, 0.0, 0.0);
+        assert_eq!(
+            errors(&spec),
+            [(SpecPlace::Robot, "start.planar".to_owned(), Problem::PlanarStartNeedsPlanarMount)]
+        );
     }
 
     #[test]

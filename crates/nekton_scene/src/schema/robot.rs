@@ -95,6 +95,7 @@ pub(super) fn read(
             None => None,
         },
         deployment,
+        start: nekton_core::StartMotion::default(),
     };
     let robot = RobotSource { source, entry: raw, path: &path, params: entry.params };
     if let Err(errors) = spec.validate() {

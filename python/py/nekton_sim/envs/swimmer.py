@@ -16,10 +16,12 @@ Two waters: ``fluid="nekton"`` (the default), Nekton's drag and implicit added m
 ``fluid="mujoco"``, MuJoCo's own inertia-box model of the XML and nothing else
 (``scenes/swimmer_mujoco.ron``), the physics Swimmer-v5 runs on, with Nekton's step.
 
-Differences, written down: the reset noise (``reset_noise_scale``, uniform) moves the root's
-x, y and yaw; it does not bend the joints (Nekton spawns a robot with its joints straight) nor
-start it moving (Nekton starts only a free robot moving, and Swimmer's root is planar), where
-Swimmer-v5's also moves the joint angles and every rate. The joints keep the XML's range of
+The reset noise (``reset_noise_scale``, uniform, as Swimmer-v5's) moves every one of Swimmer's
+qpos and qvel: the root's x, y and yaw, both joint angles, the root's two rates along x and y,
+its turn rate and both joint rates; Nekton draws them from its own generator (ChaCha8, seeded
+from the env's), so a seed does not give MuJoCo's numbers, and it moves the torso capsule's
+centre where MuJoCo moves the torso frame 1 m behind it (so the frame's x, y and their rates
+also move with the noise of the turn and the turn rate). The joints keep the XML's range of
 +-100 degrees and every armature (the root's as the planar mount's ``mount_armature``).
 """
 
@@ -48,6 +50,9 @@ def check_arguments(fluid, forward_reward_weight, ctrl_cost_weight, reset_noise_
                         ("reset_noise_scale", reset_noise_scale)]:
         if not np.isfinite(value) or value < 0:
             raise ValueError(f"{name}: expected a finite number >= 0, got {value}")
+    if reset_noise_scale > np.pi / 2:
+        # A joint bent or a root turned by more than a quarter turn: the engine's bound.
+        raise ValueError(f"reset_noise_scale: expected at most pi/2 (a quarter turn), got {reset_noise_scale}")
     if int(frame_skip) != frame_skip or frame_skip < 1:
         raise ValueError(f"frame_skip: expected a whole number >= 1, got {frame_skip}")
 
@@ -61,6 +66,11 @@ def checked_action(action):
     if bad.size:
         raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
     return np.clip(action, -1.0, 1.0)
+
+
+def reset_noise(scale):
+    """Swimmer-v5's reset noise as the engine's perturbation: every qpos and qvel component."""
+    return {key: scale for key in ("position", "angle", "velocity", "joint_angle", "joint_rate", "turn_rate")}
 
 
 def info(qpos, velocity, forward, ctrl):
@@ -114,8 +124,7 @@ class SwimmerEnv(gymnasium.Env):
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
-        noise = self._reset_noise_scale
-        self._engine.reset(seed=int(self.np_random.integers(2**63)), position=noise, angle=noise, velocity=noise)
+        self._engine.reset(seed=int(self.np_random.integers(2**63)), **reset_noise(self._reset_noise_scale))
         qpos, qvel = self._state()
         return self._observation(qpos, qvel), info(qpos, np.zeros(2), 0.0, 0.0)
 

@@ -19,7 +19,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from nekton_sim._native import Batch
-from nekton_sim.envs.swimmer import GEAR, ROBOT, SCENES, check_arguments, checked_action, info
+from nekton_sim.envs.swimmer import GEAR, ROBOT, SCENES, check_arguments, checked_action, info, reset_noise
 from nekton_sim.envs.swimmer_state import qpos_qvel
 
 
@@ -60,8 +60,7 @@ class SwimmerVectorEnv(VectorEnv):
         return np.concatenate([position, qvel]).astype(np.float64)
 
     def _reset_copy(self, i):
-        noise = self._noise
-        self._batch.reset(i, seed=int(self._rngs[i].integers(2**63)), position=noise, angle=noise, velocity=noise)
+        self._batch.reset(i, seed=int(self._rngs[i].integers(2**63)), **reset_noise(self._noise))
         self._elapsed[i] = 0
         self._ended[i] = False
 
