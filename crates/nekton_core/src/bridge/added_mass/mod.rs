@@ -51,6 +51,7 @@
 
 mod contacts;
 mod free_body;
+mod limits;
 mod lu;
 mod mass_matrix;
 mod seam;
@@ -393,7 +394,7 @@ impl ImplicitAddedMass {
             self.singular.get_or_insert(group.links[0].entity);
             return;
         }
-        let rows: Vec<DVector<f64>> = contacts
+        let mut rows: Vec<DVector<f64>> = contacts
             .iter()
             .filter_map(|c| {
                 let id = handles.iter().position(|&h| h == c.handle)?;
@@ -405,6 +406,7 @@ impl ImplicitAddedMass {
                 }))
             })
             .collect();
+        limits::limit_rows(mb, n, &mut rows);
         project_out_of_contacts(change, &rows, |x| {
             let mut y = x.clone();
             if lu::solve(lu, pivots, &mut y) { y } else { x.clone() }
@@ -420,9 +422,9 @@ impl ImplicitAddedMass {
             let link = &mut group.links[k];
             let velocity = jacobian_velocity(mb.body_jacobian(id), link.rows, |c| joint_velocity[c]);
             let wrench = link.wrench(&a, &velocity, &self.current, dt);
-            // A contact may have taken part of the robot's impulse in one blow, through every joint:
-            // no prediction from this step.
-            link.predicted = if contacts.is_empty() { wrench } else { Vector6::zeros() };
+            // A contact or a joint's range end may have taken part of the robot's impulse in one
+            // blow, through every joint: no prediction from this step.
+            link.predicted = if rows.is_empty() { wrench } else { Vector6::zeros() };
             let (force, torque) = split(&wrench);
             self.applied.push((link.entity, force, torque));
         }
