@@ -66,19 +66,20 @@ def test_the_swimmers_reset_noise_moves_every_qpos_and_qvel_as_swimmer_v5s():
     observation, _ = env.reset(seed=4)
     # qpos (x, y, root angle, two joint angles) then qvel: x is the torso frame's, 1 m behind
     # the torso capsule's centre at the origin; everything else starts at 0 without noise.
-    # Nekton moves and sets moving the capsule's centre, so the frame's x, y and their rates
-    # also take the root's turn and turn rate times that 1 m lever (0.1 more at most).
+    # Nekton moves the capsule's centre, so the frame's x, y also take the root's turn times that
+    # 1 m lever (0.1 more at most); it sets the frame moving (the planar mount's point).
     moved = observation - np.array([-1.0] + [0.0] * 9)
-    bound = np.array([0.2, 0.2, 0.1, 0.1, 0.1, 0.2, 0.2, 0.1, 0.1, 0.1]) + 1e-6
+    bound = np.array([0.2, 0.2, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]) + 1e-6
     assert np.all(moved != 0.0) and np.all(np.abs(moved) <= bound), moved
     with pytest.raises(ValueError, match="reset_noise_scale: expected at most pi/2"):
         SwimmerEnv(reset_noise_scale=2.0)
 
 
 def test_a_seeded_episode_repeats_bit_for_bit():
-    a = rollout(SwimmerEnv(), seed=11)
-    b = rollout(SwimmerEnv(), seed=11)
-    c = rollout(SwimmerEnv(), seed=12)
+    # A whole episode, 1000 steps, its reset noise and joints riding their ends included.
+    a = rollout(SwimmerEnv(), seed=11, steps=1000)
+    b = rollout(SwimmerEnv(), seed=11, steps=1000)
+    c = rollout(SwimmerEnv(), seed=12, steps=1000)
     assert a.tobytes() == b.tobytes()
     assert a.tobytes() != c.tobytes()
 

@@ -21,6 +21,18 @@ fn a_planar_mounts_armature_adds_to_each_of_its_degrees_of_freedom() {
 }
 
 #[test]
+fn a_planar_mounts_anchor_is_where_its_armature_acts() {
+    let mut sim = Simulation::new(scene_text("ma.ron", &text(SCENE)).unwrap()).unwrap();
+    sim.step(100).unwrap();
+    let swing = sim.link_state("swing", "puck").unwrap();
+    let (vy, w) = (f64::from(swing.linear_velocity.y), f64::from(swing.angular_velocity.z));
+    println!("t = 0.1 s: v_y = {vy:.8} m/s (0.00833333), w = {w:.8} rad/s (0.01666667)");
+    // The linearisation about theta = 0 errs by about theta = 8e-4 of the values; f32 by less.
+    assert!((vy - 0.00833333).abs() < 0.00833333 * 2e-3, "{vy}");
+    assert!((w - 0.01666667).abs() < 0.01666667 * 2e-3, "{w}");
+}
+
+#[test]
 fn an_armature_of_the_wrong_count_or_value_is_located() {
     for (armature, expected) in [
         ("[1.0, 0.0]", "mount_armature: expected 3 armature values for a planar mount (x, y, yaw), got 2"),
@@ -28,9 +40,9 @@ fn an_armature_of_the_wrong_count_or_value_is_located() {
     ] {
         let edited = text(SCENE).replace("[1.0, 0.0, 0.1]", armature);
         let error = scene_text("ma.ron", &edited).map(|_| ()).expect_err("refused").to_string();
-        assert!(error.contains("ma.ron:16:") && error.contains(expected), "{error}");
+        assert!(error.contains("ma.ron:26:") && error.contains(expected), "{error}");
     }
-    let free = text(SCENE).replace("mount: Planar,", "mount: Free,");
+    let free = text(SCENE).replacen("mount: Planar,", "mount: Free,", 1);
     let error = scene_text("ma.ron", &free).map(|_| ()).expect_err("refused").to_string();
     assert!(
         error.contains("expected 0 armature values for this mount (only a planar or a hinge mount takes one), got 3"),

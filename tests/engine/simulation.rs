@@ -219,9 +219,13 @@ fn a_perturbed_reset_bends_and_turns_the_joints_and_sets_a_planar_root_moving() 
         let bend = yaw(&links[k + 1]) - yaw(&links[k]);
         assert!((bend - joint.angle).abs() < 1e-6, "joint {k}: links {bend}, joint {}", joint.angle);
     }
-    let (v, w) = (links[0].linear_velocity, f64::from(links[0].angular_velocity.z));
-    println!("root: v = ({:.5}, {:.5}) m/s, turn {w:.5} rad/s", v.x, v.y);
-    assert!(v.x != 0.0 && v.x.abs() <= 0.05 + 1e-7 && v.y.abs() <= 0.05 + 1e-7 && v.z == 0.0, "{v}");
+    // The planar rates are those of the mount's point, the torso frame 1 m behind the torso's
+    // centre (`mount_anchor`): v_a = v - w x r, r the centre's offset from it.
+    let (w, r) = (links[0].angular_velocity.as_dvec3(), links[0].rotation.as_dquat() * glam::DVec3::X);
+    let v = links[0].linear_velocity.as_dvec3() - w.cross(r);
+    let w = w.z;
+    println!("root: v = ({:.5}, {:.5}) m/s at the mount's point, turn {w:.5} rad/s", v.x, v.y);
+    assert!(v.x != 0.0 && v.x.abs() <= 0.05 + 1e-6 && v.y.abs() <= 0.05 + 1e-6 && v.z.abs() < 1e-9, "{v}");
     assert!(w != 0.0 && w.abs() <= 0.3 + 1e-6, "{w}");
     sim.step(10).unwrap();
     let moved = state(&sim);

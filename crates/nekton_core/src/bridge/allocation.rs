@@ -88,6 +88,7 @@ fn free(name: &str, x: f64, links: Vec<LinkSpec>, joints: Vec<JointSpec>) -> Rob
         velocity: DVec3::ZERO,
         mount: Mount::Free,
         mount_armature: Vec::new(),
+        mount_anchor: DVec3::ZERO,
         start: crate::StartMotion::default(),
         links,
         joints,

@@ -207,6 +207,7 @@ mod tests {
             velocity: DVec3::ZERO,
             mount: Mount::Free,
             mount_armature: Vec::new(),
+            mount_anchor: DVec3::ZERO,
             start: crate::StartMotion::default(),
             links: vec![
                 LinkSpec::new("head", Shape::Sphere { radius: 0.02 }, 0.03),

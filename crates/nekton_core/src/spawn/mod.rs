@@ -248,7 +248,8 @@ fn joint_components(joint: Joint) -> (Joint, JointState, JointTarget, JointMetri
 /// angle is measured.
 fn spawn_mount(world: &mut World, spec: &RobotSpec, robot: Entity, root: Entity) -> Result<Option<Entity>, SpawnError> {
     let (kind, anchor) = match spec.mount {
-        Mount::Planar | Mount::Towed { .. } => (JointKind::Planar, DVec3::ZERO),
+        Mount::Planar => (JointKind::Planar, spec.mount_anchor),
+        Mount::Towed { .. } => (JointKind::Planar, DVec3::ZERO),
         Mount::Hinge { axis, anchor } => (JointKind::Revolute { axis: axis.normalize() }, anchor),
         _ => return Ok(None),
     };

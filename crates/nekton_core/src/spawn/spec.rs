@@ -292,6 +292,11 @@ pub struct RobotSpec {
     /// mass matrix as MuJoCo's joint `armature` is: a [`Mount::Planar`]'s three (along its x and
     /// y, kg, and about its vertical, kg m^2) or a [`Mount::Hinge`]'s one (kg m^2); empty: none.
     pub mount_armature: Vec<f64>,
+    /// A [`Mount::Planar`]'s joint point in the root's frame, m: the mount's coordinates are this
+    /// point's x and y and the turn about the vertical through it, where its armature acts (a
+    /// MuJoCo model's root slides and hinge sit at their body's origin, not at its centre of
+    /// mass). Zero, the default: the root's centre of mass.
+    pub mount_anchor: DVec3,
     /// Links; link 0 is the root.
     pub links: Vec<LinkSpec>,
     /// Joints; the links must form a tree rooted at link 0.

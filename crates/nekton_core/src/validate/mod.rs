@@ -172,6 +172,8 @@ pub enum Problem {
         /// The name.
         name: String,
     },
+    /// A mount anchor on a robot that is not on a planar mount.
+    AnchorNeedsPlanarMount,
     /// A planar start motion on a robot that is not on a planar mount.
     PlanarStartNeedsPlanarMount,
     /// A mount armature of the wrong length for its mount.
@@ -366,6 +368,9 @@ impl fmt::Display for Problem {
             }
             Problem::ParallelAxes => write!(f, "the two axes of a two-axis joint must not be parallel"),
             Problem::NoSuchJoint { name } => write!(f, "no joint named `{name}`"),
+            Problem::AnchorNeedsPlanarMount => {
+                write!(f, "only a planar mount takes a mount_anchor (a hinge mount's anchor is its own field)")
+            }
             Problem::PlanarStartNeedsPlanarMount => {
                 write!(f, "only a robot on a planar mount starts with planar rates")
             }

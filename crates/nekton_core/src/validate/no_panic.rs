@@ -147,6 +147,7 @@ fn robot() -> impl Strategy<Value = RobotSpec> {
                     _ => Mount::Hinge { axis: position, anchor: DVec3::ZERO },
                 },
                 mount_armature: Vec::new(),
+                mount_anchor: DVec3::ZERO,
                 start: crate::StartMotion::default(),
                 links,
                 joints,

@@ -324,6 +324,10 @@ impl RobotSpec {
 
     fn check_mount(&self, report: &mut Report<'_>) {
         let place = SpecPlace::Mount;
+        if self.mount_anchor != DVec3::ZERO && !matches!(self.mount, Mount::Planar) {
+            report.add(&SpecPlace::Robot, "mount_anchor", Problem::AnchorNeedsPlanarMount);
+        }
+        report.check(&SpecPlace::Robot, "mount_anchor", rules::coordinate(self.mount_anchor));
         if !self.mount_armature.is_empty() {
             let (count, mount) = match self.mount {
                 Mount::Planar => (3, "a planar mount (x, y, yaw)"),
@@ -563,6 +567,7 @@ mod tests {
             velocity: DVec3::ZERO,
             mount: Mount::Free,
             mount_armature: Vec::new(),
+            mount_anchor: DVec3::ZERO,
             start: crate::StartMotion::default(),
             links: vec![link("a"), link("b"), link("c")],
             joints: vec![hinge("j1", 0, 1), hinge("j2", 1, 2)],

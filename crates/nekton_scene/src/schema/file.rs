@@ -120,6 +120,8 @@ pub(super) struct RobotEntry<'a> {
     pub mount: MountSpec,
     #[serde(default)]
     pub mount_armature: Vec<f64>,
+    #[serde(default)]
+    pub mount_anchor: Vec3Spec,
     #[serde(borrow, default)]
     pub gait: Option<&'a RawValue>,
     #[serde(default)]

@@ -77,6 +77,7 @@ pub(super) fn read(
         velocity: pose.velocity,
         mount: read_mount(entry.mount, &c)?,
         mount_armature: entry.mount_armature.clone(),
+        mount_anchor: vec3(entry.mount_anchor),
         links: body.links.clone(),
         joints: body.joints.clone(),
         gait,

@@ -20,8 +20,8 @@ The reset noise (``reset_noise_scale``, uniform, as Swimmer-v5's) moves every on
 qpos and qvel: the root's x, y and yaw, both joint angles, the root's two rates along x and y,
 its turn rate and both joint rates; Nekton draws them from its own generator (ChaCha8, seeded
 from the env's), so a seed does not give MuJoCo's numbers, and it moves the torso capsule's
-centre where MuJoCo moves the torso frame 1 m behind it (so the frame's x, y and their rates
-also move with the noise of the turn and the turn rate). The joints keep the XML's range of
+centre where MuJoCo moves the torso frame 1 m behind it (so the frame's x, y also move with the
+noise of the turn); the rates are the frame's, the planar mount's point. The joints keep the XML's range of
 +-100 degrees and every armature (the root's as the planar mount's ``mount_armature``).
 """
 
