@@ -16,6 +16,7 @@ import numpy as np
 from gymnasium import spaces
 
 from nekton_sim._native import Engine
+from nekton_sim.envs.actions import checked_action
 
 OBSERVATIONS = {
     "root_position": lambda e, r: e.link_states(r)[0, 0:3],
@@ -78,13 +79,7 @@ class SceneEnv(gymnasium.Env):
         return self._observe(), {}
 
     def step(self, action):
-        action = np.asarray(action, dtype=np.float64)
-        if action.shape != self.action_space.shape:
-            raise ValueError(f"action: expected shape {self.action_space.shape}, got {action.shape}")
-        bad = np.flatnonzero(~np.isfinite(action))
-        if bad.size:
-            raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
-        action = np.clip(action, -self._scale, self._scale)
+        action = checked_action(action, self.action_space.shape, self._scale)
         self.previous_root = self._engine.link_states(self.robot)[0]
         if self._action == "torques":
             self._engine.set_joint_torques(self.robot, action)

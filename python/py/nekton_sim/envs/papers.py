@@ -36,6 +36,7 @@ import numpy as np
 from gymnasium import spaces
 
 from nekton_sim._native import Engine, shipped_scene
+from nekton_sim.envs.actions import checked_action
 from nekton_sim.envs.generic import SceneEnv
 
 #: Standard gravity, m/s^2 (the cost of transport's normalisation).
@@ -108,15 +109,10 @@ class SeaLionEnv(gymnasium.Env):
         return self._observe(), {}
 
     def step(self, action):
-        action = np.asarray(action, dtype=np.float64)
-        if action.shape != self.action_space.shape:
-            raise ValueError(f"action: expected shape {self.action_space.shape}, got {action.shape}")
-        bad = np.flatnonzero(~np.isfinite(action))
-        if bad.size:
-            raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
+        action = checked_action(action, self.action_space.shape, 1.0)
         start = self._targets.copy()
         end = start.copy()
-        end[self._flippers] = self.SCALE * np.clip(action, -1.0, 1.0)
+        end[self._flippers] = self.SCALE * action
         x0 = self._engine.link_states(self.robot)[0, 0]
         for k in range(1, self.SUBSTEPS + 1):
             self._engine.set_joint_targets(self.robot, start + (end - start) * (k / self.SUBSTEPS))

@@ -32,6 +32,7 @@ import numpy as np
 from gymnasium import spaces
 
 from nekton_sim._native import Engine
+from nekton_sim.envs.actions import checked_action as checked
 from nekton_sim.envs.swimmer_state import qpos_qvel
 
 #: The motors' gear, N m per unit of action.
@@ -59,13 +60,7 @@ def check_arguments(fluid, forward_reward_weight, ctrl_cost_weight, reset_noise_
 
 def checked_action(action):
     """An action as two finite numbers, clipped to [-1, 1]."""
-    action = np.asarray(action, dtype=np.float64)
-    if action.shape != (2,):
-        raise ValueError(f"action: expected shape (2,), got {action.shape}")
-    bad = np.flatnonzero(~np.isfinite(action))
-    if bad.size:
-        raise ValueError(f"action[{bad[0]}]: expected a finite number, got {action[bad[0]]}")
-    return np.clip(action, -1.0, 1.0)
+    return checked(action, (2,), 1.0)
 
 
 def reset_noise(scale):
