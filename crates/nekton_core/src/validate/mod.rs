@@ -172,6 +172,11 @@ pub enum Problem {
         /// The name.
         name: String,
     },
+    /// A start motion on a robot whose rig or prescribed motion sets its start.
+    StartOnRig {
+        /// The rig, described.
+        mount: &'static str,
+    },
     /// A mount anchor on a robot that is not on a planar mount.
     AnchorNeedsPlanarMount,
     /// A planar start motion on a robot that is not on a planar mount.
@@ -368,6 +373,7 @@ impl fmt::Display for Problem {
             }
             Problem::ParallelAxes => write!(f, "the two axes of a two-axis joint must not be parallel"),
             Problem::NoSuchJoint { name } => write!(f, "no joint named `{name}`"),
+            Problem::StartOnRig { mount } => write!(f, "a robot on a {mount} starts as its {mount} moves it"),
             Problem::AnchorNeedsPlanarMount => {
                 write!(f, "only a planar mount takes a mount_anchor (a hinge mount's anchor is its own field)")
             }

@@ -3,7 +3,7 @@
 use super::{Problem, SpecError, SpecPlace, rules};
 use crate::components::JointKind;
 use crate::forces::DragLaw;
-use crate::spawn::{Control, JointSpec, LinkSpec, Mount, RobotSpec};
+use crate::spawn::{Control, JointSpec, LinkSpec, Mount, RobotSpec, StartMotion};
 use glam::DVec3;
 use nekton_hydro::{AddedMassForm, AddedMassMatrices};
 use std::collections::HashMap;
@@ -294,6 +294,11 @@ impl RobotSpec {
     /// The start motion's joints are revolute joints of this robot, each angle inside the
     /// joint's range (or half a turn) and each rate bounded; planar rates only on a planar robot.
     fn check_start(&self, report: &mut Report<'_>) {
+        if matches!(self.mount, Mount::Prescribed { .. } | Mount::Towed { .. }) && self.start != StartMotion::default()
+        {
+            let mount = if matches!(self.mount, Mount::Towed { .. }) { "towing rig" } else { "prescribed motion" };
+            report.add(&SpecPlace::Robot, "start", Problem::StartOnRig { mount });
+        }
         for (name, angle, rate) in &self.start.joints {
             let Some(index) = self.joints.iter().position(|j| &j.name == name) else {
                 report.add(&SpecPlace::Robot, "start.joints", Problem::NoSuchJoint { name: name.clone() });
@@ -654,6 +659,11 @@ mod tests {
             errors(&spec),
             [(SpecPlace::Robot, "start.planar".to_owned(), Problem::PlanarStartNeedsPlanarMount)]
         );
+        spec.start.planar = DVec3::ZERO;
+        spec.start.joints = vec![("j1".to_owned(), 0.1, 0.0)];
+        spec.mount = Mount::Towed { speed: 0.1, wave: None };
+        let on_rig = (SpecPlace::Robot, "start".to_owned(), Problem::StartOnRig { mount: "towing rig" });
+        assert!(errors(&spec).contains(&on_rig), "{:?}", errors(&spec));
     }
 
     #[test]
