@@ -32,9 +32,14 @@ def actions(amplitude, seconds):
     return amplitude * np.stack([np.sin(np.pi * t), np.sin(np.pi * t - np.pi / 2)], axis=1)
 
 
-def mujoco_path(sequence, dt, root_armature):
-    model = mujoco.MjModel.from_xml_path(
+def swimmer_model():
+    """Gymnasium's Swimmer-v5 asset, read from the installed gymnasium package."""
+    return mujoco.MjModel.from_xml_path(
         os.path.join(os.path.dirname(gymnasium.__file__), "envs", "mujoco", "assets", "swimmer.xml"))
+
+
+def mujoco_path(sequence, dt, root_armature):
+    model = swimmer_model()
     model.opt.timestep = dt
     if not root_armature:
         model.dof_armature[:3] = 0.0

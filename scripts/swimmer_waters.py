@@ -15,14 +15,13 @@ Cost of transport: the motors' mean positive power over those 10 s over (m g U),
 
 import argparse
 import csv
-import os
 import pathlib
 from importlib import resources
 
-import gymnasium
 import matplotlib
 import mujoco
 import numpy as np
+from swimmer_parity import swimmer_model
 
 from nekton_sim._native import Engine
 
@@ -46,8 +45,7 @@ def measured(samples):
 
 
 def mujoco_run(f):
-    model = mujoco.MjModel.from_xml_path(
-        os.path.join(os.path.dirname(gymnasium.__file__), "envs", "mujoco", "assets", "swimmer.xml"))
+    model = swimmer_model()
     model.opt.timestep = DT
     data = mujoco.MjData(model)
     samples, every = [], round(SAMPLE / DT)

@@ -134,9 +134,9 @@ impl Batch {
         self.copy(index)?;
         let perturbation = perturbation(seed, noise)?;
         let sim = &mut self.copies[index];
-        match (seed, perturbation) {
-            (Some(seed), Some(p)) => sim.reset_perturbed(seed, &p),
-            _ => sim.reset(),
+        match perturbation {
+            Some((seed, p)) => sim.reset_perturbed(seed, &p),
+            None => sim.reset(),
         }
         .map_err(to_python)?;
         self.diverged[index] = None;

@@ -131,9 +131,9 @@ impl Engine {
     /// (`nekton_run::Perturbation`); the same seed gives the same state bit for bit.
     #[pyo3(signature = (seed = None, **noise))]
     fn reset(&mut self, seed: Option<u64>, noise: Option<&Bound<'_, PyDict>>) -> PyResult<()> {
-        match (seed, perturbation(seed, noise)?) {
-            (Some(seed), Some(p)) => self.sim.reset_perturbed(seed, &p),
-            _ => self.sim.reset(),
+        match perturbation(seed, noise)? {
+            Some((seed, p)) => self.sim.reset_perturbed(seed, &p),
+            None => self.sim.reset(),
         }
         .map_err(to_python)
     }

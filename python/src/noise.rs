@@ -10,9 +10,13 @@ use pyo3::types::PyDict;
 /// The keywords, in `Perturbation`'s order.
 const KEYWORDS: [&str; 6] = ["position", "angle", "velocity", "joint_angle", "joint_rate", "turn_rate"];
 
-/// The perturbation the keywords give (each 0 if not given); an unknown keyword or a value that
-/// is not a number raises `TypeError` naming it, a perturbation without a seed `ValueError`.
-pub(crate) fn perturbation(seed: Option<u64>, noise: Option<&Bound<'_, PyDict>>) -> PyResult<Option<Perturbation>> {
+/// The seed and the perturbation the keywords give (each scale 0 if not given), or `None` for a
+/// reset to the scene's state (no seed); an unknown keyword or a value that is not a number
+/// raises `TypeError` naming it, a perturbation without a seed `ValueError`.
+pub(crate) fn perturbation(
+    seed: Option<u64>,
+    noise: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Option<(u64, Perturbation)>> {
     let mut scales = [0.0; 6];
     if let Some(noise) = noise {
         for (key, value) in noise.iter() {
@@ -35,6 +39,6 @@ pub(crate) fn perturbation(seed: Option<u64>, noise: Option<&Bound<'_, PyDict>>)
             Err(PyValueError::new_err("reset: a perturbation needs a seed"))
         }
         None => Ok(None),
-        Some(_) => Ok(Some(perturbation)),
+        Some(seed) => Ok(Some((seed, perturbation))),
     }
 }

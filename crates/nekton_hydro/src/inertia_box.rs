@@ -30,11 +30,17 @@ use std::f64::consts::PI;
 /// MuJoCo's `mjMINVAL`: the floor under `I_j + I_k - I_i` before its square root.
 const MIN_VALUE: f64 = 1e-15;
 
-/// The equivalent box of a body.
+/// The equivalent box of a body, with what its wrench takes of it, worked out once.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InertiaBox {
     /// Sides `b` of the box, principal axes, m.
     sides: DVec3,
+    /// The equivalent sphere's diameter `D`, m.
+    diameter: f64,
+    /// Each face's area across each axis, `b_j b_k`, m^2.
+    faces: DVec3,
+    /// Each axis's plate factor `b_i (b_j^4 + b_k^4) / 64`, m^5.
+    plates: DVec3,
 }
 
 impl InertiaBox {
@@ -42,12 +48,21 @@ impl InertiaBox {
     #[must_use]
     pub fn from_inertia(mass: f64, inertia: DVec3) -> Self {
         let side = |i: f64, j: f64, k: f64| (MIN_VALUE.max(j + k - i) / mass * 6.0).sqrt();
+        Self::from_sides(DVec3::new(
+            side(inertia.x, inertia.y, inertia.z),
+            side(inertia.y, inertia.z, inertia.x),
+            side(inertia.z, inertia.x, inertia.y),
+        ))
+    }
+
+    /// The box of sides `b` (m).
+    fn from_sides(b: DVec3) -> Self {
+        let b4 = b * b * b * b;
         Self {
-            sides: DVec3::new(
-                side(inertia.x, inertia.y, inertia.z),
-                side(inertia.y, inertia.z, inertia.x),
-                side(inertia.z, inertia.x, inertia.y),
-            ),
+            sides: b,
+            diameter: b.element_sum() / 3.0,
+            faces: DVec3::new(b.y * b.z, b.z * b.x, b.x * b.y),
+            plates: b * DVec3::new(b4.y + b4.z, b4.z + b4.x, b4.x + b4.y) / 64.0,
         }
     }
 
@@ -61,11 +76,7 @@ impl InertiaBox {
     /// relative to a fluid of density `density` (kg/m^3) and dynamic viscosity `viscosity` (Pa s).
     #[must_use]
     pub fn wrench(&self, density: f64, viscosity: f64, v: &BodyVelocity) -> Wrench {
-        let b = self.sides;
-        let diameter = b.element_sum() / 3.0;
-        let faces = DVec3::new(b.y * b.z, b.z * b.x, b.x * b.y);
-        let b4 = b * b * b * b;
-        let plates = b * DVec3::new(b4.y + b4.z, b4.z + b4.x, b4.x + b4.y) / 64.0;
+        let (diameter, faces, plates) = (self.diameter, self.faces, self.plates);
         let force = -3.0 * PI * diameter * viscosity * v.linear - 0.5 * density * faces * v.linear.abs() * v.linear;
         let torque = -PI * diameter.powi(3) * viscosity * v.angular - density * plates * v.angular.abs() * v.angular;
         Wrench::new(force, torque)
@@ -102,7 +113,7 @@ mod tests {
         // F = (-1.0681415 - 200, 0.5340708 + 100, -0.2670354 - 62.5)
         // T = (-0.0171496 - 0.0901406, 0, 0.0571654 + 3.3203125)
         let v = BodyVelocity { linear: DVec3::new(2.0, -1.0, 0.5), angular: DVec3::new(0.3, 0.0, -1.0) };
-        let model = InertiaBox { sides: DVec3::new(1.0, 0.5, 0.2) };
+        let model = InertiaBox::from_sides(DVec3::new(1.0, 0.5, 0.2));
         let w = model.wrench(1000.0, 0.1, &v);
         let expected =
             Wrench::new(DVec3::new(-201.0681415, 100.5340708, -62.7670354), DVec3::new(-0.1072902, 0.0, 3.3774779));
