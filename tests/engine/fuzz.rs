@@ -225,6 +225,12 @@ fn mutated_scenes_exit_0_1_or_2_and_never_panic_hang_or_abort() {
         .collect();
     scenes.sort();
     let dir = scratch("scenes");
+    // The files the shipped scenes import, where they name them (beside the scene).
+    std::fs::create_dir_all(dir.join("assets")).expect("a folder");
+    for entry in std::fs::read_dir(root().join("scenes/assets")).expect("scenes/assets/") {
+        let path = entry.expect("entry").path();
+        std::fs::copy(&path, dir.join("assets").join(path.file_name().expect("a name"))).expect("copied");
+    }
     let mut tally = Tally::default();
     for case in 0..cases {
         let source = &scenes[rng.below(scenes.len())];

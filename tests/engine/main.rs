@@ -31,6 +31,7 @@ mod limits;
 mod linear_damping;
 mod metrics;
 mod mixed_pool;
+mod mjcf_import;
 mod moments;
 mod mount_armature;
 mod mujoco_fluid;

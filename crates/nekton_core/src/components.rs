@@ -129,6 +129,37 @@ pub struct Joint {
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
 pub struct JointServo(pub PdGains);
 
+/// A joint's torque motor: torque `gear clamp(u, control_range)` for the control `u` the gait
+/// commands (MuJoCo's `motor` actuator with `gear` and `ctrlrange`, `docs/physics.md` section 7.15).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TorqueMotor {
+    /// Torque per unit of control, N m.
+    pub gear: f64,
+    /// The control's range `[lower, upper]`, `lower < upper`.
+    pub control_range: [f64; 2],
+}
+
+impl TorqueMotor {
+    /// The torque for control `u`: `gear clamp(u, lower, upper)`, N m.
+    #[must_use]
+    pub fn torque(&self, control: f64) -> f64 {
+        let [lower, upper] = self.control_range;
+        self.gear * control.clamp(lower, upper)
+    }
+
+    /// The largest torque it gives, `gear max(|lower|, |upper|)`, N m: its servo's torque limit.
+    #[must_use]
+    pub fn peak_torque(&self) -> f64 {
+        let [lower, upper] = self.control_range;
+        self.gear.abs() * lower.abs().max(upper.abs())
+    }
+}
+
+/// A joint's torque motor, on the joint's entity beside its servo: the gait's command is its
+/// control (`drive_gaits`).
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct JointMotor(pub TorqueMotor);
+
 /// What the gait asks of a joint.
 #[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct JointTarget {

@@ -1,7 +1,7 @@
 //! Systems of the Control set (gaits set joint targets, fins deploy) and the start of Actuate
 //! (wrenches are cleared); the servos themselves are the bridge's (`bridge/servo.rs`).
 
-use crate::components::{JointServo, JointTarget, Robot};
+use crate::components::{JointMotor, JointServo, JointTarget, Robot};
 use crate::forces::{AddedMass, LinkWrench};
 use crate::water::SimClock;
 use bevy_ecs::prelude::{Component, Entity, Local, Query, Res};
@@ -270,7 +270,7 @@ pub struct RobotGait(pub Gait);
 pub fn drive_gaits(
     clock: Res<SimClock>,
     mut robots: Query<(&Robot, &mut RobotGait)>,
-    mut targets: Query<&mut JointTarget, bevy_ecs::query::With<JointServo>>,
+    mut targets: Query<(&mut JointTarget, Option<&JointMotor>), bevy_ecs::query::With<JointServo>>,
     mut buffers: Local<GaitBuffers>,
 ) {
     let t = clock.time() + clock.dt;
@@ -280,9 +280,18 @@ pub fn drive_gaits(
         driven.extend(robot.joints.iter().copied().filter(|e| targets.contains(*e)));
         gait.0.commands_into(driven.len(), t, clock.dt, commands, spare);
         for (&entity, command) in driven.iter().zip(commands.iter()) {
-            let Ok(mut target) = targets.get_mut(entity) else { continue };
-            target.angle = command.angle;
-            target.rate = command.rate;
+            let Ok((mut target, motor)) = targets.get_mut(entity) else { continue };
+            match motor {
+                // A torque motor's command is its control: the torque is `gear clamp(u)`, held
+                // at the servo's zero stiffness and zero target rate (its damping is passive).
+                Some(JointMotor(motor)) => {
+                    *target = JointTarget { angle: 0.0, rate: 0.0, torque: motor.torque(command.angle) }
+                }
+                None => {
+                    target.angle = command.angle;
+                    target.rate = command.rate;
+                }
+            }
         }
     }
 }

@@ -25,7 +25,10 @@ mod validate;
 mod water;
 
 pub use bridge::{FRICTION, LinkBody, PhysicsBridge, PoolSpec, RobotContacts};
-pub use components::{ImplicitServo, Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
+pub use components::{
+    ImplicitServo, Joint, JointKind, JointMotor, JointServo, JointState, JointTarget, Link, LinkState, Robot,
+    TorqueMotor,
+};
 pub use computed_torque::ComputedTorque;
 pub use control::{Deployable, Deployment, Gait, GaitLaw, Retractable, RobotGait, Track};
 pub use engine::{Engine, EngineSettings, JointReport, LinkReport, ModelReport, RobotReport};

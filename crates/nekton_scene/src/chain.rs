@@ -24,7 +24,7 @@ use crate::context::PluginContext;
 use crate::error::SceneError;
 use crate::morphology::{EntrySource, Morphology, RobotBody};
 use crate::specs::{AddedMassSpec, DragSpec, FinSpec, ServoSpec, ShapeSpec, build_fin, drag_laws};
-use nekton_core::{JointKind, JointSpec, LinkSpec, rules};
+use nekton_core::{JointKind, JointSpec, LinkSpec, TorqueMotor, rules};
 use ron::value::RawValue;
 use serde::Deserialize;
 
@@ -185,6 +185,17 @@ struct JointEntry {
     /// Range of a revolute joint's angle, deg.
     #[serde(default)]
     range_deg: Option<(f64, f64)>,
+    /// A torque motor driven by the gait (the engine checks its values).
+    #[serde(default)]
+    motor: Option<MotorEntry>,
+}
+
+/// A joint's torque motor: `gear` N m per unit of control, the control held in `control_range`.
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct MotorEntry {
+    gear: f64,
+    control_range: (f64, f64),
 }
 
 impl LinkEntry {
@@ -320,6 +331,9 @@ impl Morphology for Chain {
                 child_anchor: vec3(entry.child_anchor),
                 servo,
                 range,
+                motor: entry
+                    .motor
+                    .map(|m| TorqueMotor { gear: m.gear, control_range: [m.control_range.0, m.control_range.1] }),
             });
             body.joint_sources.push(Some(EntrySource::of(source, raw, path)));
         }

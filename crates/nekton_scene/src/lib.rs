@@ -37,7 +37,8 @@ pub use context::PluginContext;
 pub use error::{Collected, Location, SceneError, SceneWarning, SetPlace};
 pub use gait::{BUILTIN_GAITS, CpgChange, GaitContext, GaitFactory, GaitSpec, TrackSpec};
 pub use located::{SceneSource, ron_message};
-pub use morphology::{EntrySource, Morphology, RobotBody};
+pub use models::inertia_box::inertia_box_force;
+pub use morphology::{BodyMount, EntrySource, Morphology, RobotBody};
 pub use reference::PublishedSpeed;
 pub use registry::{Plugin, Registry, RegistryError};
 pub use schema::{

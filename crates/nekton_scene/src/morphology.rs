@@ -19,6 +19,27 @@ pub struct RobotBody {
     pub link_sources: Vec<Option<EntrySource>>,
     /// The file entry of each joint, by index (missing or `None`: the robot's parameter block).
     pub joint_sources: Vec<Option<EntrySource>>,
+    /// The mount the morphology read from its input (an imported file's root joints), which the
+    /// scene's `mount`, `mount_armature` and `mount_anchor` then may not set; `None`: theirs.
+    pub mount: Option<BodyMount>,
+    /// What each part was built from, one line each (an imported file's element and line), for
+    /// `nekton inspect`.
+    pub origins: Vec<String>,
+    /// What of the morphology's input has no effect or was approximated (an ignored element, a
+    /// mesh's bounding ellipsoid): the scene's warnings, at the robot's `params`.
+    pub warnings: Vec<String>,
+}
+
+/// A mount a morphology read, with its armature and joint point (as [`nekton_core::RobotSpec`]'s
+/// `mount`, `mount_armature` and `mount_anchor`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyMount {
+    /// How the root is held.
+    pub mount: nekton_core::Mount,
+    /// The mount's armature (see [`nekton_core::RobotSpec::mount_armature`]).
+    pub armature: Vec<f64>,
+    /// A planar mount's joint point in the root's frame, m.
+    pub anchor: glam::DVec3,
 }
 
 /// Where an entry (a link's or a joint's) is written in the scene file, and its field path.

@@ -102,6 +102,7 @@ impl Morphology for Eel {
                 child_anchor: DVec3::new(half, 0.0, 0.0),
                 servo: Some(servo),
                 range: None,
+                motor: None,
             })
             .collect();
         Ok(RobotBody::new(links, joints))

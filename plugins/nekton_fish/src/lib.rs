@@ -287,6 +287,7 @@ fn body_joints(links: &[LinkSpec], servo: PdGains) -> Vec<JointSpec> {
             child_anchor: DVec3::new(half_lengths[i], 0.0, 0.0),
             servo: Some(servo),
             range: None,
+            motor: None,
         })
         .collect()
 }
@@ -332,6 +333,7 @@ impl Pectorals {
                 child_anchor: root,
                 servo: Some(servo),
                 range: None,
+                motor: None,
             });
         }
     }

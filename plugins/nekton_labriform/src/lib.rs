@@ -247,6 +247,7 @@ impl Morphology for Labriform {
                 child_anchor: root,
                 servo: Some(servo),
                 range: None,
+                motor: None,
             });
         }
         Ok(RobotBody::new(links, joints))

@@ -221,6 +221,7 @@ impl Builder {
             child_anchor: at.1,
             servo: Some(servo),
             range: None,
+            motor: None,
         });
     }
 

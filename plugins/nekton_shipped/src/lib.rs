@@ -8,9 +8,12 @@ use nekton_scene::{Plugin, Registry};
 #[must_use]
 pub fn registry() -> Registry {
     let mut registry = Registry::with_builtins();
-    for plugin in
-        [&nekton_fish::FishPlugin as &dyn Plugin, &nekton_labriform::LabriformPlugin, &nekton_sealion::SealionPlugin]
-    {
+    for plugin in [
+        &nekton_fish::FishPlugin as &dyn Plugin,
+        &nekton_labriform::LabriformPlugin,
+        &nekton_sealion::SealionPlugin,
+        &nekton_mjcf::MjcfPlugin,
+    ] {
         registry.add(plugin).expect("the shipped plugins register distinct names");
     }
     registry

@@ -72,7 +72,15 @@ pub(crate) fn inspect(args: &SceneArg, registry: &Registry) -> Result<(), CliErr
         scene.settings.water.density,
         scene.settings.water.viscosity
     );
-    out!("all vectors in the link's body frame (x along the link, head-ward; y left; z up), about its centre of mass");
+    for (robot, origins) in scene.robots.iter().zip(&scene.origins).filter(|(_, o)| !o.is_empty()) {
+        out!("\n{} ({}): built from", robot.name, robot.morphology);
+        for line in origins {
+            out!("  {line}");
+        }
+    }
+    out!(
+        "\nall vectors in the link's body frame (x along the link, head-ward; y left; z up), about its centre of mass"
+    );
     for l in &links {
         out!("\n{} / {}", l.robot, l.link);
         out!("  shape                {}", shape_text(&l.shape));

@@ -54,6 +54,7 @@ fn chain(name: &str, x: f64) -> RobotSpec {
             child_anchor: DVec3::new(half[k], 0.0, 0.0),
             servo: Some(servo),
             range: None,
+            motor: None,
         })
         .collect();
     let wave = |amplitude: f64, phase_lag: f64| PhaseLagWave {

@@ -149,6 +149,7 @@ pub(super) fn expand_two_axis_joints(spec: &mut RobotSpec) {
             child_anchor: DVec3::ZERO,
             servo: joint.servo,
             range: None,
+            motor: None,
         });
         spec.joints.push(JointSpec {
             name: format!("{}.2", joint.name),
@@ -159,6 +160,7 @@ pub(super) fn expand_two_axis_joints(spec: &mut RobotSpec) {
             child_anchor: joint.child_anchor,
             servo: joint.servo,
             range: None,
+            motor: None,
         });
     }
 }
@@ -193,6 +195,7 @@ mod tests {
             child_anchor: DVec3::new(child_x, 0.0, 0.0),
             servo: Some(SERVO),
             range: None,
+            motor: None,
         }
     }
 

@@ -10,7 +10,7 @@ mod spec;
 pub use spec::{Control, DeploymentSpec, JointSpec, LinkSpec, LoadSpec, Mount, RobotSpec, StartMotion};
 
 use crate::bridge::{BodySpec, LinkBody, PhysicsBridge, PoolSpec};
-use crate::components::{Joint, JointKind, JointServo, JointState, JointTarget, Link, LinkState, Robot};
+use crate::components::{Joint, JointKind, JointMotor, JointServo, JointState, JointTarget, Link, LinkState, Robot};
 use crate::control::{Deployable, Deployment, Gait, Retractable, RobotGait};
 use crate::error::SpawnError;
 use crate::forces::{AddedMass, BUILTINS, ForceModelId, ForceModels, LinkInput, LinkModels, LinkWrench};
@@ -308,6 +308,9 @@ fn spawn_joints(
         }));
         if let (Some(gains), JointKind::Revolute { .. }) = (joint.servo, kind) {
             entity.insert(JointServo(gains));
+            if let Some(motor) = joint.motor {
+                entity.insert(JointMotor(motor));
+            }
             for link in [child, parent] {
                 if let Some(mut models) = world.get_mut::<LinkModels>(link) {
                     models.attach(ForceModelId::ACTUATOR);

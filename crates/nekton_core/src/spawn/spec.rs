@@ -1,7 +1,7 @@
 //! What the engine needs to build a robot: [`RobotSpec`], its links, joints, loads, mount and
 //! deployment. Morphologies produce one; [`RobotSpec::validate`] checks it.
 
-use crate::components::JointKind;
+use crate::components::{JointKind, TorqueMotor};
 use crate::control::Gait;
 use crate::forces::{DragLaw, ExtraForce};
 use crate::measure::MetricSpec;
@@ -254,6 +254,12 @@ pub struct JointSpec {
     /// angle 0 inside (revolute joints only; rapier's joint limit holds it): MuJoCo's joint
     /// `range`, URDF's `limit`. `None`: the joint turns freely.
     pub range: Option<[f64; 2]>,
+    /// A torque motor on the joint (MuJoCo's `motor` actuator), driven by the robot's gait: the
+    /// gait's command for the joint is the motor's control `u`, and the joint's torque is
+    /// `gear clamp(u, control_range)`, not a PD servo's. Needs a servo of no stiffness, which
+    /// carries the rest (its damping, rotor inertia and torque limit). `None`: a servo, or no
+    /// actuator.
+    pub motor: Option<TorqueMotor>,
 }
 
 /// A prescribed external load on a link (world frame, at its centre of mass), on from `start`

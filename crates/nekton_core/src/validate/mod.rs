@@ -190,6 +190,22 @@ pub enum Problem {
         /// How many were given.
         given: usize,
     },
+    /// A torque motor on a joint that cannot take one: it needs a revolute joint and a servo of
+    /// no stiffness (which carries its damping, rotor inertia and torque limit).
+    MotorNeeds {
+        /// What it needs.
+        needs: &'static str,
+    },
+    /// A torque motor's control range that is not finite with `lower < upper`, or beyond the
+    /// bound.
+    ControlRange {
+        /// The range given.
+        lower: f64,
+        /// Its upper end.
+        upper: f64,
+        /// The bound on either end.
+        bound: f64,
+    },
     /// A range on a joint that cannot take one.
     RangeNeedsRevolute {
         /// The joint's kind.
@@ -383,6 +399,11 @@ impl fmt::Display for Problem {
             Problem::MountArmature { count, mount, given } => {
                 write!(f, "expected {count} armature values for {mount}, got {given}")
             }
+            Problem::MotorNeeds { needs } => write!(f, "a torque motor needs {needs}"),
+            Problem::ControlRange { lower, upper, bound } => write!(
+                f,
+                "expected (lower, upper) with -{bound:e} <= lower < upper <= {bound:e}, got ({lower}, {upper})"
+            ),
             Problem::RangeNeedsRevolute { kind } => {
                 write!(f, "a range needs a revolute joint, and this joint is {kind}")
             }

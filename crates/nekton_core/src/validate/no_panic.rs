@@ -103,6 +103,7 @@ fn joint() -> impl Strategy<Value = (bool, JointSpec)> {
                         }
                     }),
                     range: None,
+                    motor: None,
                 },
             )
         })

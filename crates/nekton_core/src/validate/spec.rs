@@ -2,6 +2,7 @@
 
 use super::{Problem, SpecError, SpecPlace, rules};
 use crate::components::JointKind;
+use crate::components::TorqueMotor;
 use crate::forces::DragLaw;
 use crate::spawn::{Control, JointSpec, LinkSpec, Mount, RobotSpec, StartMotion};
 use glam::DVec3;
@@ -154,6 +155,9 @@ impl RobotSpec {
                 Mount::Prescribed { .. } => Some("this robot's motion is prescribed"),
                 Mount::Towed { wave: Some(_), .. } => Some("this robot's towing rig drives its joints with its wave"),
                 _ if self.joints.iter().all(|j| j.servo.is_none()) => Some("this robot has no servo"),
+                _ if self.joints.iter().any(|j| j.motor.is_some()) => {
+                    Some("a torque motor drives one of its joints (its torque is the gait's, not a PD's)")
+                }
                 _ => None,
             };
             if let Some(because) = because {
@@ -196,6 +200,9 @@ impl RobotSpec {
                 report.add(&place, "range", Problem::RangeNeedsRevolute { kind: kind_name(&joint.kind) });
             }
             report.check(&place, "range", rules::joint_range(lower, upper, std::f64::consts::PI, "rad"));
+        }
+        if let Some(motor) = &joint.motor {
+            check_motor(motor, joint, &place, report);
         }
         if let Some(servo) = &joint.servo {
             if !matches!(joint.kind, JointKind::Revolute { .. } | JointKind::TwoAxis { .. }) {
@@ -394,6 +401,8 @@ impl RobotSpec {
                         Some(("kind", "turns about another axis"))
                     } else if joint.servo.is_none() {
                         Some(("servo", "has none"))
+                    } else if joint.motor.is_some() {
+                        Some(("motor", "is driven by a torque motor"))
                     } else {
                         None
                     }
@@ -453,6 +462,27 @@ fn check_added_mass(added: &AddedMassMatrices, place: &SpecPlace, field: &str, r
         .into_iter()
         .try_for_each(|c| rules::bounded(c, rules::MAX_MASS * rules::MAX_COORDINATE, "kg m").map(|_| ()));
     report.check(place, field, coupling);
+}
+
+/// A torque motor: on a revolute joint with a servo of no stiffness, its gear positive and
+/// bounded, its control range finite and ordered.
+fn check_motor(motor: &TorqueMotor, joint: &JointSpec, place: &SpecPlace, report: &mut Report<'_>) {
+    if !matches!(joint.kind, JointKind::Revolute { .. }) {
+        report.add(place, "motor", Problem::MotorNeeds { needs: "a revolute joint" });
+    }
+    match joint.servo {
+        None => report.add(place, "motor", Problem::MotorNeeds { needs: "a servo (of stiffness 0) for its limits" }),
+        Some(servo) if servo.stiffness != 0.0 => {
+            report.add(place, "servo.stiffness", Problem::MotorNeeds { needs: "a servo of stiffness 0" });
+        }
+        Some(_) => {}
+    }
+    report.check(place, "motor.gear", rules::bounded_positive(motor.gear, rules::MAX_GAIN, "N m"));
+    let [lower, upper] = motor.control_range;
+    let bound = rules::MAX_COEFFICIENT;
+    if !(lower.is_finite() && upper.is_finite() && lower < upper && lower >= -bound && upper <= bound) {
+        report.add(place, "motor.control_range", Problem::ControlRange { lower, upper, bound });
+    }
 }
 
 /// One link's values.
@@ -559,6 +589,7 @@ mod tests {
             child_anchor: DVec3::new(0.01, 0.0, 0.0),
             servo: None,
             range: None,
+            motor: None,
         }
     }
 

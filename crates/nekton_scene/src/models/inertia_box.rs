@@ -50,6 +50,14 @@ pub(crate) fn force(model: &InertiaBoxModel, link: &LinkContext<'_>) -> Wrench {
     model.0.wrench(link.water.density, link.water.viscosity, &link.velocity).rotated(link.state.rotation_f64())
 }
 
+/// MuJoCo's inertia-box model on a link of this mass and principal inertia (kg, kg m^2): what
+/// `attach: [(model: "inertia_box", ...)]` puts on a link, for a morphology that puts it there
+/// itself (the `mjcf` import, on the bodies its file's water reaches).
+#[must_use]
+pub fn inertia_box_force(mass: f64, inertia: glam::DVec3) -> ExtraForce {
+    ExtraForce::new(NAME, InertiaBoxModel(InertiaBox::from_inertia(mass, inertia)))
+}
+
 /// Reads the model's scene entries.
 pub(crate) struct Attachment;
 
@@ -72,6 +80,6 @@ impl ForceAttachment for Attachment {
                     .to_owned(),
             });
         }
-        Ok(ExtraForce::new(NAME, InertiaBoxModel(InertiaBox::from_inertia(link.mass, link.inertia))))
+        Ok(inertia_box_force(link.mass, link.inertia))
     }
 }

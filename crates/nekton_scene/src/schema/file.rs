@@ -117,11 +117,11 @@ pub(super) struct RobotEntry<'a> {
     #[serde(default)]
     pub pose: PoseSpec,
     #[serde(default)]
-    pub mount: MountSpec,
+    pub mount: Option<MountSpec>,
     #[serde(default)]
-    pub mount_armature: Vec<f64>,
+    pub mount_armature: Option<Vec<f64>>,
     #[serde(default)]
-    pub mount_anchor: Vec3Spec,
+    pub mount_anchor: Option<Vec3Spec>,
     #[serde(borrow, default)]
     pub gait: Option<&'a RawValue>,
     #[serde(default)]

@@ -64,6 +64,9 @@ pub struct LoadedScene {
     /// offset without a volume, a pool with contacts off), located like errors: `nekton check`
     /// and `nekton run` print them, and refuse the scene with `--deny-warnings`.
     pub warnings: Vec<SceneWarning>,
+    /// Each robot's origins, in file order: what its morphology built each part from (an
+    /// imported file's elements and lines), for `nekton inspect`; empty for most morphologies.
+    pub origins: Vec<Vec<String>>,
 }
 
 /// Why a recording rate has no effect on a run that records nothing: the scene's `record_hz`
@@ -193,6 +196,7 @@ fn read_scene(source: &SceneSource, registry: &Registry) -> Result<LoadedScene, 
     let mut read = nekton_core::rules::RobotNames::default();
     let mut robot_locations = Vec::new();
     let mut pose_locations = Vec::new();
+    let mut origins = Vec::new();
     // Every robot is read, so that one check reports every robot's errors.
     let mut errors: Vec<SceneError> = Vec::new();
     let mut warnings: Vec<SceneWarning> =
@@ -206,6 +210,7 @@ fn read_scene(source: &SceneSource, registry: &Registry) -> Result<LoadedScene, 
                 pose_locations.push(source.field_location(raw, "pose"));
                 robots.push(robot.spec);
                 references.push(robot.reference);
+                origins.push(robot.origins);
                 warnings.extend(robot.warnings.into_iter().filter_map(SceneWarning::from_located));
             }
             Err(e) => errors.extend(e.into_all()),
@@ -226,5 +231,6 @@ fn read_scene(source: &SceneSource, registry: &Registry) -> Result<LoadedScene, 
         pose_locations,
         extensions: registry.extensions().clone(),
         warnings,
+        origins,
     })
 }

@@ -9,11 +9,12 @@ use crate::context::PluginContext;
 use crate::error::{Location, SceneError};
 use crate::gait::GaitParser;
 use crate::located::SceneSource;
-use crate::morphology::RobotBody;
+use crate::morphology::{BodyMount, RobotBody};
 use crate::reference::PublishedSpeed;
 use crate::registry::Registry;
 use crate::spec_errors::{RobotSource, locate};
 use crate::specs::{MountSpec, drag_laws};
+use glam::DVec3;
 use nekton_core::{Control, DeploymentSpec, Gait, JointKind, LoadSpec, MetricSpec, Mount, RobotSpec, Water};
 use ron::value::RawValue;
 
@@ -32,6 +33,8 @@ pub(super) struct ReadRobot {
     pub spec: RobotSpec,
     pub reference: Option<PublishedSpeed>,
     pub warnings: Vec<SceneError>,
+    /// What the morphology built each part from (its [`RobotBody::origins`]).
+    pub origins: Vec<String>,
 }
 
 /// The robot written in `raw`, checked against the robots read before it (name, location).
@@ -64,6 +67,7 @@ pub(super) fn read(
     let mut body = morphology.build(entry.params, &ctx)?;
     apply_overrides(&mut body, &entry.overrides, &c, scene.water.density)?;
     attach_models(&mut body, &entry.attach, &c, scene)?;
+    let mount = read_robot_mount(&entry, &body, &c, morphology.name())?;
     let pose = entry.pose.check(&c)?;
     let (gait, deployment, gait_warnings) = match entry.gait {
         Some(raw_gait) => read_gait(raw_gait, &body, &c, scene)?,
@@ -75,9 +79,9 @@ pub(super) fn read(
         position: pose.position,
         rotation: pose.rotation,
         velocity: pose.velocity,
-        mount: read_mount(entry.mount, &c)?,
-        mount_armature: entry.mount_armature.clone(),
-        mount_anchor: vec3(entry.mount_anchor),
+        mount: mount.mount,
+        mount_armature: mount.armature,
+        mount_anchor: mount.anchor,
         links: body.links.clone(),
         joints: body.joints.clone(),
         gait,
@@ -103,9 +107,10 @@ pub(super) fn read(
         return Err(SceneError::from_all(errors.iter().map(|e| locate(e, &robot, &body)).collect()));
     }
     let mut warnings = gait_warnings;
+    warnings.extend(body.warnings.iter().map(|w| c.error("params", w.clone())));
     warnings.extend(spec.warnings().iter().map(|w| locate(w, &robot, &body)));
     let reference = entry.reference.as_ref().map(|r| r.check(&c)).transpose()?;
-    Ok(ReadRobot { spec, reference, warnings })
+    Ok(ReadRobot { spec, reference, warnings, origins: body.origins })
 }
 
 /// The links' names, for errors that name one that is not there.
@@ -180,6 +185,37 @@ fn attach_models(
         }
     }
     Ok(())
+}
+
+/// The robot's mount: the morphology's, when it read one (and then the scene may not set it), or
+/// the scene's `mount`, `mount_armature` and `mount_anchor` (free, none, the centre of mass by
+/// default).
+fn read_robot_mount(
+    entry: &RobotEntry<'_>,
+    body: &RobotBody,
+    c: &Checker<'_>,
+    morphology: &str,
+) -> Result<BodyMount, SceneError> {
+    if let Some(mount) = &body.mount {
+        for (field, given) in [
+            ("mount", entry.mount.is_some()),
+            ("mount_armature", entry.mount_armature.is_some()),
+            ("mount_anchor", entry.mount_anchor.is_some()),
+        ] {
+            if given {
+                return Err(c.error(
+                    field,
+                    format!("the `{morphology}` morphology sets the mount from its input (`nekton inspect` shows it): remove `{field}`"),
+                ));
+            }
+        }
+        return Ok(mount.clone());
+    }
+    Ok(BodyMount {
+        mount: read_mount(entry.mount.unwrap_or_default(), c)?,
+        armature: entry.mount_armature.clone().unwrap_or_default(),
+        anchor: entry.mount_anchor.map_or(DVec3::ZERO, vec3),
+    })
 }
 
 fn read_mount(mount: MountSpec, c: &Checker<'_>) -> Result<Mount, SceneError> {

@@ -1,0 +1,139 @@
+//! The `mjcf` morphology: a robot read from a MuJoCo MJCF file, built as Nekton's own links and
+//! joints so that everything downstream (added mass, recording, sweeps, calibration, Python) works
+//! on it unchanged. `docs/import.md` lists every element and attribute read, and every one
+//! refused.
+//!
+//! ```ron
+//! (name: "swimmer", morphology: "mjcf",
+//!  params: (file: "assets/swimmer.xml", root: "torso", hydrodynamics: Mujoco)),
+//! ```
+//!
+//! The file is parsed by mjcf-rs (the parser under rapier3d-mjcf: default classes and
+//! `childclass` applied, angles in radians) and, for what mjcf-rs does not keep (lines, the
+//! `<option>` water, `fluidshape`), by a pass of our own over the same text with roxmltree.
+
+mod build;
+mod error;
+mod geometry;
+mod prepass;
+mod source;
+mod water;
+
+pub use error::{ImportError, Place};
+
+use nekton_scene::prelude::*;
+use nekton_scene::{Checker, DragSpec, drag_laws};
+use serde::Deserialize;
+
+/// The plugin: registers the `mjcf` morphology.
+pub struct MjcfPlugin;
+
+impl Plugin for MjcfPlugin {
+    fn name(&self) -> &str {
+        "mjcf"
+    }
+
+    fn build(&self, registry: &mut Registry) -> Result<(), RegistryError> {
+        registry.register_morphology(Mjcf)?;
+        Ok(())
+    }
+}
+
+/// The `mjcf` morphology.
+pub struct Mjcf;
+
+/// The robot's parameters.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MjcfParams {
+    /// The MJCF file, relative to the scene's folder.
+    file: String,
+    /// The robot's root body (default: the file's only top-level body).
+    #[serde(default)]
+    root: Option<String>,
+    /// Whose water acts on it.
+    #[serde(default)]
+    hydrodynamics: Hydrodynamics,
+}
+
+/// Whose water acts on an imported robot.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+enum Hydrodynamics {
+    /// MuJoCo's: the file's `<option>` water through its ellipsoid and inertia-box models.
+    #[default]
+    Mujoco,
+    /// Nekton's: each link's shape's added mass (implicit), buoyancy of its volume, and these drag
+    /// laws on every link (their areas each link's own).
+    Nekton {
+        /// Drag laws, as a chain link's `drag`.
+        #[serde(default)]
+        drag: Vec<DragSpec>,
+        /// The linearised implicit factor on them.
+        #[serde(default)]
+        implicit_drag: bool,
+    },
+}
+
+impl Morphology for Mjcf {
+    fn name(&self) -> &str {
+        "mjcf"
+    }
+
+    fn description(&self) -> &str {
+        "a robot imported from a MuJoCo MJCF file (params: file, root, hydrodynamics)"
+    }
+
+    fn build(&self, params: &RawValue, ctx: &PluginContext<'_>) -> Result<RobotBody, SceneError> {
+        let p: MjcfParams = ctx.source.parse(params)?;
+        let c = ctx.checker(params);
+        let located = |e: ImportError| c.error("file", e.to_string());
+        let file = source::read(&ctx.source.path, &p.file).map_err(located)?;
+        let places = prepass::read(&file).map_err(located)?;
+        let model = mjcf_rs::Model::from_str(&file.text, &file.folder).map_err(|e| located(parser_error(&file, &e)))?;
+        let mut imported = build::build(&file, &places, &model, p.root.as_deref()).map_err(located)?;
+        match &p.hydrodynamics {
+            Hydrodynamics::Mujoco => water::mujoco(&mut imported, &places.water, &ctx.water, &file).map_err(located)?,
+            Hydrodynamics::Nekton { drag, implicit_drag } => {
+                let checker = Checker::new(ctx.source, params, format!("{}.hydrodynamics", ctx.path));
+                nekton_water(&mut imported.body, drag, *implicit_drag, &checker, ctx.water.density)?;
+            }
+        }
+        Ok(imported.body)
+    }
+}
+
+/// Nekton's water on every link: the shape's added mass, its volume's buoyancy, the drag laws.
+fn nekton_water(
+    body: &mut RobotBody,
+    drag: &[DragSpec],
+    implicit: bool,
+    checker: &Checker<'_>,
+    rho: f64,
+) -> Result<(), SceneError> {
+    for link in &mut body.links {
+        link.added_mass = added_mass::for_shape(rho, &link.shape);
+        link.added_mass_basis = "general-ellipsoid integrals on the shape's enclosing ellipsoid".to_owned();
+        link.volume = link.shape.volume();
+        link.drag = drag_laws(drag, checker, &link.shape, rho)?;
+        link.implicit_drag = implicit;
+    }
+    body.origins.push(format!(
+        "water <- the scene (hydrodynamics: Nekton): each link's shape's added mass and volume, {} drag law(s){}",
+        drag.len(),
+        if implicit { ", implicit" } else { "" }
+    ));
+    Ok(())
+}
+
+/// mjcf-rs's error, placed at the first element it names.
+fn parser_error(file: &source::XmlFile, error: &mjcf_rs::ParseError) -> ImportError {
+    use mjcf_rs::ParseError as E;
+    let place = match error {
+        E::BadAttribute { tag, attr, .. } => prepass::find(file, tag, Some(attr), None),
+        E::BadAttributeValue { tag, attr, value, .. } => prepass::find(file, tag, Some(attr), Some(value)),
+        E::UnknownClass { tag, class } => prepass::find(file, tag, Some("class"), Some(class)),
+        _ => None,
+    };
+    ImportError::Parser { file: file.name.clone(), place, message: error.to_string() }
+}
