@@ -60,10 +60,29 @@ fn resident_kb() -> u64 {
         .expect("VmRSS")
 }
 
+/// Set in the child process the memory soak runs in.
+const SOAK_CHILD: &str = "NEKTON_SOAK_CHILD";
+
 #[test]
 fn soak_a_swimmer_for_a_million_steps_in_flat_memory() {
     // The demo swimmer, 1e6 steps of 1 ms (1000 s, 2000 gait cycles): its memory after the first
     // 1e4 steps and at the end. Each cycle keeps one record (a hundred bytes): 0.2 MB in all.
+    // The measure is the process's resident memory, which the suite's other tests, running beside
+    // it, would move: the soak runs alone, in a child process of this test binary running this
+    // test only.
+    if std::env::var_os(SOAK_CHILD).is_none() {
+        let exe = std::env::current_exe().expect("the test binary");
+        let out = std::process::Command::new(exe)
+            .args(["soak::soak_a_swimmer_for_a_million_steps_in_flat_memory", "--exact", "--nocapture"])
+            .env(SOAK_CHILD, "1")
+            .output()
+            .expect("the soak's process runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        println!("{stdout}");
+        assert!(out.status.success(), "the soak failed: {stdout}{}", String::from_utf8_lossy(&out.stderr));
+        assert!(stdout.contains("1 passed"), "the child ran the soak: {stdout}");
+        return;
+    }
     let mut e = engine("scenes/swimmer.ron");
     steps(&mut e, 10_000);
     let start = resident_kb();

@@ -38,16 +38,19 @@ pub(crate) fn build(
     model: &Model,
     root: Option<&str>,
 ) -> Result<Imported, ImportError> {
-    if model.bodies.len() != places.bodies.len() + 1 {
-        return Err(ImportError::Parser {
-            file: file.name.clone(),
-            place: None,
-            message: format!(
-                "the parser read {} bodies where the file has {}: the import cannot place them",
-                model.bodies.len().saturating_sub(1),
-                places.bodies.len()
-            ),
-        });
+    for (what, parsed, written) in [
+        ("bodies", model.bodies.len().saturating_sub(1), places.bodies.len()),
+        ("actuators", model.actuators.len(), places.actuators.len()),
+    ] {
+        if parsed != written {
+            return Err(ImportError::Parser {
+                file: file.name.clone(),
+                place: None,
+                message: format!(
+                    "the parser read {parsed} {what} where the file has {written}: the import cannot place them"
+                ),
+            });
+        }
     }
     let place_of = |id: usize| &places.bodies[id - 1];
     let root_id = find_root(file, places, model, root)?;
@@ -78,7 +81,7 @@ pub(crate) fn build(
             format!("the robot has {} bodies; at most {} are imported", ids.len(), rules::MAX_LINKS),
         ));
     }
-    let actuators = actuators_by_joint(file, places, model, &ids)?;
+    let actuators = actuators_by_joint(places, model, &ids)?;
     let mut body = RobotBody::default();
     let mut geometries: Vec<LinkGeometry> = Vec::new();
     let mut fluids = Vec::new();
@@ -187,7 +190,6 @@ fn subtree(model: &Model, root: usize) -> Vec<usize> {
 /// The robot's actuators by the joint each drives, with their places; refused: actuators of a
 /// kind or a transmission the import does not read, two on one joint.
 fn actuators_by_joint<'m>(
-    file: &XmlFile,
     places: &Places,
     model: &'m Model,
     ids: &[usize],
@@ -196,12 +198,7 @@ fn actuators_by_joint<'m>(
         ids.iter().flat_map(|&id| &model.bodies[id].body.joints).filter_map(|j| j.name.as_deref()).collect();
     let mut out: Vec<JointActuator<'_>> = Vec::new();
     for (k, actuator) in model.actuators.iter().enumerate() {
-        let place = places.actuators.get(k).cloned().unwrap_or_else(|| Place {
-            file: file.name.clone(),
-            line: 0,
-            column: 0,
-            element: "actuator".to_owned(),
-        });
+        let place = places.actuators[k].clone();
         let Some(joint) = &actuator.joint else {
             return Err(ImportError::at(
                 &place,

@@ -95,6 +95,20 @@ impl Morphology for Mjcf {
         match &p.hydrodynamics {
             Hydrodynamics::Mujoco => water::mujoco(&mut imported, &places.water, &ctx.water, &file).map_err(located)?,
             Hydrodynamics::Nekton { drag, implicit_drag } => {
+                let unused = |what: &str| format!("{what}: not used (hydrodynamics: Nekton, the scene's water)");
+                for (_, place) in imported.fluids.iter().flatten() {
+                    imported.body.warnings.push(unused(&format!("{place}: `fluidshape`")));
+                }
+                let water = &places.water;
+                let scene_water = (ctx.water.density, ctx.water.viscosity, ctx.water.current);
+                if let Some(option) = &water.place
+                    && (water.density, water.viscosity, water.wind) != scene_water
+                {
+                    imported.body.warnings.push(unused(&format!(
+                        "{option}: the file's water (density {}, viscosity {}), not the scene's",
+                        water.density, water.viscosity
+                    )));
+                }
                 let checker = Checker::new(ctx.source, params, format!("{}.hydrodynamics", ctx.path));
                 nekton_water(&mut imported.body, drag, *implicit_drag, &checker, ctx.water.density)?;
             }
