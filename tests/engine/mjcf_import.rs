@@ -512,3 +512,43 @@ fn mutated_files_are_refused_or_imported_and_never_panic() {
     println!("mutated files: {loaded} imported, {refused} refused");
     assert!(refused > 0 && loaded > 0, "the mutations reach both outcomes");
 }
+
+#[test]
+fn the_imported_swimmer_takes_nektons_water_when_asked() {
+    // scenes/swimmer_mjcf_nekton_water.ron: the same file with `hydrodynamics: Nekton(...)`. Each
+    // capsule displaces its volume, pi 0.1^2 1.0 + 4/3 pi 0.1^3 = 0.0356047 m^3 (worked by hand),
+    // carries the scene's one drag law, implicit, and its shape's added mass, and no MuJoCo model;
+    // the file's water equals the scene's, so nothing is warned; the robot swims 1 s.
+    let loaded = scene("scenes/swimmer_mjcf_nekton_water.ron");
+    assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings.iter().map(ToString::to_string).collect::<Vec<_>>());
+    for link in &loaded.robots[0].links {
+        assert_close(&format!("{} volume", link.name), link.volume, 0.0356047, 1e-6);
+        assert_eq!(link.drag.len(), 1, "{}", link.name);
+        assert!(link.implicit_drag, "{}", link.name);
+        assert!(link.extra_forces.is_empty() && link.fluid.is_none(), "{}: no MuJoCo model", link.name);
+        let lateral = link.added_mass.translational.y;
+        assert!(lateral > link.mass, "{}: lateral added mass {lateral} kg, more than the capsule's own", link.name);
+    }
+    let mut engine = loaded.build_engine().expect("builds");
+    crate::support::steps(&mut engine, 10_000);
+}
+
+#[test]
+fn nektons_water_warns_of_the_file_water_and_fluidshape_it_does_not_use() {
+    let xml = shipped_xml().replace("density=\"4000\"", "density=\"1000\"").replace(
+        "<geom name=\"back_capsule\" fromto=\"0 0 0 -1 0 0\"/>",
+        "<geom name=\"back_capsule\" fromto=\"0 0 0 -1 0 0\" fluidshape=\"ellipsoid\"/>",
+    );
+    let scene_ron =
+        crate::support::text("scenes/swimmer_mjcf_nekton_water.ron").replace("assets/swimmer.xml", "robot.xml");
+    let dir = folder("unused-water");
+    let loaded = load_with(&dir, &xml, &scene_ron).unwrap_or_else(|e| panic!("loads: {e}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    let warnings: Vec<String> = loaded.warnings.iter().map(ToString::to_string).collect();
+    assert_eq!(warnings.len(), 2, "{warnings:?}");
+    assert!(warnings[0].contains("<geom name=\"back_capsule\">: `fluidshape`: not used"), "{warnings:?}");
+    assert!(
+        warnings[1].contains("<option>: the file's water (density 1000, viscosity 0.1), not the scene's"),
+        "{warnings:?}"
+    );
+}

@@ -148,6 +148,8 @@ fn shipped_sweep_files_read_and_a_sweep_file_is_its_command_line() {
         ("p002_stroke_ratio", 9),
         ("p003_anguilliform_frequency", 11),
         ("p003_carangiform_frequency", 11),
+        ("swimmer_mjcf_waters", 5),
+        ("swimmer_mjcf_waters_nekton", 5),
     ] {
         let path = root().join(format!("sweeps/{file}.ron"));
         let dir = out_dir(&format!("dry-{file}"));
@@ -158,7 +160,7 @@ fn shipped_sweep_files_read_and_a_sweep_file_is_its_command_line() {
         assert!(!dir.exists(), "{file}: a dry run writes nothing");
     }
     let shipped = std::fs::read_dir(root().join("sweeps")).expect("sweeps/").count();
-    assert_eq!(shipped, 8, "every shipped sweep file is checked above");
+    assert_eq!(shipped, 10, "every shipped sweep file is checked above");
     // A sweep file is the same sweep as its command line: its folder resumes the other's.
     let dir = out_dir("from");
     let scene = root().join("scenes/swimmer.ron");
