@@ -124,7 +124,7 @@ fn unknown_morphology_lists_the_registered_ones() {
     let (line, col, field, message) = error_of(&broken(r#"morphology: "chain""#, r#"morphology: "fsh""#));
     assert_eq!((line, col, field.as_str()), (8, 13, "robots[fish].morphology"));
     assert!(
-        message.contains("`fsh`") && message.contains("registered: chain, fish, labriform, mjcf, sealion"),
+        message.contains("`fsh`") && message.contains("registered: chain, fish, labriform, mjcf, sealion, urdf"),
         "{message}"
     );
 }

@@ -65,5 +65,6 @@ mod sweep;
 mod swimmer;
 mod towing;
 mod tutorial;
+mod urdf_import;
 mod validation;
 mod warnings;

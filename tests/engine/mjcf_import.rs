@@ -1,4 +1,4 @@
-//! Robots imported from MJCF files (plugins/nekton_mjcf, docs/import.md): the shipped Swimmer file
+//! Robots imported from MJCF files (plugins/nekton_import, docs/import.md): the shipped Swimmer file
 //! against the values MuJoCo 4.0.1 compiles for Gymnasium's, Gymnasium's own file giving the same
 //! robot, the parity run against MuJoCo, a sphere's `fluidshape`, torque motors, and bad files
 //! refused at their place.

@@ -12,7 +12,7 @@ pub fn registry() -> Registry {
         &nekton_fish::FishPlugin as &dyn Plugin,
         &nekton_labriform::LabriformPlugin,
         &nekton_sealion::SealionPlugin,
-        &nekton_mjcf::MjcfPlugin,
+        &nekton_import::ImportPlugin,
     ] {
         registry.add(plugin).expect("the shipped plugins register distinct names");
     }

@@ -1,7 +1,5 @@
 //! The `mjcf` morphology: a robot read from a MuJoCo MJCF file, built as Nekton's own links and
-//! joints so that everything downstream (added mass, recording, sweeps, calibration, Python) works
-//! on it unchanged. `docs/import.md` lists every element and attribute read, and every one
-//! refused.
+//! joints.
 //!
 //! ```ron
 //! (name: "swimmer", morphology: "mjcf",
@@ -13,31 +11,15 @@
 //! `<option>` water, `fluidshape`), by a pass of our own over the same text with roxmltree.
 
 mod build;
-mod error;
 mod geometry;
 mod prepass;
-mod source;
 mod water;
 
-pub use error::{ImportError, Place};
-
+use crate::error::ImportError;
+use crate::{Hydrodynamics, nekton_water, source, xml};
+use nekton_scene::Checker;
 use nekton_scene::prelude::*;
-use nekton_scene::{Checker, DragSpec, drag_laws};
 use serde::Deserialize;
-
-/// The plugin: registers the `mjcf` morphology.
-pub struct MjcfPlugin;
-
-impl Plugin for MjcfPlugin {
-    fn name(&self) -> &str {
-        "mjcf"
-    }
-
-    fn build(&self, registry: &mut Registry) -> Result<(), RegistryError> {
-        registry.register_morphology(Mjcf)?;
-        Ok(())
-    }
-}
 
 /// The `mjcf` morphology.
 pub struct Mjcf;
@@ -54,25 +36,6 @@ struct MjcfParams {
     /// Whose water acts on it.
     #[serde(default)]
     hydrodynamics: Hydrodynamics,
-}
-
-/// Whose water acts on an imported robot.
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-enum Hydrodynamics {
-    /// MuJoCo's: the file's `<option>` water through its ellipsoid and inertia-box models.
-    #[default]
-    Mujoco,
-    /// Nekton's: each link's shape's added mass (implicit), buoyancy of its volume, and these drag
-    /// laws on every link (their areas each link's own).
-    Nekton {
-        /// Drag laws, as a chain link's `drag`.
-        #[serde(default)]
-        drag: Vec<DragSpec>,
-        /// The linearised implicit factor on them.
-        #[serde(default)]
-        implicit_drag: bool,
-    },
 }
 
 impl Morphology for Mjcf {
@@ -117,36 +80,13 @@ impl Morphology for Mjcf {
     }
 }
 
-/// Nekton's water on every link: the shape's added mass, its volume's buoyancy, the drag laws.
-fn nekton_water(
-    body: &mut RobotBody,
-    drag: &[DragSpec],
-    implicit: bool,
-    checker: &Checker<'_>,
-    rho: f64,
-) -> Result<(), SceneError> {
-    for link in &mut body.links {
-        link.added_mass = added_mass::for_shape(rho, &link.shape);
-        link.added_mass_basis = "general-ellipsoid integrals on the shape's enclosing ellipsoid".to_owned();
-        link.volume = link.shape.volume();
-        link.drag = drag_laws(drag, checker, &link.shape, rho)?;
-        link.implicit_drag = implicit;
-    }
-    body.origins.push(format!(
-        "water <- the scene (hydrodynamics: Nekton): each link's shape's added mass and volume, {} drag law(s){}",
-        drag.len(),
-        if implicit { ", implicit" } else { "" }
-    ));
-    Ok(())
-}
-
 /// mjcf-rs's error, placed at the first element it names.
 fn parser_error(file: &source::XmlFile, error: &mjcf_rs::ParseError) -> ImportError {
     use mjcf_rs::ParseError as E;
     let place = match error {
-        E::BadAttribute { tag, attr, .. } => prepass::find(file, tag, Some(attr), None),
-        E::BadAttributeValue { tag, attr, value, .. } => prepass::find(file, tag, Some(attr), Some(value)),
-        E::UnknownClass { tag, class } => prepass::find(file, tag, Some("class"), Some(class)),
+        E::BadAttribute { tag, attr, .. } => xml::find(file, tag, Some(attr), None),
+        E::BadAttributeValue { tag, attr, value, .. } => xml::find(file, tag, Some(attr), Some(value)),
+        E::UnknownClass { tag, class } => xml::find(file, tag, Some("class"), Some(class)),
         _ => None,
     };
     ImportError::Parser { file: file.name.clone(), place, message: error.to_string() }

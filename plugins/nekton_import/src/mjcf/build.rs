@@ -1,9 +1,9 @@
 //! mjcf-rs's model as a Nekton robot: the root body's joints as the mount, every other body a
 //! link joined to its parent, the actuators as servos and torque motors (`docs/import.md`).
 
+use super::geometry::{LinkGeometry, link_geometry};
+use super::prepass::{BodyPlace, GeomFluid, Places};
 use crate::error::{ImportError, Place};
-use crate::geometry::{LinkGeometry, link_geometry};
-use crate::prepass::{BodyPlace, GeomFluid, Places};
 use crate::source::XmlFile;
 use glam::{DQuat, DVec3};
 use mjcf_rs::body::{Joint, JointType};

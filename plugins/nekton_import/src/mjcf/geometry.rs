@@ -2,18 +2,16 @@
 //! frame, and the body's mass and principal inertia (from the geom's density or mass, as MuJoCo's
 //! `inertiafromgeom`, or from the body's `<inertial>`).
 
+use super::prepass::BodyPlace;
+use crate::axes::{AXIS_TOLERANCE, along_x, permuted};
 use crate::error::{ImportError, Place};
-use crate::prepass::BodyPlace;
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DQuat, DVec3};
 use mjcf_rs::body::{Body, Geom, GeomType, InertiaSpec};
 use mjcf_rs::compiler::{Compiler, InertiaFromGeom};
 use nekton_hydro::Shape;
 
 /// MuJoCo's default geom density, kg/m^3.
 const DEFAULT_DENSITY: f64 = 1000.0;
-
-/// How close to an axis a direction or a rotation's column must be (relative).
-const AXIS_TOLERANCE: f64 = 1e-9;
 
 /// What a body becomes as a link.
 #[derive(Clone, Debug, PartialEq)]
@@ -183,23 +181,6 @@ fn shape_in_body(geom: &Geom, here: &Place) -> Result<(Shape, DVec3), ImportErro
         other => return Err(ImportError::at(here, format!("a {other:?} geom cannot be a robot's link"))),
     };
     Ok((shape, centre))
-}
-
-fn along_x(direction: DVec3) -> bool {
-    let length = direction.length();
-    length > 0.0 && (direction.y.abs() + direction.z.abs()) <= AXIS_TOLERANCE * length
-}
-
-/// The sizes along the body's axes of a geom turned by `rotation`, if it only swaps or flips the
-/// axes.
-fn permuted(size: [f64; 3], rotation: DQuat) -> Option<DVec3> {
-    let matrix = DMat3::from_quat(rotation.normalize());
-    let mut sides = [f64::NAN; 3];
-    for (j, column) in [matrix.x_axis, matrix.y_axis, matrix.z_axis].iter().enumerate() {
-        let k = (0..3).find(|&k| (column[k].abs() - 1.0).abs() <= AXIS_TOLERANCE)?;
-        sides[k] = size[j];
-    }
-    sides.iter().all(|s| !s.is_nan()).then(|| DVec3::from_array(sides))
 }
 
 /// The principal moments of an `<inertial>`, on the body's axes.

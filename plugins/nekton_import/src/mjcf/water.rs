@@ -2,9 +2,9 @@
 //! models: the ellipsoid model on a geom with `fluidshape="ellipsoid"`, else the inertia-box
 //! model) or Nekton's (added mass from each link's shape, the scene's drag laws, buoyancy).
 
-use crate::build::Imported;
+use super::build::Imported;
+use super::prepass::FileWater;
 use crate::error::ImportError;
-use crate::prepass::FileWater;
 use crate::source::XmlFile;
 use nekton_core::Water;
 use nekton_hydro::Shape;
