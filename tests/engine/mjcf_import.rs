@@ -552,3 +552,68 @@ fn nektons_water_warns_of_the_file_water_and_fluidshape_it_does_not_use() {
         "{warnings:?}"
     );
 }
+
+/// The cross-check's ellipsoids as an MJCF chain (tests/scenes/assets/ellipsoid_chain.xml, every
+/// geom `fluidshape="ellipsoid"`, a position servo on the hinge) imported and run against MuJoCo
+/// 4.0.1 running the same file with the same control: each converged (halving the step moves the
+/// head by less than 0.2 % of its path), the head's path within 1 % of its length and its mean
+/// speed over 5-10 s within 2 %: the Swimmer's parity, for MuJoCo's other fluid model.
+#[test]
+#[ignore = "needs python3 with mujoco==4.0.1 (pip install -r tests/crosscheck/requirements.txt)"]
+fn mujoco_crosscheck_ellipsoid_chain_import() {
+    let xml = root().join("tests/scenes/assets/ellipsoid_chain.xml");
+    let out = std::process::Command::new("python3")
+        .arg(root().join("tests/crosscheck/mujoco_chain_run.py"))
+        .arg(&xml)
+        .args(["head", "10", "0.5235987755982988", "2", "1", "0.002", "0.001"])
+        .output()
+        .expect("python3 runs");
+    assert!(out.status.success(), "the MuJoCo script failed: {}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let point = |v: &serde_json::Value| [v[0].as_f64().expect("x"), v[1].as_f64().expect("y")];
+    let mujoco: Vec<Vec<[f64; 2]>> = json["runs"]
+        .as_array()
+        .expect("runs")
+        .iter()
+        .map(|r| r["points"].as_array().expect("points").iter().map(point).collect())
+        .collect();
+    let loaded = scene("tests/scenes/ellipsoid_chain_mjcf.ron");
+    let nekton_points = |dt: f64| {
+        let mut loaded = loaded.clone();
+        loaded.settings.dt = dt;
+        let mut engine = loaded.build_engine().expect("builds");
+        let at = |e: &Engine| {
+            let p = e.link_state("chain", "head").expect("head").position.as_dvec3();
+            [p.x, p.y]
+        };
+        let (steps, every) = ((10.0 / dt).round() as u64, (0.1 / dt).round() as u64);
+        let mut points = vec![at(&engine)];
+        for k in 1..=steps {
+            engine.step().unwrap_or_else(|e| panic!("{e}"));
+            if k % every == 0 {
+                points.push(at(&engine));
+            }
+        }
+        points
+    };
+    let nekton: Vec<Vec<[f64; 2]>> = [0.00025, 0.000125].iter().map(|&dt| nekton_points(dt)).collect();
+    let speed = |p: &[[f64; 2]]| (p[100][0] - p[50][0]) / 5.0;
+    let (n, m) = (&nekton[1], &mujoco[1]);
+    let nekton_halving = path_gap(&nekton[1], &nekton[0]);
+    let mujoco_halving = path_gap(&mujoco[1], &mujoco[0]);
+    let gap = path_gap(m, n);
+    let speed_gap = (speed(n) - speed(m)).abs() / speed(m).abs();
+    println!(
+        "ellipsoid chain: halving moves the head {:.4} % (Nekton, 0.25 -> 0.125 ms) and {:.4} % (MuJoCo RK4, 2 -> 1 ms) of \
+         its path; head paths {:.4} % apart, speed over 5-10 s {:.6} (Nekton) vs {:.6} (MuJoCo) m/s, {:.3} %",
+        nekton_halving * 100.0,
+        mujoco_halving * 100.0,
+        gap * 100.0,
+        speed(n),
+        speed(m),
+        speed_gap * 100.0
+    );
+    assert!(nekton_halving < 0.002 && mujoco_halving < 0.002, "each engine converged");
+    assert!(gap < 0.01, "head paths {:.4} % apart", gap * 100.0);
+    assert!(speed_gap < 0.02, "speeds {:.3} % apart", speed_gap * 100.0);
+}
