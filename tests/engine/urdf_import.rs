@@ -118,6 +118,11 @@ fn bad_urdf_files_are_refused_at_their_line_and_element() {
             vec!["<joint name=\"j1\">", "non-zero axis"],
         ),
         (
+            "loop",
+            urdf.replacen("<parent link=\"head\"/>", "<parent link=\"seg2\"/>", 1),
+            vec!["<link name=\"seg1\">", "is not reached from the root link `head`"],
+        ),
+        (
             "along-z",
             urdf.replacen("rpy=\"0 1.5707963267948966 0\"", "rpy=\"0 0 0\"", 1),
             vec!["<collision>", "not along the link's x"],

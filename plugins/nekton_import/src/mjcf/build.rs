@@ -231,7 +231,7 @@ fn read_mount(
     origins: &mut Vec<String>,
 ) -> Result<BodyMount, ImportError> {
     let joints = &root.body.joints;
-    let at = |i: usize| &place.joints[i];
+    let at = |i: usize| place.joint(i);
     for (i, joint) in joints.iter().enumerate() {
         let limited = joint.limited.resolve(true, joint.range.is_some());
         if limited || joint.stiffness != 0.0 || joint.damping != 0.0 || joint.frictionloss != 0.0 || joint.ref_ != 0.0 {
@@ -313,7 +313,7 @@ fn read_joint(
     let (kind, joint, joint_place) = match joints.as_slice() {
         [] => (JointKind::Fixed, None, &place.place),
         [joint] => {
-            let here = &place.joints[0];
+            let here = place.joint(0);
             let kind = match joint.type_ {
                 JointType::Hinge => JointKind::Revolute { axis: unit_axis(joint, here)? },
                 JointType::Ball => JointKind::Spherical,
@@ -326,7 +326,7 @@ fn read_joint(
         }
         _ => {
             return Err(ImportError::at(
-                &place.joints[1],
+                place.joint(1),
                 "a body with several joints to its parent is not imported yet (except a root's, as its mount)",
             ));
         }

@@ -35,7 +35,7 @@ pub(crate) fn link_geometry(body: &Body, place: &BodyPlace, compiler: &Compiler)
         ([], _) => return Err(ImportError::at(&place.place, "expected one <geom> in the body (its shape), got none")),
         (geoms, _) => {
             return Err(ImportError::at(
-                &place.geoms[1].place,
+                place.geoms.get(1).map_or(&place.place, |g| &g.place),
                 format!(
                     "expected one <geom> per body (a link has one shape), got {}: bodies of several geoms are not \
                      imported yet",

@@ -66,6 +66,14 @@ pub(crate) struct BodyPlace {
     pub inertial: Option<Place>,
 }
 
+impl BodyPlace {
+    /// The place of the body's `i`-th joint, or the body's own if the file has fewer (mjcf-rs and
+    /// this pass read the same children, so it has not).
+    pub(crate) fn joint(&self, i: usize) -> &Place {
+        self.joints.get(i).unwrap_or(&self.place)
+    }
+}
+
 /// What the pass found.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Places {

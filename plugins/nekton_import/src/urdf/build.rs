@@ -212,6 +212,12 @@ pub(crate) fn build(places: &Places, robot: &Robot, servo: Option<PdGains>) -> R
         }
         next += 1;
     }
+    if let Some(lost) = robot.links.iter().find(|l| !order.contains(&l.name.as_str())) {
+        return Err(ImportError::at(
+            &link_place(&lost.name),
+            format!("is not reached from the root link `{}`: its joints form a loop", root.name),
+        ));
+    }
     let mut body = RobotBody::default();
     let mut centres = Vec::new();
     for name in &order {
