@@ -7,7 +7,8 @@
 //! - [`scene`]: RON scenes with located errors, the morphology registry, the `chain` morphology;
 //! - [`run`]: running a scene in-process: the run loop, the recorder trait, CSV and in-memory
 //!   recorders;
-//! - [`rerun`]: recording runs for the Rerun viewer, and reading recordings back;
+//! - [`rerun`]: recording runs for the Rerun viewer, and reading recordings back (the cargo
+//!   feature `recording`, on by default);
 //! - [`cli`]: the command line;
 //! - [`fish`]: the `fish` morphology plugin (plugins/nekton_fish);
 //! - [`labriform`]: the `labriform` morphology plugin (plugins/nekton_labriform).
@@ -16,6 +17,7 @@ pub use nekton_cli as cli;
 pub use nekton_core as core;
 pub use nekton_gait as gait;
 pub use nekton_hydro as hydro;
+#[cfg(feature = "recording")]
 pub use nekton_rerun as rerun;
 pub use nekton_run as run;
 pub use nekton_scene as scene;

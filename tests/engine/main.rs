@@ -49,6 +49,7 @@ mod plugin_params;
 mod plugins;
 mod published_reference;
 mod readme;
+#[cfg(feature = "recording")]
 mod recording;
 mod refused_outputs;
 mod run_guards;

@@ -59,15 +59,9 @@ pub struct RunArgs {
 }
 
 impl RunArgs {
-    /// The Rerun sink asked for, if any.
+    /// Whether a Rerun recording is asked for (`--rrd`, `--spawn` or `--connect`).
     #[must_use]
-    pub fn sink(&self) -> Option<nekton_rerun::Sink> {
-        if let Some(path) = &self.rrd {
-            Some(nekton_rerun::Sink::File(path.clone()))
-        } else if self.spawn {
-            Some(nekton_rerun::Sink::Spawn)
-        } else {
-            self.connect.clone().map(nekton_rerun::Sink::Connect)
-        }
+    pub fn records(&self) -> bool {
+        self.rrd.is_some() || self.spawn || self.connect.is_some()
     }
 }

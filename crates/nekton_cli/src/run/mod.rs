@@ -1,6 +1,7 @@
 //! `nekton run`.
 
 mod args;
+mod viewer;
 
 pub use args::RunArgs;
 
@@ -132,24 +133,18 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
     let references = references_as_run(args, &scene);
     let timing = timing(args, &mut scene)?;
     let mut sim = Simulation::new(scene).map_err(CliError::bad_input)?;
-    let sink = args.sink();
-    warn(args, sim.scene(), sink.is_some())?;
+    warn(args, sim.scene(), args.records())?;
     check_files(args, &sim).map_err(CliError::bad_input)?;
     // Every output is made before any is written; until `keep`, a refusal removes what was made.
     // The viewer is opened before the CSV files are started, so that a viewer that cannot be
     // opened leaves every existing file as it was.
     let mut outputs = Outputs::new();
-    if let Some(sink) = &sink {
-        sink.reserve(&mut outputs).map_err(CliError::bad_input)?;
-    }
+    viewer::reserve(args, &mut outputs)?;
     let csv = match &args.csv {
         Some(dir) => Some(CsvRecorder::reserve(&mut outputs, dir, &sim, args.forces).map_err(CliError::bad_input)?),
         None => None,
     };
-    let mut rerun = match sink {
-        Some(sink) => Some(open_viewer(args, sink, &sim, &timing)?),
-        None => None,
-    };
+    let mut rerun = viewer::open(args, &sim, &timing)?;
     let mut csv = csv.map(|reserved| reserved.open(&sim)).transpose().map_err(CliError::bad_input)?;
     outputs.keep();
     let bar = progress_bar(args, (timing.duration / timing.dt).round() as u64);
@@ -158,7 +153,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
         recorders.push(csv);
     }
     if let Some(rerun) = rerun.as_mut() {
-        recorders.push(rerun);
+        recorders.push(viewer::recorder(rerun));
     }
     let stop = stop_on_signal();
     let advance = |done: u64| {
@@ -174,9 +169,7 @@ fn execute(args: &RunArgs, registry: &Registry) -> Result<Ended, CliError> {
         bar.finish_and_clear();
     }
     if let Some(rerun) = rerun {
-        let failed = CliError::run_failed;
-        rerun.summary(&sim, &summary_table(outcome.summaries(), sim.time(), &references)).map_err(failed)?;
-        rerun.close().map_err(failed)?;
+        viewer::finish(rerun, &sim, &summary_table(outcome.summaries(), sim.time(), &references))?;
     }
     Ok((outcome, sim.time(), references))
 }
@@ -231,12 +224,12 @@ fn timing(args: &RunArgs, scene: &mut LoadedScene) -> Result<Timing, CliError> {
         nekton_core::rules::record_rate(hz, dt).map_err(|p| bad(format!("--record-hz {hz}"), p))?;
     }
     // The viewer's default rate, at most one sample a step.
-    let record_hz = args.record_hz.or(scene.record_hz).or_else(|| args.sink().map(|_| VIEWING_HZ.min(1.0 / dt)));
+    let record_hz = args.record_hz.or(scene.record_hz).or_else(|| args.records().then(|| VIEWING_HZ.min(1.0 / dt)));
     if args.duration.is_some() {
         nekton_core::rules::run_steps(duration, dt).map_err(|p| bad(format!("--duration {duration}"), p))?;
     }
     let record_every = record_every(record_hz, dt);
-    if args.csv.is_some() || args.sink().is_some() {
+    if args.csv.is_some() || args.records() {
         let steps = (duration / dt).round() as u64;
         nekton_core::rules::recorded_samples(steps, record_every)
             .map_err(|p| bad(format!("recording {duration} s"), p))?;
@@ -255,29 +248,6 @@ fn warn(args: &RunArgs, scene: &LoadedScene, viewing: bool) -> Result<(), CliErr
         }
     }
     crate::warn(&warnings, args.deny_warnings).map_err(CliError::bad_input)
-}
-
-/// The Rerun recorder on its stream (a file, a spawned or a connected viewer), with the scene's
-/// text and how it is run.
-fn open_viewer(
-    args: &RunArgs,
-    sink: nekton_rerun::Sink,
-    sim: &Simulation,
-    timing: &Timing,
-) -> Result<nekton_rerun::RerunRecorder, CliError> {
-    let name = args.scene.as_ref().map_or(DEMO_SCENE_NAME.to_owned(), |p| p.display().to_string());
-    let stream = sink.open(&name).map_err(CliError::bad_input)?;
-    let mut recorder = nekton_rerun::RerunRecorder::new(stream, sim, &name).map_err(CliError::run_failed)?;
-    if let Some(robot) = &args.follow {
-        recorder.follow(robot).map_err(CliError::bad_input)?;
-    }
-    let Timing { duration, dt, record_every } = timing;
-    let run = format!(
-        "Run for {duration} s at dt = {dt} s, sampled every {record_every} steps{}.",
-        if args.duration.is_some() { " (--duration)" } else { "" }
-    );
-    recorder.scene_source(&name, &sim.scene().source.text, &run).map_err(CliError::run_failed)?;
-    Ok(recorder)
 }
 
 /// A progress bar on a terminal, for a run of more than 2000 steps (none with `--quiet`).
@@ -337,7 +307,7 @@ fn print_written(args: &RunArgs) {
 
 /// What a run that ended early leaves behind.
 fn kept(args: &RunArgs) -> &'static str {
-    match (args.csv.is_some(), args.sink().is_some()) {
+    match (args.csv.is_some(), args.records()) {
         (true, true) => " (the CSV and the Rerun recording written so far are kept)",
         (true, false) => " (the CSV written so far is kept)",
         (false, true) => " (the Rerun recording written so far is kept)",
