@@ -54,6 +54,14 @@ pub struct EllipsoidFluid {
     pub magnus: f64,
 }
 
+/// A moving body's speed, direction and projected cross-section ([`EllipsoidFluid::projection`]).
+struct Moving {
+    speed: f64,
+    direction: DVec3,
+    area: f64,
+    scaled_normal: DVec3,
+}
+
 impl EllipsoidFluid {
     /// MuJoCo's default coefficients `(0.5, 0.25, 1.5, 1.0, 1.0)` on these semi-axes.
     #[must_use]
@@ -89,14 +97,40 @@ impl EllipsoidFluid {
 
     /// `(A_proj, cos_a n)` for the unit direction `u`: the projected area and the (unit-scaled)
     /// normal of the projected cross-section.
+    /// The fourth powers are squares of squares, not `powf(4.0)` (a libm call, 2.6 % of a step of
+    /// 100 chains on this model; the two differ in the last bits).
     fn projection(&self, u: DVec3) -> (f64, DVec3) {
         let r = self.semi_axes;
         let pair = DVec3::new(r.y * r.z, r.z * r.x, r.x * r.y);
-        let denominator = (pair.powf(4.0) * u * u).element_sum();
-        let numerator = (pair * pair * u * u).element_sum();
+        let squared = pair * pair;
+        let denominator = (squared * squared * u * u).element_sum();
+        let numerator = (squared * u * u).element_sum();
         let area = PI * (denominator / numerator).sqrt();
-        let normal = pair * pair * u;
+        let normal = squared * u;
         (area, normal * (numerator / denominator))
+    }
+
+    /// The speed `|v|`, the unit direction of `v` and its projection, once for the Kutta lift and
+    /// the quadratic drag; `None` at rest.
+    fn moving(&self, v: &BodyVelocity) -> Option<Moving> {
+        let speed = v.linear.length();
+        if speed == 0.0 {
+            return None;
+        }
+        let direction = v.linear / speed;
+        let (area, scaled_normal) = self.projection(direction);
+        Some(Moving { speed, direction, area, scaled_normal })
+    }
+
+    fn kutta(&self, density: f64, m: &Moving) -> DVec3 {
+        let circulation = self.kutta * density * m.area * m.scaled_normal.cross(m.direction);
+        m.speed * m.speed * circulation.cross(m.direction)
+    }
+
+    fn drag(&self, density: f64, v: &BodyVelocity, m: &Moving) -> DVec3 {
+        let (d_max, d_mid, _) = self.sorted();
+        let a_max = PI * d_max * d_mid;
+        -density * m.speed * (self.blunt * m.area + self.slender * (a_max - m.area)) * v.linear
     }
 
     /// Magnus lift `C_M rho V (w x v)`, N.
@@ -108,27 +142,13 @@ impl EllipsoidFluid {
     /// Kutta lift `C_K rho A_proj cos_a (n x v) x v`, N (zero at rest).
     #[must_use]
     pub fn kutta_force(&self, density: f64, v: &BodyVelocity) -> DVec3 {
-        let speed = v.linear.length();
-        if speed == 0.0 {
-            return DVec3::ZERO;
-        }
-        let u = v.linear / speed;
-        let (area, scaled_normal) = self.projection(u);
-        let circulation = self.kutta * density * area * scaled_normal.cross(u);
-        speed * speed * circulation.cross(u)
+        self.moving(v).map_or(DVec3::ZERO, |m| self.kutta(density, &m))
     }
 
     /// Quadratic drag `-rho |v| (C_blunt A_proj + C_slender (A_max - A_proj)) v`, N.
     #[must_use]
     pub fn quadratic_drag(&self, density: f64, v: &BodyVelocity) -> DVec3 {
-        let speed = v.linear.length();
-        if speed == 0.0 {
-            return DVec3::ZERO;
-        }
-        let (area, _) = self.projection(v.linear / speed);
-        let (d_max, d_mid, _) = self.sorted();
-        let a_max = PI * d_max * d_mid;
-        -density * speed * (self.blunt * area + self.slender * (a_max - area)) * v.linear
+        self.moving(v).map_or(DVec3::ZERO, |m| self.drag(density, v, &m))
     }
 
     /// Equivalent sphere diameter `D = 2/3 (r0 + r1 + r2)`, m.
@@ -174,7 +194,11 @@ impl EllipsoidFluid {
     #[must_use]
     pub fn wrench(&self, density: f64, viscosity: f64, v: &BodyVelocity) -> Wrench {
         let mut w = self.added_mass_terms(density, v) + self.viscous(viscosity, v);
-        w.force += self.magnus_force(density, v) + self.kutta_force(density, v) + self.quadratic_drag(density, v);
+        let (kutta, drag) = match self.moving(v) {
+            Some(m) => (self.kutta(density, &m), self.drag(density, v, &m)),
+            None => (DVec3::ZERO, DVec3::ZERO),
+        };
+        w.force += self.magnus_force(density, v) + kutta + drag;
         w.torque += self.angular_drag(density, v);
         w
     }

@@ -48,11 +48,12 @@ pub(super) fn assemble_mass(
         let mass = f64::from(rb.mass_properties().local_mprops.mass());
         columns.clear();
         columns.extend((0..reach(link, n)).map(|a| {
-            let jw = [3, 4, 5].map(|r| f64::from(j[(r, a)]));
+            let col = &j.as_slice()[6 * a..6 * a + 6];
+            let jw = [3, 4, 5].map(|r| f64::from(col[r]));
             let iw: [f64; 3] = std::array::from_fn(|r| {
                 inertia.x_axis[r] * jw[0] + inertia.y_axis[r] * jw[1] + inertia.z_axis[r] * jw[2]
             });
-            let jv = [0, 1, 2].map(|r| f64::from(j[(r, a)]));
+            let jv = [0, 1, 2].map(|r| f64::from(col[r]));
             [jv[0], jv[1], jv[2], jw[0], jw[1], jw[2], iw[0], iw[1], iw[2]]
         }));
         // Column `a` of `out` is contiguous (column-major, `n` rows); its first `w` entries.

@@ -163,13 +163,19 @@ pub(crate) struct ImplicitAddedMass {
 }
 
 /// The first `rows` rows of a link's Jacobian times `qd`, as `(v, omega)`.
+/// The Jacobian is read as its column-major slice (six entries a column), which spares a bounds
+/// check per entry; the products and their order are those of `J qd`.
 fn jacobian_velocity(j: &Matrix6xX<f32>, rows: usize, qd: impl Fn(usize) -> f64) -> Vector6<f64> {
-    Vector6::from_fn(|r, _| if r < rows { (0..j.ncols()).map(|c| f64::from(j[(r, c)]) * qd(c)).sum() } else { 0.0 })
+    let entries = j.as_slice();
+    Vector6::from_fn(|r, _| {
+        if r < rows { entries.chunks_exact(6).enumerate().map(|(c, col)| f64::from(col[r]) * qd(c)).sum() } else { 0.0 }
+    })
 }
 
 /// Column `c` of a link's Jacobian in f64, its first `rows` rows (the rest zero).
 fn jacobian_column(j: &Matrix6xX<f32>, rows: usize, c: usize) -> [f64; 6] {
-    std::array::from_fn(|r| if r < rows { f64::from(j[(r, c)]) } else { 0.0 })
+    let col = &j.as_slice()[6 * c..6 * c + 6];
+    std::array::from_fn(|r| if r < rows { f64::from(col[r]) } else { 0.0 })
 }
 
 /// One link's terms of `A = sum J_m^T A+ J+` and `b = sum J_m^T (p + A+ u)`, over the first `R`
@@ -277,9 +283,8 @@ impl ImplicitAddedMass {
                         link.impulse = link.matrix(rb.rotation().as_dquat().normalize(), link.factors.0)
                             * (velocity - self.current);
                         apply(rb, &link.predicted);
-                        for c in 0..j.ncols().min(group.predicted.len()) {
-                            group.predicted[c] +=
-                                (0..rows).map(|r| f64::from(j[(r, c)]) * link.predicted[r]).sum::<f64>();
+                        for (entry, col) in group.predicted.iter_mut().zip(j.as_slice().chunks_exact(6)) {
+                            *entry += (0..rows).map(|r| f64::from(col[r]) * link.predicted[r]).sum::<f64>();
                         }
                     }
                 }
