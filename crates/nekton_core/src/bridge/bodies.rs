@@ -417,8 +417,10 @@ pub(crate) fn link_velocity(
         Some(link) => {
             let multibody = world.multibody_joints.get_multibody(link.multibody).expect("the link's multibody");
             let (j, qd) = (multibody.body_jacobian(link.id), multibody.generalized_velocity());
-            let n = qd.len().min(j.ncols());
-            let row = |r: usize| (0..n).map(|c| j[(r, c)] * qd[c]).sum::<f32>();
+            // The Jacobian's column-major slice (six entries a column) against the velocities, in
+            // the order of `J qd`'s sums, without a bounds check per entry.
+            let (columns, qd) = (j.as_slice().chunks_exact(6), qd.as_slice());
+            let row = |r: usize| columns.clone().zip(qd).map(|(col, v)| col[r] * v).sum::<f32>();
             (Vec3::new(row(0), row(1), row(2)), Vec3::new(row(3), row(4), row(5)))
         }
         None => (rb.linvel(), rb.angvel()),

@@ -178,6 +178,18 @@ fn jacobian_column(j: &Matrix6xX<f32>, rows: usize, c: usize) -> [f64; 6] {
     std::array::from_fn(|r| if r < rows { f64::from(col[r]) } else { 0.0 })
 }
 
+/// `sum_k x(k) y_k` over the first `R` entries, in index order and from `-0.0`, as
+/// `Iterator::sum` adds (so the same bits), but always inlined: the iterator's fold was a call per
+/// sum here.
+#[inline(always)]
+fn dot<const R: usize>(x: impl Fn(usize) -> f64, y: &[f64; 6]) -> f64 {
+    let mut sum = -0.0;
+    for (k, y) in y.iter().enumerate().take(R) {
+        sum += x(k) * y;
+    }
+    sum
+}
+
 /// One link's terms of `A = sum J_m^T A+ J+` and `b = sum J_m^T (p + A+ u)`, over the first `R`
 /// rows of its Jacobians (`end` at the end of the step, `mid` the midpoint) and the degrees of
 /// freedom that move it (their length), into the column-major `added` and `impulse`.
@@ -191,14 +203,14 @@ fn add_link_terms<const R: usize>(
 ) {
     let n = added.nrows();
     for (col, end_col) in end.iter().enumerate() {
-        let ajc: [f64; R] = std::array::from_fn(|r| (0..R).map(|m| a[(r, m)] * end_col[m]).sum());
+        let ajc: [f64; R] = std::array::from_fn(|r| dot::<R>(|m| a[(r, m)], end_col));
         let column = &mut added.as_mut_slice()[col * n..col * n + mid.len()];
         for (entry, mid_row) in column.iter_mut().zip(mid) {
-            *entry += (0..R).map(|r| mid_row[r] * ajc[r]).sum::<f64>();
+            *entry += dot::<R>(|r| ajc[r], mid_row);
         }
     }
     for (entry, mid_row) in impulse.iter_mut().zip(mid) {
-        *entry += (0..R).map(|r| mid_row[r] * carried[r]).sum::<f64>();
+        *entry += dot::<R>(|r| carried[r], mid_row);
     }
 }
 
