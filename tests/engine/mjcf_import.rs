@@ -3,7 +3,7 @@
 //! robot, the parity run against MuJoCo, a sphere's `fluidshape`, torque motors, and bad files
 //! refused at their place.
 
-use crate::support::{assert_close, root, scene, scene_text};
+use crate::support::{assert_close, byte_mutations, root, scene, scene_text};
 use nekton::core::{Engine, JointKind, Mount, RobotSpec, TorqueMotor};
 use nekton::scene::LoadedScene;
 use std::path::{Path, PathBuf};
@@ -478,27 +478,8 @@ fn mutated_files_are_refused_or_imported_and_never_panic() {
     // none panics (a panic fails the test).
     let xml = shipped_xml();
     let dir = folder("mutated");
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        state
-    };
     let (mut loaded, mut refused) = (0, 0);
-    for _ in 0..300 {
-        let mut bytes = xml.as_bytes().to_vec();
-        for _ in 0..1 + next() % 4 {
-            let at = (next() as usize) % bytes.len();
-            match next() % 3 {
-                0 => {
-                    bytes.remove(at);
-                }
-                1 => bytes.insert(at, bytes[at]),
-                _ => bytes[at] = b"<>/=\" 0123456789-.exyz"[(next() % 22) as usize],
-            }
-        }
-        let text = String::from_utf8_lossy(&bytes).into_owned();
+    for text in byte_mutations(&xml, 0x9e37_79b9_7f4a_7c15, 300) {
         match load_with(&dir, &text, &swimmer_scene_text()) {
             Ok(_) => loaded += 1,
             Err(error) => {

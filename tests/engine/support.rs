@@ -58,3 +58,31 @@ pub fn assert_close(case: &str, value: f64, expected: f64, tolerance: f64) {
         "{case}: got {value}, expected {expected} (relative error {error:.3e} > tolerance {tolerance:e})"
     );
 }
+
+/// `count` copies of `text`, each with one to four bytes deleted, duplicated or replaced by one of
+/// XML's and numbers' characters, drawn by a seeded xorshift64 (the same cases on every machine).
+pub fn byte_mutations(text: &str, seed: u64, count: usize) -> Vec<String> {
+    let mut state = seed;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    (0..count)
+        .map(|_| {
+            let mut bytes = text.as_bytes().to_vec();
+            for _ in 0..1 + next() % 4 {
+                let at = (next() as usize) % bytes.len();
+                match next() % 3 {
+                    0 => {
+                        bytes.remove(at);
+                    }
+                    1 => bytes.insert(at, bytes[at]),
+                    _ => bytes[at] = b"<>/=\" 0123456789-.exyz"[(next() % 22) as usize],
+                }
+            }
+            String::from_utf8_lossy(&bytes).into_owned()
+        })
+        .collect()
+}

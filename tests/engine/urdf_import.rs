@@ -2,7 +2,7 @@
 //! links and joints against its file's values, its swimming in the scene's water, and bad files
 //! refused at their line and element.
 
-use crate::support::{assert_close, scene};
+use crate::support::{assert_close, byte_mutations, scene};
 use nekton::core::JointKind;
 use nekton::hydro::Shape;
 use std::path::{Path, PathBuf};
@@ -147,27 +147,9 @@ fn mutated_urdf_files_are_refused_or_imported_and_never_panic() {
     // seeded): each imports or is refused naming the robot; a panic fails the test.
     let urdf = shipped();
     let dir = folder("mutated");
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        state
-    };
     let (mut loaded, mut refused) = (0, 0);
-    for _ in 0..300 {
-        let mut bytes = urdf.as_bytes().to_vec();
-        for _ in 0..1 + next() % 4 {
-            let at = (next() as usize) % bytes.len();
-            match next() % 3 {
-                0 => {
-                    bytes.remove(at);
-                }
-                1 => bytes.insert(at, bytes[at]),
-                _ => bytes[at] = b"<>/=\" 0123456789-.exyz"[(next() % 22) as usize],
-            }
-        }
-        match load_with(&dir, &String::from_utf8_lossy(&bytes)) {
+    for text in byte_mutations(&urdf, 0x2545_f491_4f6c_dd1d, 300) {
+        match load_with(&dir, &text) {
             Ok(_) => loaded += 1,
             Err(error) => {
                 let error = error.to_string();
